@@ -1,0 +1,26 @@
+// The subcommands of agrimap-cli. Each returns the process exit code: 0 success, 1 failure
+// of the work, 2 bad usage or input, 130 cancelled (Ctrl-C).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace agrimap::cli {
+
+struct RunOptions {
+  std::string project;  // project file, or "" with pipeline + input
+  std::string pipeline;
+  std::string input;
+  std::vector<std::string> sets;     // key=value overrides
+  std::vector<std::string> streams;  // input=stream choices
+  std::string out;
+  bool quiet = false;
+};
+
+int plugins_command(bool json);
+int run_command(const RunOptions& options);
+
+// One-line error on stderr: "agrimap-cli: error: <message>".
+void print_error(const std::string& message);
+
+}  // namespace agrimap::cli

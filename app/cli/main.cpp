@@ -1,0 +1,38 @@
+// agrimap-cli: the headless face of agrimap. Links core and loads plugins; no widgets, no
+// display.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "commands.h"
+#include "pipeline/version.h"
+
+int main(int argc, char** argv) {
+  using namespace agrimap::cli;
+  CLI::App app{"agrimap-cli: run agrimap's mapping pipelines headless"};
+  app.set_version_flag("--version", std::string("agrimap-cli ") + agrimap::kVersion);
+  app.require_subcommand(1);
+
+  bool plugins_json = false;
+  auto* plugins = app.add_subcommand("plugins", "List the plugins, pipelines and parameters");
+  plugins->add_flag("--json", plugins_json, "Machine-readable output");
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run a pipeline on a file or a project headless");
+  run_cmd->add_option("project", run.project, "Project file (.json)");
+  run_cmd->add_option("--pipeline", run.pipeline, "Pipeline id (see `plugins`)");
+  run_cmd->add_option("--input", run.input, "Input file (PCD, PLY, KITTI .bin, ...)");
+  run_cmd->add_option("--set", run.sets, "Parameter override key=value (repeatable)");
+  run_cmd->add_option("--stream", run.streams, "Input binding input=stream (repeatable)");
+  run_cmd->add_option("--out", run.out, "Output folder for products and report.json")->required();
+  run_cmd->add_flag("--quiet,-q", run.quiet, "No progress on stderr");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (*plugins) return plugins_command(plugins_json);
+  if (*run_cmd) return run_command(run);
+  return 2;
+}

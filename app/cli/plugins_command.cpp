@@ -1,0 +1,52 @@
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+#include "commands.h"
+#include "pipeline/param_json.h"
+#include "pipeline/registry.h"
+#include "pipeline/version.h"
+
+namespace agrimap::cli {
+
+int plugins_command(bool json) {
+  pipeline::PluginRegistry registry;
+  const std::string dir = pipeline::default_plugin_dir();
+  registry.load_directory(dir);
+  if (json) {
+    nlohmann::json plugins = nlohmann::json::array();
+    for (const auto& e : registry.plugins()) {
+      auto j = pipeline::plugin_to_json(e.info, e.pipelines);
+      j["path"] = e.path;
+      plugins.push_back(j);
+    }
+    nlohmann::json failures = nlohmann::json::array();
+    for (const auto& f : registry.failures()) {
+      failures.push_back({{"path", f.path}, {"reason", f.reason}});
+    }
+    std::cout << nlohmann::json{{"agrimap_version", kVersion},
+                                {"plugin_dir", dir},
+                                {"plugins", plugins},
+                                {"failures", failures}}
+                     .dump(2)
+              << "\n";
+  } else {
+    for (const auto& e : registry.plugins()) {
+      std::cout << e.info.id << " " << e.info.version << "  " << e.info.display_name << "\n";
+      for (const auto& p : e.pipelines) {
+        std::cout << "  pipeline " << p->id << " (" << p->steps.size() << " steps, "
+                  << p->params.size() << " parameters)\n";
+      }
+    }
+    for (const auto& f : registry.failures()) {
+      std::cerr << "agrimap-cli: warning: plugin " << f.path << " not loaded: " << f.reason << "\n";
+    }
+  }
+  return 0;
+}
+
+void print_error(const std::string& message) {
+  std::cerr << "agrimap-cli: error: " << message << "\n";
+}
+
+}  // namespace agrimap::cli

@@ -1,0 +1,164 @@
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "cancel.h"
+#include "commands.h"
+#include "io/atomic_file.h"
+#include "io/dataset.h"
+#include "io/export.h"
+#include "pipeline/hash.h"
+#include "pipeline/project.h"
+#include "pipeline/registry.h"
+#include "report.h"
+
+namespace agrimap::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Progress on stderr, at most one line per 5 %.
+void attach_progress(pipeline::Context& ctx, bool quiet) {
+  auto last = std::make_shared<int>(-1);
+  ctx.set_progress_callback([quiet, last](double f, const std::string& what) {
+    const int pct = static_cast<int>(f * 100.0);
+    if (quiet || pct / 5 == *last / 5) return;
+    *last = pct;
+    std::cerr << "agrimap-cli: " << pct << "% " << what << "\n";
+  });
+  ctx.set_log_callback([quiet](const pipeline::LogEntry& e) {
+    if (e.level >= pipeline::LogLevel::kWarning ||
+        (!quiet && e.level == pipeline::LogLevel::kInfo)) {
+      std::cerr << "agrimap-cli: " << pipeline::level_name(e.level) << ": [" << e.source << "] "
+                << e.message << "\n";
+    }
+  });
+}
+
+std::map<std::string, std::string> parse_streams(const std::vector<std::string>& items,
+                                                 std::string& error) {
+  std::map<std::string, std::string> out;
+  for (const auto& s : items) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      error = "--stream '" + s + "': expected input=stream";
+      return {};
+    }
+    out[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_command(const RunOptions& opt) {
+  pipeline::PluginRegistry registry;
+  registry.load_directory(pipeline::default_plugin_dir());
+  for (const auto& f : registry.failures()) {
+    std::cerr << "agrimap-cli: warning: plugin " << f.path << " not loaded: " << f.reason << "\n";
+  }
+  auto lookup = [&](const std::string& id) { return registry.find_pipeline(id); };
+
+  std::shared_ptr<const pipeline::PipelineDef> def;
+  pipeline::ParamValues values;
+  std::string input;
+  std::vector<std::string> exports;
+  std::string stream_error;
+  auto streams = parse_streams(opt.streams, stream_error);
+  if (!stream_error.empty()) return print_error(stream_error), 2;
+
+  if (!opt.project.empty()) {
+    if (!opt.pipeline.empty() || !opt.input.empty()) {
+      return print_error("give either a project file or --pipeline with --input, not both"), 2;
+    }
+    auto project = pipeline::load_project(opt.project, lookup);
+    if (!project.ok()) return print_error(project.error()), 2;
+    if (project->inputs.empty()) return print_error(opt.project + ": the project has no inputs"), 2;
+    for (const auto& problem : pipeline::check_inputs(*project)) {
+      return print_error(opt.project + ": " + problem), 2;
+    }
+    def = registry.find_pipeline(project->pipeline_id);
+    values = project->parameters;
+    input = project->resolve(0);
+    exports = project->exports;
+    for (const auto& [k, v] : project->streams) streams.emplace(k, v);
+  } else {
+    if (opt.pipeline.empty() || opt.input.empty()) {
+      return print_error("run needs a project file, or --pipeline ID and --input FILE"), 2;
+    }
+    def = registry.find_pipeline(opt.pipeline);
+    if (!def) {
+      std::string known;
+      for (const auto& id : registry.pipeline_ids()) known += (known.empty() ? "" : ", ") + id;
+      return print_error("unknown pipeline '" + opt.pipeline + "' (installed: " + known + ")"), 2;
+    }
+    input = opt.input;
+  }
+  pipeline::ParamValues all = def->defaults();
+  for (const auto& [k, v] : values) all[k] = v;
+  for (const auto& issue : def->apply_overrides(opt.sets, all)) {
+    return print_error("--set " + issue.key + ": " + issue.message), 2;
+  }
+  for (const auto& issue : def->validate(all)) {
+    return print_error("parameter '" + issue.key + "': " + issue.message), 2;
+  }
+  if (exports.empty()) exports = def->exports;
+
+  auto dataset = io::open_dataset(input);
+  if (!dataset.ok()) return print_error(dataset.error()), 2;
+  auto source = io::make_frame_source(*dataset, *def, streams);
+  if (!source.ok()) return print_error(source.error()), 2;
+
+  pipeline::Session session(def, *source);
+  if (auto issues = session.set_params(all); !issues.empty()) {
+    return print_error("parameter '" + issues[0].key + "': " + issues[0].message), 2;
+  }
+  attach_progress(session.context(), opt.quiet);
+  cancel_on_signals(session.context());
+  const auto t0 = std::chrono::steady_clock::now();
+  const pipeline::RunOutcome outcome = session.run();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::error_code ec;
+  fs::create_directories(opt.out, ec);
+  if (ec) return print_error(opt.out + ": cannot create output folder (" + ec.message() + ")"), 1;
+  std::vector<ReportProduct> written;
+  int rc = 0;
+  if (outcome.state == pipeline::RunState::kDone) {
+    for (const auto& name : exports) {
+      auto it = session.products().find(name);
+      if (it == session.products().end()) {
+        print_error("pipeline '" + def->id + "' made no product '" + name + "'");
+        rc = 1;
+        continue;
+      }
+      auto path = io::export_product(it->second, name, opt.out);
+      if (!path.ok()) {
+        print_error(path.error());
+        rc = 1;
+        continue;
+      }
+      written.push_back({name, fs::path(*path).filename().string(), it->second.type_name()});
+    }
+  }
+  const auto hash = pipeline::hash_file(input);
+  const auto report =
+      make_report(session, outcome, {{input, hash.ok() ? "xxh3:" + pipeline::to_hex(*hash) : ""}},
+                  written, wall);
+  const std::string report_path = (fs::path(opt.out) / "report.json").string();
+  if (auto s = io::write_file_atomically(report_path, report.dump(2) + "\n"); !s.ok()) {
+    return print_error(s.error()), 1;
+  }
+  switch (outcome.state) {
+    case pipeline::RunState::kDone:
+      break;
+    case pipeline::RunState::kCancelled:
+      return print_error("cancelled"), 130;
+    default:
+      return print_error(outcome.error.empty() ? "run did not finish" : outcome.error), 1;
+  }
+  if (!opt.quiet) std::cerr << "agrimap-cli: wrote " << report_path << "\n";
+  return rc;
+}
+
+}  // namespace agrimap::cli

@@ -1,0 +1,73 @@
+# Helper functions shared by every folder: warnings, unit tests, plugins.
+
+# Warnings per target; -Werror only when AGRIMAP_WERROR is on (CI turns it on).
+function(agrimap_set_warnings target)
+  # Aggregates with defaulted members are initialised partially on purpose.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+  if(AGRIMAP_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# agrimap_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
+# One gtest executable per test file, registered with ctest through gtest_discover_tests.
+function(agrimap_add_test name)
+  if(NOT AGRIMAP_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "agrimap_add_test(${name}): SOURCES is required")
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    AGRIMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AGRIMAP_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  agrimap_set_warnings(${name})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  include(GoogleTest)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                       PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# agrimap_add_plugin(NAME SOURCES ... [LIBRARY_SOURCES ...] [LIBS ...] [TESTS ...])
+# Builds the algorithm library agrimap_<NAME> (plain C++, testable alone) from
+# LIBRARY_SOURCES, the loadable module <NAME> from SOURCES (the thin registration layer)
+# into build/lib/agrimap/plugins, and one gtest per file in TESTS.
+function(agrimap_add_plugin name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARY_SOURCES;LIBS;TESTS" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "agrimap_add_plugin(${name}): SOURCES (registration) is required")
+  endif()
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "agrimap_add_plugin(${name}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  set(lib agrimap_${name})
+  if(ARG_LIBRARY_SOURCES)
+    add_library(${lib} STATIC ${ARG_LIBRARY_SOURCES})
+    target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${lib} PUBLIC agrimap_core ${ARG_LIBS})
+    agrimap_set_warnings(${lib})
+  else()
+    add_library(${lib} INTERFACE)
+    target_link_libraries(${lib} INTERFACE agrimap_core ${ARG_LIBS})
+  endif()
+  set(module agrimap_plugin_${name})
+  add_library(${module} MODULE ${ARG_SOURCES})
+  target_link_libraries(${module} PRIVATE ${lib})
+  set_target_properties(${module} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${AGRIMAP_PLUGIN_OUTPUT_DIR}
+    OUTPUT_NAME ${name} PREFIX "" CXX_VISIBILITY_PRESET hidden)
+  agrimap_set_warnings(${module})
+  install(TARGETS ${module} LIBRARY DESTINATION ${AGRIMAP_PLUGIN_INSTALL_DIR})
+  set_property(GLOBAL APPEND PROPERTY AGRIMAP_PLUGINS ${module})
+  foreach(test_src ${ARG_TESTS})
+    get_filename_component(test_name ${test_src} NAME_WE)
+    agrimap_add_test(${name}_${test_name} SOURCES ${test_src} LIBS ${lib})
+  endforeach()
+endfunction()

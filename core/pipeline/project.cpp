@@ -1,0 +1,188 @@
+#include "pipeline/project.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "pipeline/hash.h"
+#include "pipeline/param_json.h"
+
+namespace agrimap::pipeline {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+Status only_keys(const json& j, const std::set<std::string>& allowed, const std::string& where) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!allowed.count(it.key())) return Error{where + "unknown key '" + it.key() + "'"};
+  }
+  return {};
+}
+
+Expected<std::vector<std::string>> string_list(const json& j, const std::string& where) {
+  if (!j.is_array()) return Error{where + " must be a list of strings"};
+  std::vector<std::string> out;
+  for (const auto& e : j) {
+    if (!e.is_string()) return Error{where + " must be a list of strings"};
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string Project::resolve(std::size_t i) const {
+  const fs::path p(inputs.at(i).path);
+  if (p.is_absolute() || file.empty()) return p.string();
+  return (fs::absolute(file).parent_path() / p).lexically_normal().string();
+}
+
+Expected<Project> load_project(
+    const std::string& path,
+    const std::function<std::shared_ptr<const PipelineDef>(const std::string&)>& lookup) {
+  std::ifstream in(path);
+  if (!in) return Error{path + ": cannot open project file"};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_project(ss.str(), path, lookup);
+}
+
+Expected<Project> parse_project(
+    const std::string& text, const std::string& path,
+    const std::function<std::shared_ptr<const PipelineDef>(const std::string&)>& lookup) {
+  const std::string where = path + ": ";
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    return Error{where + "not valid JSON (" + std::string(e.what()) + ")"};
+  }
+  if (!j.is_object()) return Error{where + "a project must be a JSON object"};
+  if (auto s = only_keys(
+          j, {"agrimap_project", "inputs", "streams", "pipeline", "parameters", "edits", "exports"},
+          where);
+      !s.ok()) {
+    return Error{s.error()};
+  }
+  if (!j.contains("agrimap_project") || !j["agrimap_project"].is_number_integer()) {
+    return Error{where + "missing schema version 'agrimap_project'"};
+  }
+  if (j["agrimap_project"].get<int>() != kProjectSchemaVersion) {
+    return Error{where + "schema version " + j["agrimap_project"].dump() + " is not supported (" +
+                 std::to_string(kProjectSchemaVersion) + " is)"};
+  }
+  Project p;
+  p.file = path;
+  if (j.contains("inputs")) {
+    if (!j["inputs"].is_array()) return Error{where + "'inputs' must be a list"};
+    for (const auto& e : j["inputs"]) {
+      if (!e.is_object() || !e.contains("path") || !e["path"].is_string()) {
+        return Error{where + "each input needs a string 'path'"};
+      }
+      if (auto s = only_keys(e, {"path", "hash"}, where + "inputs: "); !s.ok()) {
+        return Error{s.error()};
+      }
+      p.inputs.push_back({e["path"].get<std::string>(), e.value("hash", std::string())});
+    }
+  }
+  if (j.contains("streams")) {
+    if (!j["streams"].is_object()) return Error{where + "'streams' must be an object"};
+    for (auto it = j["streams"].begin(); it != j["streams"].end(); ++it) {
+      if (!it->is_string()) return Error{where + "streams: '" + it.key() + "' must be a string"};
+      p.streams[it.key()] = it->get<std::string>();
+    }
+  }
+  if (!j.contains("pipeline") || !j["pipeline"].is_object() || !j["pipeline"].contains("id") ||
+      !j["pipeline"]["id"].is_string()) {
+    return Error{where + "missing 'pipeline': {\"id\": ...}"};
+  }
+  if (auto s = only_keys(j["pipeline"], {"id", "version"}, where + "pipeline: "); !s.ok()) {
+    return Error{s.error()};
+  }
+  p.pipeline_id = j["pipeline"]["id"].get<std::string>();
+  p.pipeline_version = j["pipeline"].value("version", 0);
+  auto def = lookup ? lookup(p.pipeline_id) : nullptr;
+  if (!def) return Error{where + "pipeline '" + p.pipeline_id + "' is not installed"};
+  if (p.pipeline_version && p.pipeline_version != def->version) {
+    return Error{where + "pipeline '" + p.pipeline_id + "' is version " +
+                 std::to_string(def->version) + ", the project was made with version " +
+                 std::to_string(p.pipeline_version)};
+  }
+  if (j.contains("parameters")) {
+    if (!j["parameters"].is_object()) return Error{where + "'parameters' must be an object"};
+    for (auto it = j["parameters"].begin(); it != j["parameters"].end(); ++it) {
+      const ParamSpec* spec = def->find_param(it.key());
+      if (!spec) {
+        return Error{where + "parameter '" + it.key() + "' is unknown or unused in pipeline '" +
+                     def->id + "'"};
+      }
+      auto v = value_from_json(*spec, *it);
+      if (!v.ok()) return Error{where + v.error()};
+      p.parameters[it.key()] = *v;
+    }
+  }
+  ParamValues all = def->defaults();
+  for (const auto& [k, v] : p.parameters) all[k] = v;
+  for (const auto& issue : def->validate(all)) {
+    return Error{where + "parameter '" + issue.key + "': " + issue.message};
+  }
+  if (j.contains("edits")) {
+    if (!j["edits"].is_array()) return Error{where + "'edits' must be a list"};
+    for (const auto& e : j["edits"]) p.edits.push_back(e.dump());
+  }
+  if (j.contains("exports")) {
+    auto e = string_list(j["exports"], where + "'exports'");
+    if (!e.ok()) return Error{e.error()};
+    p.exports = *e;
+  }
+  return p;
+}
+
+std::string project_to_text(const Project& p) {
+  json inputs = json::array();
+  for (const auto& in : p.inputs) {
+    json e = {{"path", in.path}};
+    if (!in.hash.empty()) e["hash"] = in.hash;
+    inputs.push_back(e);
+  }
+  json edits = json::array();
+  for (const auto& e : p.edits) edits.push_back(json::parse(e));
+  json j = {{"agrimap_project", kProjectSchemaVersion},
+            {"inputs", inputs},
+            {"streams", p.streams},
+            {"pipeline", {{"id", p.pipeline_id}, {"version", p.pipeline_version}}},
+            {"parameters", values_to_json(p.parameters)},
+            {"edits", edits},
+            {"exports", p.exports}};
+  return j.dump(2) + "\n";
+}
+
+std::vector<std::string> check_inputs(const Project& p) {
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < p.inputs.size(); ++i) {
+    const std::string abs = p.resolve(i);
+    std::error_code ec;
+    if (!fs::exists(abs, ec)) {
+      problems.push_back("input '" + p.inputs[i].path + "' is missing (looked for " + abs + ")");
+      continue;
+    }
+    if (p.inputs[i].hash.empty()) continue;
+    auto h = hash_file(abs);
+    if (!h.ok()) {
+      problems.push_back(h.error());
+    } else if ("xxh3:" + to_hex(*h) != p.inputs[i].hash) {
+      problems.push_back("input '" + p.inputs[i].path +
+                         "' has changed since the project was "
+                         "saved (hash " +
+                         p.inputs[i].hash + ", now xxh3:" + to_hex(*h) + ")");
+    }
+  }
+  return problems;
+}
+
+}  // namespace agrimap::pipeline

@@ -1,0 +1,52 @@
+#include "pipeline/registry.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace agrimap::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Registry, LoadsGoodPluginsAndReportsBadOnesByPathAndReason) {
+  const fs::path dir = fs::temp_directory_path() / ("agrimap_registry_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path built = fs::path(AGRIMAP_BINARY_DIR) / "tests" / "plugins";
+  fs::copy_file(built / "test_good.so", dir / "a_good.so", fs::copy_options::overwrite_existing);
+  fs::copy_file(built / "test_bad_version.so", dir / "b_bad_version.so",
+                fs::copy_options::overwrite_existing);
+  std::ofstream(dir / "c_garbage.so") << "not an ELF file";
+  std::ofstream(dir / "readme.txt") << "ignored: not a .so";
+
+  PluginRegistry registry;
+  EXPECT_EQ(registry.load_directory(dir.string()), 1u);
+  ASSERT_EQ(registry.plugins().size(), 1u);
+  EXPECT_EQ(registry.plugins()[0].info.id, "test_good");
+  auto def = registry.find_pipeline("test_good_pipeline");
+  ASSERT_NE(def, nullptr);
+  EXPECT_EQ(def->plugin_id, "test_good");
+  EXPECT_EQ(def->params.size(), 1u);
+
+  ASSERT_EQ(registry.failures().size(), 2u);
+  EXPECT_EQ(registry.failures()[0].path, (dir / "b_bad_version.so").string());
+  EXPECT_EQ(registry.failures()[0].reason, "plugin API version 2, this agrimap needs 1");
+  EXPECT_EQ(registry.failures()[1].path, (dir / "c_garbage.so").string());
+  EXPECT_FALSE(registry.failures()[1].reason.empty());
+
+  // The same plugin twice is refused by id.
+  EXPECT_FALSE(registry.load_file((dir / "a_good.so").string()));
+  EXPECT_NE(registry.failures().back().reason.find("already loaded"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Registry, MissingDirectoryIsAFailureNotACrash) {
+  PluginRegistry registry;
+  EXPECT_EQ(registry.load_directory("/nonexistent/agrimap/plugins"), 0u);
+  ASSERT_EQ(registry.failures().size(), 1u);
+  EXPECT_EQ(registry.failures()[0].reason, "plugin directory does not exist");
+}
+
+}  // namespace
+}  // namespace agrimap::pipeline

@@ -1,0 +1,229 @@
+#include "pipeline/session.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+namespace agrimap::pipeline {
+namespace {
+
+// A four-step test pipeline: scale (reads `gain`) -> offset (reads `offset`) -> sum (stateful
+// accumulator, reads nothing) -> total (batch, reads `label`).
+struct Config {
+  double gain;
+  double offset;
+  std::string label;
+  int fail_at_frame;
+};
+
+std::shared_ptr<const PipelineDef> make_pipeline() {
+  auto table = std::make_shared<ParamTable<Config>>();
+  table->add_double({"gain", "Gain", {}, {}, 0.0, 10.0, "", "multiplier", {}, {"scale"}},
+                    &Config::gain, 2.0);
+  table->add_double({"offset", "Offset", {}, {}, {}, {}, "m", "added", {}, {"offset"}},
+                    &Config::offset, 1.0);
+  table->add_enum({"label", "Label", {}, {}, {}, {}, "", "", {}, {"total"}}, &Config::label, "a",
+                  {"a", "b"});
+  table->add_int({"fail_at_frame", "Fail", {}, {}, -1, 1000, "", "", {}, {"scale"}},
+                 &Config::fail_at_frame, -1);
+  table->check([](const Config& c) -> std::vector<Issue> {
+    if (c.gain == 0.0 && c.offset == 0.0) return {{"offset", "gain and offset cannot both be 0"}};
+    return {};
+  });
+  PipelineBuilder<Config> b("test", "Test", table);
+  b.input({"value", "Number"});
+  b.step({"scale", "Scale", 1, StepKind::kPerFrame, {"value"}, {"scaled"}},
+         [](const Config& c, StepIO& io, Context&) -> std::string {
+           if (static_cast<int>(io.frame()) == c.fail_at_frame) throw std::runtime_error("boom");
+           io.output("scaled", io.require<double>("value") * c.gain);
+           return {};
+         });
+  b.step({"offset", "Offset", 1, StepKind::kPerFrame, {"scaled"}, {"shifted"}},
+         [](const Config& c, StepIO& io, Context&) -> std::string {
+           io.output("shifted", io.require<double>("scaled") + c.offset);
+           return {};
+         });
+  StepDef sum{"sum", "Sum", 1, StepKind::kPerFrame, {"shifted"}, {"sum"}};
+  sum.stateful = true;
+  b.step(sum, [](const Config&, StepIO& io, Context&) -> std::string {
+    const double* prev = io.state<double>("sum");
+    io.output("sum", (prev ? *prev : 0.0) + io.require<double>("shifted"));
+    return {};
+  });
+  b.step({"total", "Total", 1, StepKind::kBatch, {"sum"}, {"total"}},
+         [](const Config& c, StepIO& io, Context&) -> std::string {
+           io.output("total", c.label + ":" + std::to_string(io.require<double>("sum")));
+           return {};
+         });
+  return b.build();
+}
+
+std::shared_ptr<MemoryFrameSource> make_source(int n) {
+  std::vector<MemoryFrameSource::Frame> frames;
+  for (int i = 0; i < n; ++i) {
+    frames.push_back({0.1 * i, {{"value", Product::make(static_cast<double>(i), 0)}}});
+  }
+  return std::make_shared<MemoryFrameSource>(std::move(frames));
+}
+
+std::size_t execs(const Session& s, const std::string& id) {
+  for (const auto& st : s.stats()) {
+    if (st.id == id) return st.executions;
+  }
+  return 0;
+}
+
+TEST(Session, RunsAllFramesThenBatchSteps) {
+  Session s(make_pipeline(), make_source(4));
+  EXPECT_EQ(s.run().state, RunState::kDone);
+  // sum over i of (2 i + 1) for i = 0..3 = 16
+  EXPECT_DOUBLE_EQ(*s.products().at("sum").get<double>(), 16.0);
+  EXPECT_EQ(*s.products().at("total").get<std::string>(), "a:16.000000");
+  EXPECT_EQ(execs(s, "scale"), 4u);
+  EXPECT_EQ(execs(s, "total"), 1u);
+}
+
+TEST(Session, StepAdvancesOneFrameThenOneBatchStep) {
+  Session s(make_pipeline(), make_source(2));
+  EXPECT_EQ(s.step().state, RunState::kIdle);
+  EXPECT_EQ(s.frames_done(), 1u);
+  EXPECT_EQ(s.step().state, RunState::kIdle);
+  EXPECT_EQ(s.products().count("total"), 0u);
+  EXPECT_EQ(s.step().state, RunState::kDone);
+  EXPECT_EQ(s.products().count("total"), 1u);
+}
+
+TEST(Session, ParameterChangeRerunsOnlyReadersAndLaterSteps) {
+  Session s(make_pipeline(), make_source(5));
+  ASSERT_EQ(s.run().state, RunState::kDone);
+  ASSERT_TRUE(s.set_param("offset", 3.0).empty());
+  EXPECT_EQ(s.frames_done(), 0u);
+  ASSERT_EQ(s.rerun().state, RunState::kDone);
+  EXPECT_EQ(execs(s, "scale"), 5u);  // does not read offset: all cache hits
+  EXPECT_EQ(execs(s, "offset"), 10u);
+  EXPECT_EQ(execs(s, "sum"), 10u);
+  EXPECT_EQ(execs(s, "total"), 2u);
+  // sum over i of (2 i + 3) for i = 0..4 = 35
+  EXPECT_DOUBLE_EQ(*s.products().at("sum").get<double>(), 35.0);
+
+  // A batch-only parameter re-runs only the batch step.
+  ASSERT_TRUE(s.set_param("label", std::string("b")).empty());
+  ASSERT_EQ(s.rerun().state, RunState::kDone);
+  EXPECT_EQ(execs(s, "offset"), 10u);
+  EXPECT_EQ(execs(s, "total"), 3u);
+  EXPECT_EQ(*s.products().at("total").get<std::string>(), "b:35.000000");
+
+  // Going back to the old value is served from the cache.
+  ASSERT_TRUE(s.set_param("offset", 1.0).empty());
+  ASSERT_EQ(s.rerun().state, RunState::kDone);
+  EXPECT_EQ(execs(s, "offset"), 10u);
+  EXPECT_DOUBLE_EQ(*s.products().at("sum").get<double>(), 25.0);
+}
+
+TEST(Session, SettingTheCurrentValueRerunsNothing) {
+  Session s(make_pipeline(), make_source(3));
+  ASSERT_EQ(s.run().state, RunState::kDone);
+  ASSERT_TRUE(s.set_param("gain", 2.0).empty());
+  EXPECT_TRUE(s.finished());  // nothing was invalidated
+  EXPECT_EQ(s.rerun().state, RunState::kIdle);
+  for (const auto& st : s.stats()) EXPECT_EQ(st.cache_hits, 0u) << st.id;
+}
+
+TEST(Session, RerunResumesWhereTheChangeFoundIt) {
+  Session s(make_pipeline(), make_source(10));
+  ASSERT_EQ(s.run_frames(4).state, RunState::kIdle);
+  ASSERT_TRUE(s.set_param("gain", 3.0).empty());
+  s.rerun();
+  EXPECT_EQ(s.frames_done(), 4u);
+  EXPECT_EQ(execs(s, "scale"), 8u);
+}
+
+TEST(Session, InvalidValuesAreRejectedWithMessages) {
+  Session s(make_pipeline(), make_source(1));
+  auto issues = s.set_param("gain", 11.0);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].key, "gain");
+  EXPECT_EQ(issues[0].message, "must be at most 10");
+  issues = s.set_param("gain", std::string("x"));
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].message, "expected a value of type double");
+  issues = s.set_param("label", std::string("c"));
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].message, "'c' is not one of: a, b");
+  issues = s.set_param("nope", 1.0);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].key, "nope");
+  EXPECT_NE(issues[0].message.find("unknown parameter"), std::string::npos);
+  issues = s.set_params({{"gain", 0.0}, {"offset", 0.0}});
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].message, "gain and offset cannot both be 0");
+  EXPECT_DOUBLE_EQ(std::get<double>(s.params().at("gain")), 2.0);  // nothing changed
+}
+
+TEST(Session, CancelStopsWithinOneFrame) {
+  Session s(make_pipeline(), make_source(100));
+  s.context().set_progress_callback([&](double, const std::string&) {
+    if (s.frames_done() == 5) s.cancel();
+  });
+  EXPECT_EQ(s.run().state, RunState::kCancelled);
+  EXPECT_EQ(s.frames_done(), 5u);
+  s.context().set_progress_callback(nullptr);
+  EXPECT_EQ(s.run().state, RunState::kDone);  // cancel is cleared once honoured
+  EXPECT_EQ(s.frames_done(), 100u);
+}
+
+TEST(Session, CancelFromAnotherThreadInterruptsALongStep) {
+  auto table = std::make_shared<ParamTable<Config>>();
+  PipelineBuilder<Config> b("slow", "Slow", table);
+  b.input({"value", "Number"});
+  b.step({"spin", "Spin", 1, StepKind::kPerFrame, {"value"}, {"out"}},
+         [](const Config&, StepIO& io, Context& ctx) -> std::string {
+           while (!ctx.cancelled()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+           io.output("out", 1);
+           return {};
+         });
+  Session s(b.build(), make_source(3));
+  std::thread t([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    s.cancel();
+  });
+  EXPECT_EQ(s.run().state, RunState::kCancelled);
+  t.join();
+  EXPECT_EQ(s.frames_done(), 0u);
+  EXPECT_EQ(s.cache().size(), 0u);  // a cancelled result is never cached
+}
+
+TEST(Session, PauseStopsAfterTheCurrentFrame) {
+  Session s(make_pipeline(), make_source(20));
+  s.context().set_progress_callback([&](double, const std::string&) {
+    if (s.frames_done() == 7) s.pause();
+  });
+  EXPECT_EQ(s.run().state, RunState::kPaused);
+  EXPECT_EQ(s.frames_done(), 7u);
+}
+
+TEST(Session, RunToStopsAtTheStamp) {
+  Session s(make_pipeline(), make_source(20));
+  EXPECT_EQ(s.run_to(0.45).state, RunState::kIdle);
+  EXPECT_EQ(s.frames_done(), 5u);  // stamps 0.0 .. 0.4
+}
+
+TEST(Session, AFailingStepIsReportedByNameAndFrame) {
+  Session s(make_pipeline(), make_source(5));
+  ASSERT_TRUE(s.set_param("fail_at_frame", std::int64_t{2}).empty());
+  const RunOutcome o = s.run();
+  EXPECT_EQ(o.state, RunState::kFailed);
+  EXPECT_EQ(o.error, "step 'scale' (frame 2): boom");
+  EXPECT_EQ(s.frames_done(), 2u);
+}
+
+TEST(Session, MissingInputIsAFailureNotACrash) {
+  std::vector<MemoryFrameSource::Frame> frames{{0.0, {{"other", Product::make(1.0, 0)}}}};
+  Session s(make_pipeline(), std::make_shared<MemoryFrameSource>(frames));
+  const RunOutcome o = s.run();
+  EXPECT_EQ(o.state, RunState::kFailed);
+  EXPECT_NE(o.error.find("input 'value' is missing"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace agrimap::pipeline

@@ -1,0 +1,160 @@
+// End-to-end tests of agrimap-cli as a user runs it: exit codes, one-line errors, JSON
+// listings, products and report.json.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Result {
+  int code;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+const std::string kCli = std::string(AGRIMAP_BINARY_DIR) + "/bin/agrimap-cli";
+const std::string kData = AGRIMAP_SHARED_DATA_DIR;
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("agrimap_cli_test_" + std::to_string(getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result run(const std::string& args) {
+  const fs::path err = scratch("stderr") / "err.txt";
+  // No display: the CLI must never need one.
+  const std::string cmd =
+      "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " " + args + " 2>" + err.string();
+  std::FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
+}
+
+TEST(Cli, PrintsItsVersion) {
+  const Result r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("agrimap-cli 0."), std::string::npos) << r.out;
+}
+
+TEST(Cli, ListsPluginsWithEveryParameterField) {
+  const Result r = run("plugins --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j["failures"].empty()) << j["failures"].dump();
+  const json* pre = nullptr;
+  for (const auto& p : j["plugins"]) pre = p["id"] == "cloud_preprocess" ? &p : pre;
+  ASSERT_NE(pre, nullptr) << r.out;
+  for (const char* k : {"id", "version", "display_name", "paper_reference", "pipelines"}) {
+    EXPECT_TRUE(pre->contains(k)) << k;
+  }
+  const json& pipe = (*pre)["pipelines"][0];
+  EXPECT_EQ(pipe["id"], "cloud_preprocess");
+  ASSERT_EQ(pipe["steps"].size(), 3u);
+  EXPECT_EQ(pipe["steps"][1]["id"], "voxel");
+  bool found_voxel = false;
+  for (const auto& p : pipe["parameters"]) {
+    for (const char* k :
+         {"key", "label", "type", "default", "min", "max", "unit", "help", "affects"}) {
+      EXPECT_TRUE(p.contains(k)) << p["key"] << " lacks " << k;
+    }
+    if (p["key"] == "voxel_size") {
+      found_voxel = true;
+      EXPECT_EQ(p["type"], "double");
+      EXPECT_EQ(p["unit"], "m");
+      EXPECT_EQ(p["affects"], json::array({"voxel"}));
+    }
+  }
+  EXPECT_TRUE(found_voxel);
+}
+
+TEST(Cli, RunWritesProductsAndReport) {
+  if (!fs::exists(kData + "/cloud3d/pcl/cturtle.pcd")) GTEST_SKIP() << "../shared/data absent";
+  const fs::path out = scratch("run");
+  const Result r = run("run --pipeline cloud_preprocess --input " + kData +
+                       "/cloud3d/pcl/cturtle.pcd --set voxel_size=0.01 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "filtered.pcd"));
+  const json rep = json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(rep["state"], "done");
+  EXPECT_EQ(rep["pipeline"]["id"], "cloud_preprocess");
+  EXPECT_DOUBLE_EQ(rep["parameters"]["voxel_size"].get<double>(), 0.01);
+  ASSERT_EQ(rep["steps"].size(), 3u);
+  for (const auto& s : rep["steps"]) EXPECT_EQ(s["executions"], 1) << s["id"];
+  EXPECT_EQ(rep["products"][0]["file"], "filtered.pcd");
+  EXPECT_EQ(rep["inputs"][0]["hash"].get<std::string>().rfind("xxh3:", 0), 0u);
+}
+
+TEST(Cli, TwoRunsGiveByteIdenticalProducts) {
+  if (!fs::exists(kData + "/cloud3d/pcl/bun0.pcd")) GTEST_SKIP() << "../shared/data absent";
+  const fs::path a = scratch("a"), b = scratch("b");
+  const std::string args = "run --pipeline cloud_preprocess --input " + kData +
+                           "/cloud3d/pcl/bun0.pcd --set voxel_size=0.002 -q --out ";
+  ASSERT_EQ(run(args + a.string()).code, 0);
+  ASSERT_EQ(run(args + b.string()).code, 0);
+  EXPECT_EQ(slurp(a / "filtered.pcd"), slurp(b / "filtered.pcd"));
+}
+
+TEST(Cli, ErrorsAreOneLineNamingTheFileOrKey) {
+  const fs::path out = scratch("errors");
+  Result r =
+      run("run --pipeline cloud_preprocess --input /nonexistent/x.pcd --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "agrimap-cli: error: /nonexistent/x.pcd: no such file\n");
+
+  const std::string in = " --input " + kData + "/cloud3d/pcl/bun0.pcd --out " + out.string();
+  r = run("run --pipeline cloud_preprocess --set voxel_size=-1" + in);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "agrimap-cli: error: parameter 'voxel_size': must be at least 0 m\n");
+  r = run("run --pipeline cloud_preprocess --set voxelsize=1" + in);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            "agrimap-cli: error: --set voxelsize: unknown parameter for pipeline "
+            "'cloud_preprocess'\n");
+  r = run("run --pipeline no_such_pipeline" + in);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown pipeline 'no_such_pipeline'"), std::string::npos);
+
+  const fs::path bad = out / "corrupt.json";
+  std::ofstream(bad) << "{\"agrimap_project\": 1, \"pipeline\": {\"id\": \"cloud_preprocess\"},"
+                        " \"inputs\": [], \"colour\": 3}";
+  r = run("run " + bad.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "agrimap-cli: error: " + bad.string() + ": unknown key 'colour'\n");
+}
+
+TEST(Cli, RunsTheDemoProject) {
+  const fs::path out = scratch("demo");
+  const std::string project =
+      std::string(AGRIMAP_BINARY_DIR) + "/share/agrimap/demo/demo.agrimap.json";
+  const Result r = run("run " + project + " -q --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json rep = json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(rep["parameters"]["voxel_size"], 0.03);
+  EXPECT_EQ(rep["parameters"]["roi"]["max_z"], 1.5);
+  EXPECT_GT(fs::file_size(out / "filtered.pcd"), 10000u);
+}
+
+}  // namespace
