@@ -1,6 +1,11 @@
 # Dependency lookup, once for the whole tree. See docs/TOOLCHAIN notes in the README:
 # PCL must not see VTK (it would pull VTK's Qt5 module), and OpenCV is asked for components
 # so highgui (Qt5) is never linked.
+# rosbag_storage's CMake config runs Python scripts of Debian's ament packages: they need
+# Debian's python3, not whichever python3 comes first on PATH.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python used by ROS CMake configs")
+endif()
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -1,1 +1,2 @@
 add_subdirectory(cloud_preprocess)
+add_subdirectory(agrisim)

@@ -11,12 +11,12 @@ PACKAGES=(
   libgl-dev libglx-dev
   # algorithms
   libvtk9-dev libpcl-dev libeigen3-dev libceres-dev libopencv-dev libgdal-dev gdal-bin
-  libboost-graph-dev libboost-program-options-dev
+  libboost-graph-dev libboost-program-options-dev libembree-dev
   # ROS 1 bags and messages
   librosbag-storage-dev libroscpp-core-dev libstd-msgs-dev libsensor-msgs-dev
   libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev python3-rosbag
   # ROS 2 bags and compression
-  libsqlite3-dev libzstd-dev liblz4-dev libbz2-dev
+  libsqlite3-dev libzstd-dev liblz4-dev libbz2-dev zlib1g-dev
   # tests
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth x11-utils imagemagick
   python3 python3-numpy nlohmann-json3-dev libcli11-dev libxxhash-dev

@@ -18,6 +18,7 @@ struct RunOptions {
 };
 
 int plugins_command(bool json);
+int info_command(const std::string& path, bool json);
 int run_command(const RunOptions& options);
 
 // One-line error on stderr: "agrimap-cli: error: <message>".

@@ -27,12 +27,32 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "Output folder for products and report.json")->required();
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress on stderr");
 
+  std::string info_path;
+  bool info_json = false;
+  auto* info = app.add_subcommand("info", "Describe a recording: format, streams, counts, rates");
+  info->add_option("file", info_path, "Recording (.bag .pcd .ply .bin .las .log.gz .dat)")
+      ->required();
+  info->add_flag("--json", info_json, "Machine-readable output");
+
+  RunOptions sim;
+  std::string scene;
+  auto* sim_cmd = app.add_subcommand("simulate", "Simulate a scene (agrisim) into a recording");
+  sim_cmd->add_option("scene", scene, "Scene id: greenhouse, ...")->required();
+  sim_cmd->add_option("--set", sim.sets, "Parameter override key=value (repeatable)");
+  sim_cmd->add_option("--out", sim.out, "Output folder")->required();
+  sim_cmd->add_flag("--quiet,-q", sim.quiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   if (*plugins) return plugins_command(plugins_json);
+  if (*info) return info_command(info_path, info_json);
   if (*run_cmd) return run_command(run);
+  if (*sim_cmd) {
+    sim.pipeline = "agrisim_" + scene;
+    return run_command(sim);
+  }
   return 2;
 }

@@ -7,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "io/dataset.h"
 #include "io/export.h"
+#include "pipeline/exportable.h"
 #include "pipeline/hash.h"
 #include "pipeline/project.h"
 #include "pipeline/registry.h"
@@ -83,7 +84,7 @@ int run_command(const RunOptions& opt) {
     exports = project->exports;
     for (const auto& [k, v] : project->streams) streams.emplace(k, v);
   } else {
-    if (opt.pipeline.empty() || opt.input.empty()) {
+    if (opt.pipeline.empty()) {
       return print_error("run needs a project file, or --pipeline ID and --input FILE"), 2;
     }
     def = registry.find_pipeline(opt.pipeline);
@@ -93,6 +94,9 @@ int run_command(const RunOptions& opt) {
       return print_error("unknown pipeline '" + opt.pipeline + "' (installed: " + known + ")"), 2;
     }
     input = opt.input;
+    if (input.empty() && !def->inputs.empty()) {
+      return print_error("pipeline '" + def->id + "' needs --input FILE"), 2;
+    }
   }
   pipeline::ParamValues all = def->defaults();
   for (const auto& [k, v] : values) all[k] = v;
@@ -104,12 +108,21 @@ int run_command(const RunOptions& opt) {
   }
   if (exports.empty()) exports = def->exports;
 
-  auto dataset = io::open_dataset(input);
-  if (!dataset.ok()) return print_error(dataset.error()), 2;
-  auto source = io::make_frame_source(*dataset, *def, streams);
-  if (!source.ok()) return print_error(source.error()), 2;
+  std::shared_ptr<pipeline::FrameSource> source;
+  if (def->inputs.empty()) {
+    // Generators (simulators) read no recording: one empty frame drives their batch steps.
+    if (!input.empty()) return print_error("pipeline '" + def->id + "' takes no input file"), 2;
+    source = std::make_shared<pipeline::MemoryFrameSource>(
+        std::vector<pipeline::MemoryFrameSource::Frame>{{0.0, {}}});
+  } else {
+    auto dataset = io::open_dataset(input);
+    if (!dataset.ok()) return print_error(dataset.error()), 2;
+    auto made = io::make_frame_source(*dataset, *def, streams);
+    if (!made.ok()) return print_error(made.error()), 2;
+    source = *made;
+  }
 
-  pipeline::Session session(def, *source);
+  pipeline::Session session(def, source);
   if (auto issues = session.set_params(all); !issues.empty()) {
     return print_error("parameter '" + issues[0].key + "': " + issues[0].message), 2;
   }
@@ -130,6 +143,16 @@ int run_command(const RunOptions& opt) {
       if (it == session.products().end()) {
         print_error("pipeline '" + def->id + "' made no product '" + name + "'");
         rc = 1;
+        continue;
+      }
+      if (const auto* e = it->second.get<pipeline::ExportablePtr>()) {
+        auto files = (*e)->write(opt.out, session.context());
+        if (!files.ok()) {
+          print_error(files.error());
+          rc = 1;
+          continue;
+        }
+        for (const auto& f : *files) written.push_back({name, f, it->second.type_name()});
         continue;
       }
       auto path = io::export_product(it->second, name, opt.out);

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "io/cloud_dataset.h"
+#include "io/las_dataset.h"
+#include "io/laser_log_dataset.h"
+#include "io/rosbag_dataset.h"
 #include "pipeline/hash.h"
 
 namespace agrimap::io {
@@ -58,6 +62,14 @@ Expected<std::shared_ptr<Dataset>> open_dataset(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".pcd" || ext == ".ply" || ext == ".bin") return CloudFileDataset::open(path);
+  // Content first: a ROS 1 bag starts with its version line whatever the file is called.
+  char magic[13] = {};
+  std::ifstream(path, std::ios::binary).read(magic, 12);
+  if (std::string(magic) == "#ROSBAG V2.0" || ext == ".bag") return RosBagDataset::open(path);
+  if (std::string(magic, 4) == "LASF" || ext == ".las" || ext == ".laz") {
+    return LasDataset::open(path);
+  }
+  if (ext == ".log" || ext == ".gz" || ext == ".dat") return LaserLogDataset::open(path);
   return Error{path + ": unsupported file type '" + ext + "'"};
 }
 

@@ -45,7 +45,9 @@ class Dataset {
   std::string path_;
 };
 
-// Opens by content and extension: .pcd .ply (PCL), .bin (KITTI). Errors name the file.
+// Opens by content and extension: .pcd .ply (PCL), .bin (KITTI), ROS 1 .bag (by its
+// "#ROSBAG V2.0" line or extension), LAS (LAZ refused), CARMEN .log/.log.gz, BreezySLAM
+// .dat. Errors name the file.
 Expected<std::shared_ptr<Dataset>> open_dataset(const std::string& path);
 
 // Presents the dataset to a pipeline: each pipeline input is bound to a stream (by `choices`

@@ -1,4 +1,5 @@
-// Writes a pipeline product to a file chosen by its type: clouds to PCD. Every writer is
+// Writes a pipeline product to a file chosen by its type: clouds to PCD, laser scans to a
+// one-message ROS 1 bag (topic /scan). Every writer is
 // atomic (temporary file + rename).
 #pragma once
 

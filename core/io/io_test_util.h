@@ -1,0 +1,42 @@
+// Shared helpers for the io tests: the shared data folder and corrupted copies of its files.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace agrimap::io::test {
+
+inline std::string shared_data(const std::string& relative) {
+  return std::string(AGRIMAP_SHARED_DATA_DIR) + "/" + relative;
+}
+
+// Skips the test only when the whole shared data folder is absent (an outside checkout).
+#define AGRIMAP_REQUIRE_SHARED_DATA()                                                 \
+  if (!std::filesystem::exists(AGRIMAP_SHARED_DATA_DIR)) {                            \
+    GTEST_SKIP() << "shared data folder " << AGRIMAP_SHARED_DATA_DIR << " is absent"; \
+  }
+
+inline std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("agrimap_io_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+inline std::string write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return path;
+}
+
+}  // namespace agrimap::io::test

@@ -1,0 +1,196 @@
+#include "io/rosbag_dataset.h"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <map>
+
+#include "io/file_key.h"
+#include "io/ros1_convert.h"
+#include "pipeline/hash.h"
+
+namespace agrimap::io {
+
+struct RosBagDataset::Impl {
+  struct Topic {
+    StreamInfo info;
+    std::string ros_type;
+    std::vector<rosbag::MessageInstance> messages;  // index entries only, no data read
+  };
+  rosbag::Bag bag;
+  std::vector<Topic> topics;  // sorted by name
+  const Topic* find(const std::string& name) const {
+    for (const auto& t : topics) {
+      if (t.info.name == name) return &t;
+    }
+    return nullptr;
+  }
+};
+
+std::string stream_type_for_ros_type(const std::string& ros_type) {
+  static const std::map<std::string, std::string> kTypes = {
+      {"sensor_msgs/LaserScan", "LaserScan"}, {"sensor_msgs/PointCloud2", "PointCloud2"},
+      {"nav_msgs/Odometry", "Odometry"},      {"sensor_msgs/Imu", "Imu"},
+      {"sensor_msgs/NavSatFix", "NavSatFix"}, {"tf2_msgs/TFMessage", "TF"}};
+  auto it = kTypes.find(ros_type);
+  return it == kTypes.end() ? ros_type : it->second;
+}
+
+RosBagDataset::RosBagDataset(std::string path)
+    : Dataset(std::move(path)), impl_(std::make_unique<Impl>()) {}
+RosBagDataset::~RosBagDataset() = default;
+
+Expected<std::shared_ptr<Dataset>> RosBagDataset::open(const std::string& path) {
+  auto hash = quick_file_key(path);
+  if (!hash.ok()) return Error{hash.error()};
+  std::shared_ptr<RosBagDataset> ds(new RosBagDataset(path));
+  ds->content_key_ = *hash;
+  try {
+    auto& impl = *ds->impl_;
+    impl.bag.open(path, rosbag::bagmode::Read);
+    rosbag::View all(impl.bag);
+    std::map<std::string, Impl::Topic> by_name;
+    for (const rosbag::ConnectionInfo* c : all.getConnections()) {
+      auto& t = by_name[c->topic];
+      if (!t.ros_type.empty() && t.ros_type != c->datatype) {
+        return Error{path + ": topic '" + c->topic + "' carries two types, " + t.ros_type +
+                     " and " + c->datatype};
+      }
+      t.ros_type = c->datatype;
+    }
+    for (auto& [name, t] : by_name) {
+      rosbag::View view(impl.bag, rosbag::TopicQuery(name));
+      t.messages.reserve(view.size());
+      for (const rosbag::MessageInstance& m : view) t.messages.push_back(m);
+      t.info.name = name;
+      t.info.type = stream_type_for_ros_type(t.ros_type);
+      t.info.readable = t.info.type != t.ros_type;
+      t.info.count = t.messages.size();
+      if (!t.messages.empty()) {
+        t.info.first_stamp = t.messages.front().getTime().toSec();
+        t.info.last_stamp = t.messages.back().getTime().toSec();
+      }
+      impl.topics.push_back(std::move(t));
+    }
+  } catch (const std::exception& e) {
+    return Error{path + ": not a readable ROS 1 bag (" + e.what() + ")"};
+  } catch (...) {
+    return Error{path + ": not a readable ROS 1 bag"};
+  }
+  return std::shared_ptr<Dataset>(ds);
+}
+
+std::vector<StreamInfo> RosBagDataset::streams() const {
+  std::vector<StreamInfo> out;
+  for (const auto& t : impl_->topics) out.push_back(t.info);
+  return out;
+}
+
+std::string RosBagDataset::ros_type(const std::string& topic) const {
+  const auto* t = impl_->find(topic);
+  return t ? t->ros_type : std::string();
+}
+
+double RosBagDataset::stamp(const std::string& stream, std::size_t index) const {
+  const auto* t = impl_->find(stream);
+  if (!t || index >= t->messages.size()) return 0.0;
+  return t->messages[index].getTime().toSec();
+}
+
+Expected<std::shared_ptr<const TransformTree>> RosBagDataset::transform_tree(
+    pipeline::Context& ctx) {
+  std::lock_guard<std::mutex> tree_lock(tree_mutex_);
+  if (tree_) return tree_;
+  auto tree = std::make_shared<TransformTree>();
+  std::size_t total = 0, done = 0, rejected = 0;
+  for (const auto& t : impl_->topics) total += t.info.type == "TF" ? t.messages.size() : 0;
+  for (const auto& t : impl_->topics) {
+    if (t.info.type != "TF") continue;
+    const bool is_static =
+        t.info.name.size() >= 7 && t.info.name.compare(t.info.name.size() - 7, 7, "_static") == 0;
+    for (const auto& m : t.messages) {
+      if (ctx.cancelled()) return Error{path() + ": cancelled while reading transforms"};
+      std::lock_guard<std::mutex> lock(mutex_);
+      try {
+        auto msg = m.instantiate<tf2_msgs::TFMessage>();
+        if (!msg) return Error{path() + ": topic '" + t.info.name + "' is not a TFMessage"};
+        for (const auto& ts : msg->transforms) {
+          if (!tree->add(ros1::from_ros(ts), is_static).ok()) ++rejected;
+        }
+      } catch (const std::exception& e) {
+        ctx.warn(path() + ": skipped a corrupt message on '" + t.info.name + "': " + e.what());
+      }
+      ctx.progress(static_cast<double>(++done) / static_cast<double>(total), "transforms");
+    }
+  }
+  if (rejected) ctx.warn(path() + ": rejected " + std::to_string(rejected) + " transforms");
+  tree_ = tree;
+  return tree_;
+}
+
+Expected<pipeline::Product> RosBagDataset::read(const std::string& stream, std::size_t index,
+                                                pipeline::Context& ctx) {
+  const auto* t = impl_->find(stream);
+  if (!t) return Error{path() + ": no stream '" + stream + "'"};
+  if (index >= t->messages.size()) {
+    return Error{path() + ": no message " + std::to_string(index) + " on '" + stream + "' (" +
+                 std::to_string(t->messages.size()) + " messages)"};
+  }
+  const std::string where = path() + ": " + stream + " #" + std::to_string(index);
+  pipeline::Hasher h;
+  h.add(content_key_).add(stream).add(static_cast<std::uint64_t>(index));
+  const std::uint64_t key = h.digest();
+  const std::string& type = t->info.type;
+  if (type == "TF") {
+    auto tree = transform_tree(ctx);
+    if (!tree.ok()) return Error{tree.error()};
+    return pipeline::Product::make(**tree, content_key_);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  const rosbag::MessageInstance& m = t->messages[index];
+  auto wrong = [&]() {
+    return Error{where + ": cannot decode " + m.getDataType() + " as " + type};
+  };
+  try {
+    if (type == "LaserScan") {
+      auto msg = m.instantiate<sensor_msgs::LaserScan>();
+      if (!msg) return wrong();
+      std::size_t bad = 0;
+      auto scan = ros1::from_ros(*msg, &bad);
+      if (bad) ctx.warn(where + ": " + std::to_string(bad) + " non-finite ranges");
+      return pipeline::Product::make(std::move(scan), key);
+    }
+    if (type == "PointCloud2") {
+      auto msg = m.instantiate<sensor_msgs::PointCloud2>();
+      if (!msg) return wrong();
+      std::size_t dropped = 0;
+      auto frame = ros1::from_ros(*msg, &dropped);
+      if (!frame.ok()) return Error{where + ": " + frame.error()};
+      if (dropped) ctx.warn(where + ": dropped " + std::to_string(dropped) + " non-finite points");
+      return pipeline::Product::make(std::move(*frame), key);
+    }
+    if (type == "Odometry") {
+      auto msg = m.instantiate<nav_msgs::Odometry>();
+      if (!msg) return wrong();
+      return pipeline::Product::make(ros1::from_ros(*msg), key);
+    }
+    if (type == "Imu") {
+      auto msg = m.instantiate<sensor_msgs::Imu>();
+      if (!msg) return wrong();
+      return pipeline::Product::make(ros1::from_ros(*msg), key);
+    }
+    if (type == "NavSatFix") {
+      auto msg = m.instantiate<sensor_msgs::NavSatFix>();
+      if (!msg) return wrong();
+      return pipeline::Product::make(ros1::from_ros(*msg), key);
+    }
+  } catch (const std::exception& e) {
+    return Error{where + ": corrupt message (" + e.what() + ")"};
+  } catch (...) {
+    return Error{where + ": corrupt message"};
+  }
+  return Error{where + ": no decoder for " + t->ros_type};
+}
+
+}  // namespace agrimap::io

@@ -1,0 +1,167 @@
+#include "greenhouse_pipeline.h"
+
+#include "greenhouse_sim.h"
+#include "io/atomic_file.h"
+#include "pipeline/exportable.h"
+
+namespace agrisim {
+namespace {
+
+using agrimap::pipeline::ParamSpec;
+using agrimap::pipeline::ParamTable;
+
+// Flat, so that the table binds every figure directly.
+struct Config {
+  int rows;
+  double row_length, row_height, row_spacing, plant_pitch, row_gap, canopy_width, lad,
+      leaf_area_cm2;
+  int lidar_rings, azimuth_steps;
+  double lidar_rate, range_noise, sensor_height;
+  double speed, duration, odom_left_error, odom_right_error, odom_slip;
+  int seed;
+  std::string compression;
+};
+
+std::shared_ptr<const ParamTable<Config>> table() {
+  auto t = std::make_shared<ParamTable<Config>>();
+  const std::vector<std::string> s{"simulate"};
+  auto spec = [&](const char* key, const char* label, double lo, double hi, const char* unit,
+                  const char* help) {
+    return ParamSpec{key, label, {}, {}, lo, hi, unit, help, {}, s};
+  };
+  t->add_int(spec("rows", "Crop rows", 1, 20, "", "Number of suspended-crop rows."), &Config::rows,
+             3);
+  t->add_double(spec("row_length", "Row length", 0.5, 100, "m", "First to last leaf of a row."),
+                &Config::row_length, 3.985);
+  t->add_double(spec("row_height", "Row height", 0.5, 4, "m", "Top of the canopy."),
+                &Config::row_height, 1.3);
+  t->add_double(spec("row_spacing", "Row spacing", 0.6, 5, "m", "Row centre to row centre."),
+                &Config::row_spacing, 1.2);
+  t->add_double(spec("plant_pitch", "Plant pitch", 0.05, 2, "m", "Nominal plant-set spacing."),
+                &Config::plant_pitch, 0.2);
+  t->add_double(spec("row_gap", "Row gap", 0, 1, "m", "Empty gap between plant sets."),
+                &Config::row_gap, 0.08);
+  t->add_double(spec("canopy_width", "Canopy width", 0.1, 1.5, "m", "Canopy across the row."),
+                &Config::canopy_width, 0.4);
+  t->add_double(spec("lad", "Leaf area density", 0, 20, "m2/m3",
+                     "Leaf area per canopy volume; the afpcp paper uses 2.945 to 5.301."),
+                &Config::lad, 5.301);
+  t->add_double(spec("leaf_area_cm2", "Leaf area", 1, 500, "cm2", "Mean area of one leaf."),
+                &Config::leaf_area_cm2, 21.2);
+  t->add_int(spec("lidar_rings", "LiDAR rings", 1, 128, "", "Rings over -15..+15 deg."),
+             &Config::lidar_rings, 16);
+  t->add_int(spec("azimuth_steps", "Azimuth steps", 90, 7200, "", "Firings per turn."),
+             &Config::azimuth_steps, 1800);
+  t->add_double(spec("lidar_rate", "LiDAR rate", 1, 40, "Hz", "Turns per second."),
+                &Config::lidar_rate, 10.0);
+  t->add_double(spec("range_noise", "Range noise", 0, 0.5, "m", "Std of the range error."),
+                &Config::range_noise, 0.02);
+  t->add_double(spec("sensor_height", "Sensor height", 0.1, 3, "m", "LiDAR above the floor."),
+                &Config::sensor_height, 0.75);
+  t->add_double(spec("speed", "Speed", 0.05, 3, "m/s", "Constant driving speed."), &Config::speed,
+                0.2);
+  t->add_double(spec("duration", "Duration", 0, 3600, "s", "Driving time; 0 drives every aisle."),
+                &Config::duration, 0.0);
+  t->add_double(spec("odom_left_error", "Left wheel error", -0.1, 0.1, "",
+                     "Relative radius error of the left wheel."),
+                &Config::odom_left_error, 0.004);
+  t->add_double(spec("odom_right_error", "Right wheel error", -0.1, 0.1, "",
+                     "Relative radius error of the right wheel."),
+                &Config::odom_right_error, -0.002);
+  t->add_double(spec("odom_slip", "Wheel slip", 0, 0.5, "", "Relative speed noise per wheel."),
+                &Config::odom_slip, 0.03);
+  t->add_int(spec("seed", "Seed", 0, 2147483647, "", "Same seed, same bytes."), &Config::seed, 1);
+  t->add_enum({"compression", "Bag compression", {}, {}, {}, {}, "", "Chunk compression.", {}, s},
+              &Config::compression, "lz4", {"none", "lz4", "bz2"});
+  return t;
+}
+
+GreenhouseRunConfig to_run_config(const Config& c) {
+  GreenhouseRunConfig r;
+  r.scene.rows = c.rows;
+  r.scene.row_length = c.row_length;
+  r.scene.row_height = c.row_height;
+  r.scene.row_spacing = c.row_spacing;
+  r.scene.plant_pitch = c.plant_pitch;
+  r.scene.row_gap = c.row_gap;
+  r.scene.canopy_width = c.canopy_width;
+  r.scene.lad = c.lad;
+  r.scene.lad_full = std::max(c.lad, 5.301);
+  r.scene.leaf_area = c.leaf_area_cm2 * 1e-4;
+  r.scene.seed = static_cast<std::uint64_t>(c.seed);
+  r.lidar.rings = c.lidar_rings;
+  r.lidar.azimuth_steps = c.azimuth_steps;
+  r.lidar.rate = c.lidar_rate;
+  r.lidar.range_noise = c.range_noise;
+  r.sensor_height = c.sensor_height;
+  r.speed = c.speed;
+  r.duration = c.duration;
+  r.odometry.left_scale_error = c.odom_left_error;
+  r.odometry.right_scale_error = c.odom_right_error;
+  r.odometry.slip_noise = c.odom_slip;
+  r.seed = static_cast<std::uint64_t>(c.seed);
+  return r;
+}
+
+class Recording : public agrimap::pipeline::Exportable {
+ public:
+  Recording(GreenhouseRun run, agrimap::io::BagCompression compression)
+      : run_(std::move(run)), compression_(compression) {}
+  agrimap::Expected<std::vector<std::string>> write(const std::string& dir,
+                                                    agrimap::pipeline::Context&) const override {
+    const std::string base = dir + "/";
+    if (auto s = agrimap::io::write_ros1_bag(base + "greenhouse.bag", run_.bag, compression_);
+        !s.ok()) {
+      return agrimap::Error{s.error()};
+    }
+    if (auto s = agrimap::write_tum(run_.truth, base + "ground_truth.tum"); !s.ok()) {
+      return agrimap::Error{s.error()};
+    }
+    if (auto s = agrimap::io::write_file_atomically(base + "scene.json",
+                                                    run_.description.dump(2) + "\n");
+        !s.ok()) {
+      return agrimap::Error{s.error()};
+    }
+    return std::vector<std::string>{"greenhouse.bag", "ground_truth.tum", "scene.json"};
+  }
+  std::size_t bytes() const override {
+    std::size_t b = sizeof(*this);
+    for (const auto& [topic, clouds] : run_.bag.clouds) {
+      for (const auto& f : clouds) b += agrimap::product_bytes(f);
+    }
+    return b;
+  }
+
+ private:
+  GreenhouseRun run_;
+  agrimap::io::BagCompression compression_;
+};
+
+}  // namespace
+
+std::shared_ptr<const agrimap::pipeline::PipelineDef> make_greenhouse_pipeline() {
+  agrimap::pipeline::PipelineBuilder<Config> b("agrisim_greenhouse", "Simulated greenhouse",
+                                               table());
+  b.description(
+      "The afpcp paper's greenhouse: three suspended-crop rows, a 16-ring LiDAR on a "
+      "differential-drive robot driving every aisle; writes a ROS 1 bag, the true "
+      "trajectory and the scene.");
+  b.exports({"recording"});
+  b.step({"simulate", "Simulate", 1, agrimap::pipeline::StepKind::kBatch, {}, {"recording"}},
+         [](const Config& c, agrimap::pipeline::StepIO& io,
+            agrimap::pipeline::Context& ctx) -> std::string {
+           auto run = simulate_greenhouse(to_run_config(c), ctx);
+           if (!run.ok()) return run.error();
+           ctx.info("simulated " + std::to_string(run->stats.rays) + " rays, " +
+                    std::to_string(run->stats.returns) + " returns");
+           const auto comp = c.compression == "bz2"   ? agrimap::io::BagCompression::kBz2
+                             : c.compression == "lz4" ? agrimap::io::BagCompression::kLz4
+                                                      : agrimap::io::BagCompression::kNone;
+           io.output("recording", agrimap::pipeline::ExportablePtr(
+                                      std::make_shared<Recording>(std::move(*run), comp)));
+           return {};
+         });
+  return b.build();
+}
+
+}  // namespace agrisim

@@ -1,0 +1,28 @@
+# GUI tests: the workbench under a virtual X server (QOpenGLWidget cannot run on Qt's
+# offscreen platform). Label `gui`; run with `ctest -L gui`.
+find_program(AGRIMAP_XVFB_RUN xvfb-run)
+
+add_executable(gui_workbench_test
+  gui_test_main.cpp
+  gui_test_util.cpp
+  view_test.cpp
+  workbench_test.cpp
+  test_pipeline.cpp)
+set_target_properties(gui_workbench_test PROPERTIES
+  AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_link_libraries(gui_workbench_test PRIVATE agrimap_workbench Qt6::Test)
+target_compile_definitions(gui_workbench_test PRIVATE
+  AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
+  AGRIMAP_GUI_BINARY="$<TARGET_FILE:agrimap>")
+add_dependencies(gui_workbench_test agrimap)
+agrimap_set_warnings(gui_workbench_test)
+
+if(AGRIMAP_XVFB_RUN)
+  add_test(NAME gui_workbench
+           COMMAND ${AGRIMAP_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                   $<TARGET_FILE:gui_workbench_test>)
+  set_tests_properties(gui_workbench PROPERTIES LABELS gui TIMEOUT 600)
+else()
+  message(STATUS "xvfb-run not found: the gui tests are built but not registered")
+endif()

@@ -1,0 +1,12 @@
+// Factories of the test classes, so that each lives (with its Q_OBJECT) in its own file.
+#pragma once
+
+#include <QObject>
+#include <memory>
+
+namespace agrimap::gui_test {
+
+std::unique_ptr<QObject> make_view_test();       // view_test.cpp: VtkView alone
+std::unique_ptr<QObject> make_workbench_test();  // workbench_test.cpp: the main window, CLI
+
+}  // namespace agrimap::gui_test

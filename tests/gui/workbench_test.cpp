@@ -1,0 +1,167 @@
+// The main window end to end: opening cturtle, the generated parameter panel, validation
+// messages, a background run that leaves the UI responsive, and the `agrimap` binary's
+// --screenshot mode as a separate process.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTest>
+#include <QTimer>
+#include <QToolButton>
+
+#include "gui_test_classes.h"
+#include "gui_test_util.h"
+#include "render/vtk_view.h"
+#include "test_pipeline.h"
+#include "workbench/dataset_dock.h"
+#include "workbench/log_dock.h"
+#include "workbench/main_window.h"
+#include "workbench/param_editors.h"
+#include "workbench/param_panel.h"
+#include "workbench/pipeline_dock.h"
+#include "workbench/session_worker.h"
+
+namespace agrimap::gui_test {
+
+using workbench::MainWindow;
+
+class WorkbenchTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() { add_test_plugin(registry_); }
+
+  void init() {
+    if (!shared_data_present()) QSKIP("shared data folder absent: " AGRIMAP_SHARED_DATA_DIR);
+    window_ = std::make_unique<MainWindow>(registry_);
+    window_->set_error_dialogs(false);
+    window_->resize(1400, 900);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  }
+  void cleanup() { window_.reset(); }
+
+  void opens_cturtle_and_shows_it() {
+    QVERIFY(window_->open_file(cturtle_path()).ok());
+    QCOMPARE(window_->dataset_dock()->stream_rows(), 1);
+    render::VtkView& view = *window_->view();
+    QVERIFY(view.has_layer("input"));
+    QVERIFY(wait_full_frame(view));
+    QCOMPARE(view.drawn_points(), std::size_t{167198});
+    const QImage gl = view.grabFramebuffer();
+    save_screenshot(gl, "workbench-view-cturtle.png");
+    const double share = share_differing(gl, view.background());
+    qInfo("3D view: %.1f %% of pixels differ from the background", 100 * share);
+    QVERIFY2(share > 0.02, "the 3D view shows (almost) only background");
+    const QImage shot = window_->screenshot();
+    save_screenshot(shot, "workbench-cturtle.png");
+    QCOMPARE(shot.size(), window_->size());
+    const QRect area(view.mapTo(window_.get(), QPoint(0, 0)), view.size());
+    QVERIFY(share_differing(shot.copy(area), view.background()) > 0.02);
+  }
+
+  void open_errors_name_the_file() {
+    const Status st = window_->open_file("/nonexistent/field.pcd");
+    QVERIFY(!st.ok());
+    QVERIFY2(QString::fromStdString(st.error()).contains("field.pcd"), st.error().c_str());
+    QVERIFY(window_->log_dock()->text().contains("field.pcd"));
+  }
+
+  void parameter_panel_is_generated_from_the_table() {
+    auto* dock = window_->pipeline_dock();
+    QVERIFY(dock->select_pipeline("gui_test"));
+    workbench::ParamPanel* panel = dock->panel();
+    QCOMPARE(panel->field_count(), std::size_t{8});
+    QVERIFY(panel->editor("flag")->findChild<QCheckBox*>());
+    QCOMPARE(panel->editor("a")->findChild<QSpinBox*>()->maximum(), 10);
+    auto* delay = panel->editor("delay")->findChild<QDoubleSpinBox*>();
+    QCOMPARE(delay->suffix(), QString(" s"));
+    QCOMPARE(delay->maximum(), 30.0);
+    QCOMPARE(panel->editor("mode")->findChild<QComboBox*>()->count(), 2);
+    QVERIFY(panel->editor("note")->findChild<QLineEdit*>());
+    QVERIFY(panel->editor("file")->findChild<QToolButton*>());
+    QCOMPARE(panel->editor("roi")->findChildren<QDoubleSpinBox*>().size(), 6);
+    QVERIFY(panel->editor("b")->toolTip().contains("must exceed a"));
+    QVERIFY(!dock->select_pipeline("no_such_pipeline"));
+  }
+
+  void refused_values_show_a_message_beside_the_field() {
+    QVERIFY(window_->open_file(cturtle_path()).ok());
+    auto* dock = window_->pipeline_dock();
+    QVERIFY(dock->select_pipeline("gui_test"));
+    QTRY_VERIFY(dock->session_ready());
+    // The user sets a = 9 while b = 5: the cross-field check refuses it.
+    dock->panel()->editor("a")->findChild<QSpinBox*>()->setValue(9);
+    QTRY_VERIFY_WITH_TIMEOUT(!dock->panel()->message("b").isEmpty(), 10000);
+    QVERIFY(dock->panel()->message("b").contains("greater"));
+    QCOMPARE(std::get<std::int64_t>(dock->values().at("a")), std::int64_t{2});  // unchanged
+    // A valid value clears the message and is applied.
+    dock->panel()->editor("a")->findChild<QSpinBox*>()->setValue(3);
+    QTRY_VERIFY_WITH_TIMEOUT(std::get<std::int64_t>(dock->values().at("a")) == 3, 10000);
+    QVERIFY(dock->panel()->message("a").isEmpty());
+  }
+
+  void a_run_leaves_the_ui_responsive_and_shows_products() {
+    QVERIFY(window_->open_file(cturtle_path()).ok());
+    auto* dock = window_->pipeline_dock();
+    QVERIFY(dock->select_pipeline("gui_test"));
+    QVERIFY(dock->apply_overrides({"delay=1.5"}).empty());
+    QVERIFY(!dock->apply_overrides({"no_such_key=1"}).empty());
+    QTRY_VERIFY(dock->session_ready());
+
+    int ticks = 0;
+    QTimer ticker;
+    connect(&ticker, &QTimer::timeout, [&ticks] { ++ticks; });
+    ticker.start(20);
+    QSignalSpy stopped(window_->worker(), &workbench::SessionWorker::stopped);
+    dock->run();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !stopped.isEmpty() && stopped.last().at(1).value<workbench::SessionResult>().state ==
+                                  pipeline::RunState::kDone,
+        30000);
+    ticker.stop();
+    // 1.5 s of work on the worker: the UI thread's 20 ms timer kept firing meanwhile.
+    qInfo("UI timer ticks during a 1.5 s run: %d", ticks);
+    QVERIFY(ticks > 20);
+    QVERIFY(window_->view()->has_layer("copy"));
+    QVERIFY(window_->log_dock()->text().contains("copied 83599 points"));
+    QVERIFY(wait_full_frame(*window_->view()));
+    QCOMPARE(window_->view()->drawn_points(), std::size_t{167198 + 83599 + 167198});
+  }
+
+  void command_line_screenshot() {
+    const QString out = QStringLiteral(AGRIMAP_SCREENSHOT_DIR) + "/cli-cturtle.png";
+    QFile::remove(out);
+    QProcess p;
+    p.start(QStringLiteral(AGRIMAP_GUI_BINARY), {"--open", cturtle_path(), "--screenshot", out});
+    QVERIFY(p.waitForFinished(180000));
+    const QByteArray err = p.readAllStandardError();
+    QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, err.constData());
+    const QImage shot(out);
+    QVERIFY2(!shot.isNull(), "no PNG written");
+    QVERIFY(shot.width() >= 800 && shot.height() >= 600);
+    // The middle of the window is the 3D view.
+    const QRect middle(shot.width() / 3, shot.height() / 4, shot.width() / 3, shot.height() / 3);
+    QVERIFY(share_differing(shot.copy(middle), QColor(24, 26, 31)) > 0.02);
+
+    QProcess bad;
+    bad.start(QStringLiteral(AGRIMAP_GUI_BINARY),
+              {"--open", "/nonexistent/x.pcd", "--screenshot", out + ".bad.png"});
+    QVERIFY(bad.waitForFinished(60000));
+    QVERIFY(bad.exitCode() != 0);
+    QVERIFY(bad.readAllStandardError().contains("x.pcd"));
+  }
+
+ private:
+  pipeline::PluginRegistry registry_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+std::unique_ptr<QObject> make_workbench_test() { return std::make_unique<WorkbenchTest>(); }
+
+}  // namespace agrimap::gui_test
+
+#include "workbench_test.moc"
