@@ -1,6 +1,7 @@
 #include "io/dataset.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -20,6 +21,8 @@ class DatasetFrameSource : public pipeline::FrameSource {
   struct Binding {
     std::string input, stream;
     std::size_t count;
+    bool windowed = false;
+    double before = 0.0, after = 0.0;  // [s]
   };
   DatasetFrameSource(std::shared_ptr<Dataset> ds, std::vector<Binding> b)
       : ds_(std::move(ds)), bindings_(std::move(b)) {}
@@ -37,8 +40,20 @@ class DatasetFrameSource : public pipeline::FrameSource {
       std::size_t index = i;
       if (b > 0) {
         const double t = stamp(i);
-        std::size_t n = 0;
-        while (n < bind.count && ds_->stamp(bind.stream, n) <= t) ++n;
+        if (bind.windowed) {
+          pipeline::ProductList list;
+          // 1 us of slack: stamps are stored as integer nanoseconds, windows as doubles.
+          const double lo = t - bind.before - 1e-6, hi = t + bind.after + 1e-6;
+          for (std::size_t n = first_at_or_after(bind, lo);
+               n < bind.count && ds_->stamp(bind.stream, n) <= hi; ++n) {
+            auto p = ds_->read(bind.stream, n, ctx);
+            if (!p.ok()) return Error{p.error()};
+            list.items.push_back(*p);
+          }
+          out[bind.input] = pipeline::Product::make(std::move(list), 0);
+          continue;
+        }
+        const std::size_t n = first_at_or_after(bind, std::nextafter(t, 1e300));
         if (n == 0) continue;
         index = n - 1;
       }
@@ -50,6 +65,20 @@ class DatasetFrameSource : public pipeline::FrameSource {
   }
 
  private:
+  // Index of the first message of the binding's stream with stamp >= t (stamps sorted).
+  std::size_t first_at_or_after(const Binding& b, double t) const {
+    std::size_t lo = 0, hi = b.count;
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (ds_->stamp(b.stream, mid) < t) {
+        lo = mid + 1;
+      } else {
+        hi = mid;
+      }
+    }
+    return lo;
+  }
+
   std::shared_ptr<Dataset> ds_;
   std::vector<Binding> bindings_;
 };
@@ -102,7 +131,8 @@ Expected<std::shared_ptr<pipeline::FrameSource>> make_frame_source(
       if (in.optional) continue;
       return Error{dataset->path() + ": no " + in.type + " stream for input '" + in.name + "'"};
     }
-    bindings.push_back({in.name, found->name, found->count});
+    bindings.push_back(
+        {in.name, found->name, found->count, in.windowed, in.window_before, in.window_after});
   }
   if (bindings.empty() || bindings.front().input != pipeline.inputs.front().name) {
     return Error{dataset->path() + ": no stream for the primary input '" +

@@ -20,6 +20,13 @@ struct InputSpec {
   std::string type;  // "PointCloud2", "LaserScan", "Odometry", ...
   bool optional = false;
   std::string help;
+  // Secondary inputs only: when true the frame carries a ProductList of every message with
+  // stamp in [frame stamp - window_before, frame stamp + window_after] (e.g. the odometry
+  // around a LiDAR sweep, for deskewing); otherwise the latest message at or before the
+  // frame's stamp.
+  bool windowed = false;
+  double window_before = 0.0;  // [s]
+  double window_after = 0.0;   // [s]
 };
 
 struct PipelineDef {

@@ -8,6 +8,7 @@
 #include <string>
 #include <typeinfo>
 #include <utility>
+#include <vector>
 
 namespace agrimap::pipeline {
 
@@ -61,5 +62,15 @@ class Product {
 };
 
 using ProductMap = std::map<std::string, Product>;
+
+// Several messages of one stream in stamp order, e.g. a windowed secondary input.
+struct ProductList {
+  std::vector<Product> items;
+};
+inline std::size_t product_bytes(const ProductList& l) {
+  std::size_t b = sizeof(l);
+  for (const auto& p : l.items) b += p.bytes();
+  return b;
+}
 
 }  // namespace agrimap::pipeline

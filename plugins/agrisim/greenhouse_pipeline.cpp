@@ -1,8 +1,6 @@
 #include "greenhouse_pipeline.h"
 
 #include "greenhouse_sim.h"
-#include "io/atomic_file.h"
-#include "pipeline/exportable.h"
 
 namespace agrisim {
 namespace {
@@ -103,40 +101,6 @@ GreenhouseRunConfig to_run_config(const Config& c) {
   return r;
 }
 
-class Recording : public agrimap::pipeline::Exportable {
- public:
-  Recording(GreenhouseRun run, agrimap::io::BagCompression compression)
-      : run_(std::move(run)), compression_(compression) {}
-  agrimap::Expected<std::vector<std::string>> write(const std::string& dir,
-                                                    agrimap::pipeline::Context&) const override {
-    const std::string base = dir + "/";
-    if (auto s = agrimap::io::write_ros1_bag(base + "greenhouse.bag", run_.bag, compression_);
-        !s.ok()) {
-      return agrimap::Error{s.error()};
-    }
-    if (auto s = agrimap::write_tum(run_.truth, base + "ground_truth.tum"); !s.ok()) {
-      return agrimap::Error{s.error()};
-    }
-    if (auto s = agrimap::io::write_file_atomically(base + "scene.json",
-                                                    run_.description.dump(2) + "\n");
-        !s.ok()) {
-      return agrimap::Error{s.error()};
-    }
-    return std::vector<std::string>{"greenhouse.bag", "ground_truth.tum", "scene.json"};
-  }
-  std::size_t bytes() const override {
-    std::size_t b = sizeof(*this);
-    for (const auto& [topic, clouds] : run_.bag.clouds) {
-      for (const auto& f : clouds) b += agrimap::product_bytes(f);
-    }
-    return b;
-  }
-
- private:
-  GreenhouseRun run_;
-  agrimap::io::BagCompression compression_;
-};
-
 }  // namespace
 
 std::shared_ptr<const agrimap::pipeline::PipelineDef> make_greenhouse_pipeline() {
@@ -154,11 +118,8 @@ std::shared_ptr<const agrimap::pipeline::PipelineDef> make_greenhouse_pipeline()
            if (!run.ok()) return run.error();
            ctx.info("simulated " + std::to_string(run->stats.rays) + " rays, " +
                     std::to_string(run->stats.returns) + " returns");
-           const auto comp = c.compression == "bz2"   ? agrimap::io::BagCompression::kBz2
-                             : c.compression == "lz4" ? agrimap::io::BagCompression::kLz4
-                                                      : agrimap::io::BagCompression::kNone;
-           io.output("recording", agrimap::pipeline::ExportablePtr(
-                                      std::make_shared<Recording>(std::move(*run), comp)));
+           io.output("recording",
+                     make_exportable(std::move(run->recording), parse_compression(c.compression)));
            return {};
          });
   return b.build();

@@ -5,13 +5,6 @@
 namespace agrisim {
 namespace {
 
-Eigen::Isometry3d planar(double x, double y, double yaw, double z = 0.0) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(x, y, z);
-  return T;
-}
-
 nlohmann::json describe(const GreenhouseRunConfig& c, const Greenhouse& g, double length) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& r : g.rows) {
@@ -53,6 +46,8 @@ std::vector<double> aisles_of(const Greenhouse& g, double row_spacing) {
 agrimap::Expected<GreenhouseRun> simulate_greenhouse(const GreenhouseRunConfig& c,
                                                      agrimap::pipeline::Context& ctx) {
   GreenhouseRun run;
+  SimRecording& rec = run.recording;
+  rec.bag_name = "greenhouse.bag";
   const Greenhouse g = build_greenhouse(c.scene);
   const Path path =
       Path::boustrophedon(aisles_of(g, c.scene.row_spacing), -0.6, c.scene.row_length + 0.6);
@@ -63,23 +58,8 @@ agrimap::Expected<GreenhouseRun> simulate_greenhouse(const GreenhouseRunConfig& 
   const double duration = c.duration > 0 ? std::min(c.duration, full) : full;
   const double t0 = c.time_offset;
 
-  for (const auto& s : truth) {
-    if (s.stamp > duration) break;
-    run.truth.poses.push_back({t0 + s.stamp, planar(s.pose.x, s.pose.y, s.pose.yaw)});
-  }
-  auto& odom_msgs = run.bag.odometry["/odom"];
-  for (const auto& o : odom) {
-    if (o.stamp > duration) break;
-    agrimap::Odometry m;
-    m.stamp = t0 + o.stamp;
-    m.position = Eigen::Vector3d(o.pose.x, o.pose.y, 0.0);
-    m.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(o.pose.yaw, Eigen::Vector3d::UnitZ()));
-    m.linear_velocity.x() = o.twist.v;
-    m.angular_velocity.z() = o.twist.w;
-    odom_msgs.push_back(m);
-    run.bag.tf.push_back({m.stamp, "odom", "base_link", planar(o.pose.x, o.pose.y, o.pose.yaw)});
-  }
-  run.bag.tf_static.push_back({t0, "base_link", "rslidar", planar(0.0, 0.0, 0.0, c.sensor_height)});
+  add_motion(truth, odom, t0, duration, &rec);
+  rec.bag.tf_static.push_back({t0, "base_link", "rslidar", planar(0.0, 0.0, 0.0, c.sensor_height)});
 
   const float h = static_cast<float>(c.sensor_height);
   const SensorPoseFn sensor = [&](double t) {
@@ -92,7 +72,7 @@ agrimap::Expected<GreenhouseRun> simulate_greenhouse(const GreenhouseRunConfig& 
   std::mt19937_64 rng(c.seed + 2);
   const double period = 1.0 / c.lidar.rate;
   const auto sweeps = static_cast<std::size_t>(std::floor(duration / period));
-  auto& clouds = run.bag.clouds["/rslidar_points"];
+  auto& clouds = rec.bag.clouds["/rslidar_points"];
   for (std::size_t k = 0; k < sweeps; ++k) {
     if (ctx.cancelled()) return agrimap::Error{"simulation cancelled"};
     agrimap::PointCloudFrame f;
@@ -104,10 +84,10 @@ agrimap::Expected<GreenhouseRun> simulate_greenhouse(const GreenhouseRunConfig& 
     clouds.push_back(std::move(f));
     ctx.progress(static_cast<double>(k + 1) / static_cast<double>(sweeps), "sweep");
   }
-  run.description = describe(c, g, path.length());
-  run.description["sweeps"] = sweeps;
-  run.description["rays"] = run.stats.rays;
-  run.description["returns"] = run.stats.returns;
+  rec.description = describe(c, g, path.length());
+  rec.description["sweeps"] = sweeps;
+  rec.description["rays"] = run.stats.rays;
+  rec.description["returns"] = run.stats.returns;
   return run;
 }
 

@@ -3,14 +3,12 @@
 // paper's experiments record (Sec. 2.3).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "greenhouse.h"
-#include "io/rosbag_writer.h"
 #include "lidar.h"
 #include "model/trajectory.h"
 #include "motion.h"
 #include "pipeline/context.h"
+#include "recording.h"
 
 namespace agrisim {
 
@@ -26,9 +24,7 @@ struct GreenhouseRunConfig {
 };
 
 struct GreenhouseRun {
-  agrimap::io::Ros1BagContent bag;  // /rslidar_points, /odom, /tf, /tf_static
-  agrimap::Trajectory truth;        // base_link in map, at the odometry rate
-  nlohmann::json description;       // scene, sensor, rows, counts
+  SimRecording recording;  // greenhouse.bag: /rslidar_points, /odom, /tf, /tf_static
   SweepStats stats;
 };
 

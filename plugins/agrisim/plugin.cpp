@@ -1,5 +1,6 @@
 // Registration shell of agrisim.
 #include "greenhouse_pipeline.h"
+#include "orchard_pipeline.h"
 #include "pipeline/plugin_api.h"
 
 namespace {
@@ -15,7 +16,7 @@ class AgrisimPlugin : public agrimap::pipeline::Plugin {
             "truth."};
   }
   std::vector<std::shared_ptr<const agrimap::pipeline::PipelineDef>> pipelines() const override {
-    return {agrisim::make_greenhouse_pipeline()};
+    return {agrisim::make_greenhouse_pipeline(), agrisim::make_orchard_pipeline()};
   }
 };
 

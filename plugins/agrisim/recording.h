@@ -1,0 +1,38 @@
+// What a simulated robot run produces, and how it is written: a ROS 1 bag, the true
+// trajectory as TUM and the scene description as JSON, all written atomically.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "io/rosbag_writer.h"
+#include "model/trajectory.h"
+#include "motion.h"
+#include "pipeline/exportable.h"
+
+namespace agrisim {
+
+struct SimRecording {
+  std::string bag_name;  // e.g. "greenhouse.bag"
+  agrimap::io::Ros1BagContent bag;
+  agrimap::Trajectory truth;   // base_link in map
+  nlohmann::json description;  // scene, sensor, geometry used by the evaluations
+};
+
+// "none", "lz4" or "bz2" (the choices of every agrisim `compression` parameter).
+agrimap::io::BagCompression parse_compression(const std::string& name);
+
+// Adds the true trajectory (map -> base_link), the wheel odometry on /odom and its TF
+// (odom -> base_link) for samples up to `duration` [s], stamped t0 + sample time.
+void add_motion(const std::vector<TruthSample>& truth, const std::vector<OdomSample>& odom,
+                double t0, double duration, SimRecording* recording);
+
+// T of a planar pose at height z [m].
+Eigen::Isometry3d planar(double x, double y, double yaw, double z = 0.0);
+
+// Wraps a recording as an exportable product.
+agrimap::pipeline::ExportablePtr make_exportable(SimRecording recording,
+                                                 agrimap::io::BagCompression compression);
+
+}  // namespace agrisim
