@@ -1,5 +1,5 @@
 # agrimap-cli: headless, links core and loads plugins; never Qt Widgets.
-add_executable(agrimap-cli main.cpp cancel.cpp info_command.cpp plugins_command.cpp report.cpp
+add_executable(agrimap-cli main.cpp cancel.cpp eval_command.cpp info_command.cpp plugins_command.cpp report.cpp
   run_command.cpp)
 target_link_libraries(agrimap-cli PRIVATE agrimap_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(agrimap-cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

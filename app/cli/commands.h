@@ -17,7 +17,17 @@ struct RunOptions {
   bool quiet = false;
 };
 
+struct EvalTrajOptions {
+  std::string ref, est;        // TUM files
+  std::string align = "none";  // none | origin | se2 | se3 | sim3
+  double delta = 1.0;          // RPE spacing
+  std::string delta_unit = "frames";
+  double max_diff = 0.01;  // [s] stamp association tolerance
+  bool json = false;
+};
+
 int plugins_command(bool json);
+int eval_traj_command(const EvalTrajOptions& options);
 int info_command(const std::string& path, bool json);
 int run_command(const RunOptions& options);
 

@@ -34,6 +34,18 @@ int main(int argc, char** argv) {
       ->required();
   info->add_flag("--json", info_json, "Machine-readable output");
 
+  EvalTrajOptions traj;
+  auto* eval_cmd = app.add_subcommand("eval", "Measure results against references");
+  eval_cmd->require_subcommand(1);
+  auto* traj_cmd = eval_cmd->add_subcommand("traj", "APE and RPE of a trajectory (TUM files)");
+  traj_cmd->add_option("--ref", traj.ref, "Reference trajectory (TUM)")->required();
+  traj_cmd->add_option("--est", traj.est, "Estimated trajectory (TUM)")->required();
+  traj_cmd->add_option("--align", traj.align, "none, origin, se2, se3 or sim3");
+  traj_cmd->add_option("--delta", traj.delta, "RPE pair spacing");
+  traj_cmd->add_option("--delta-unit", traj.delta_unit, "frames or m");
+  traj_cmd->add_option("--max-diff", traj.max_diff, "Stamp association tolerance [s]");
+  traj_cmd->add_flag("--json", traj.json, "Machine-readable output");
+
   RunOptions sim;
   std::string scene;
   auto* sim_cmd = app.add_subcommand("simulate", "Simulate a scene (agrisim) into a recording");
@@ -49,6 +61,7 @@ int main(int argc, char** argv) {
   }
   if (*plugins) return plugins_command(plugins_json);
   if (*info) return info_command(info_path, info_json);
+  if (*traj_cmd) return eval_traj_command(traj);
   if (*run_cmd) return run_command(run);
   if (*sim_cmd) {
     sim.pipeline = "agrisim_" + scene;

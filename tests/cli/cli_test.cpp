@@ -157,4 +157,49 @@ TEST(Cli, RunsTheDemoProject) {
   EXPECT_GT(fs::file_size(out / "filtered.pcd"), 10000u);
 }
 
+TEST(Cli, EvalTrajGivesTheKnownOffsetAndAlignsItAway) {
+  const fs::path dir = scratch("eval");
+  std::ofstream ref(dir / "ref.tum"), est(dir / "est.tum");
+  for (int i = 0; i < 50; ++i) {
+    ref << 100 + 0.1 * i << " " << 0.1 * i << " 0 0 0 0 0 1\n";
+    est << 100 + 0.1 * i << " " << 0.1 * i << " 0.25 0 0 0 0 1\n";  // 0.25 m to the left
+  }
+  ref.close();
+  est.close();
+  const std::string args = "eval traj --ref " + (dir / "ref.tum").string() + " --est " +
+                           (dir / "est.tum").string() + " --json";
+  Result r = run(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  json j = json::parse(r.out);
+  EXPECT_EQ(j["associated"], 50);
+  EXPECT_NEAR(j["ape"]["translation_m"]["mean"].get<double>(), 0.25, 1e-9);
+  EXPECT_NEAR(j["rpe"]["translation_m"]["max"].get<double>(), 0.0, 1e-9);
+  r = run(args + " --align se3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  j = json::parse(r.out);
+  EXPECT_NEAR(j["ape"]["translation_m"]["max"].get<double>(), 0.0, 1e-6);
+  r = run("eval traj --ref " + (dir / "ref.tum").string() + " --est /nonexistent.tum");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/nonexistent.tum"), std::string::npos) << r.err;
+  r = run(args + " --align banana");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("agrimap-cli: error: --align: ", 0), 0u) << r.err;
+}
+
+TEST(Cli, SimulatesAGreenhouseThatInfoDescribes) {
+  const fs::path out = scratch("sim");
+  Result r = run("simulate greenhouse --set duration=1 --set seed=3 -q --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"greenhouse.bag", "ground_truth.tum", "scene.json", "report.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  r = run("info " + (out / "greenhouse.bag").string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("/rslidar_points"), std::string::npos);
+  EXPECT_NE(r.out.find("PointCloud2"), std::string::npos);
+  r = run("simulate nowhere --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown pipeline 'agrisim_nowhere'"), std::string::npos) << r.err;
+}
+
 }  // namespace
