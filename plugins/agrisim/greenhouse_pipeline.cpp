@@ -5,28 +5,21 @@
 namespace agrisim {
 namespace {
 
-using agrimap::pipeline::ParamSpec;
 using agrimap::pipeline::ParamTable;
 
 // Flat, so that the table binds every figure directly.
-struct Config {
+struct Config : RobotSimParams {
   int rows;
   double row_length, row_height, row_spacing, plant_pitch, row_gap, canopy_width, lad,
       leaf_area_cm2;
   int lidar_rings, azimuth_steps;
   double lidar_rate, range_noise, sensor_height;
-  double speed, duration, odom_left_error, odom_right_error, odom_slip;
-  int seed;
-  std::string compression;
+  double speed, duration;
 };
 
 std::shared_ptr<const ParamTable<Config>> table() {
   auto t = std::make_shared<ParamTable<Config>>();
-  const std::vector<std::string> s{"simulate"};
-  auto spec = [&](const char* key, const char* label, double lo, double hi, const char* unit,
-                  const char* help) {
-    return ParamSpec{key, label, {}, {}, lo, hi, unit, help, {}, s};
-  };
+  const auto spec = sim_param;
   t->add_int(spec("rows", "Crop rows", 1, 20, "", "Number of suspended-crop rows."), &Config::rows,
              3);
   t->add_double(spec("row_length", "Row length", 0.5, 100, "m", "First to last leaf of a row."),
@@ -60,17 +53,7 @@ std::shared_ptr<const ParamTable<Config>> table() {
                 0.2);
   t->add_double(spec("duration", "Duration", 0, 3600, "s", "Driving time; 0 drives every aisle."),
                 &Config::duration, 0.0);
-  t->add_double(spec("odom_left_error", "Left wheel error", -0.1, 0.1, "",
-                     "Relative radius error of the left wheel."),
-                &Config::odom_left_error, 0.004);
-  t->add_double(spec("odom_right_error", "Right wheel error", -0.1, 0.1, "",
-                     "Relative radius error of the right wheel."),
-                &Config::odom_right_error, -0.002);
-  t->add_double(spec("odom_slip", "Wheel slip", 0, 0.5, "", "Relative speed noise per wheel."),
-                &Config::odom_slip, 0.03);
-  t->add_int(spec("seed", "Seed", 0, 2147483647, "", "Same seed, same bytes."), &Config::seed, 1);
-  t->add_enum({"compression", "Bag compression", {}, {}, {}, {}, "", "Chunk compression.", {}, s},
-              &Config::compression, "lz4", {"none", "lz4", "bz2"});
+  add_robot_params(*t, 0.004, -0.002, 0.03);
   return t;
 }
 

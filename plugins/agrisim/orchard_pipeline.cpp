@@ -9,26 +9,19 @@
 namespace agrisim {
 namespace {
 
-using agrimap::pipeline::ParamSpec;
 using agrimap::pipeline::ParamTable;
 
-struct Config {
+struct Config : RobotSimParams {
   std::string variant;
   double row_length, lane_width, plant_spacing, missing_plants, mount_height;
   double speed, fov, resolution, laser_rate, range_max, range_noise;
   bool odometry;
-  double odom_left_error, odom_right_error, odom_slip;
-  int seed;
-  std::string compression;
 };
 
 std::shared_ptr<const ParamTable<Config>> table() {
   auto t = std::make_shared<ParamTable<Config>>();
   const std::vector<std::string> s{"simulate"};
-  auto spec = [&](const char* key, const char* label, double lo, double hi, const char* unit,
-                  const char* help) {
-    return ParamSpec{key, label, {}, {}, lo, hi, unit, help, {}, s};
-  };
+  const auto spec = sim_param;
   t->add_enum({"variant", "Crop", {}, {}, {}, {}, "", "Apple orchard or vineyard.", {}, s},
               &Config::variant, "apple", {"apple", "vineyard"});
   t->add_double(spec("row_length", "Row length", 2, 200, "m", "The paper drives 16 or 32 m."),
@@ -65,15 +58,7 @@ std::shared_ptr<const ParamTable<Config>> table() {
                {},
                s},
               &Config::odometry, true);
-  t->add_double(spec("odom_left_error", "Left wheel error", -0.1, 0.1, "", "Radius error."),
-                &Config::odom_left_error, 0.01);
-  t->add_double(spec("odom_right_error", "Right wheel error", -0.1, 0.1, "", "Radius error."),
-                &Config::odom_right_error, -0.005);
-  t->add_double(spec("odom_slip", "Wheel slip", 0, 0.5, "", "Relative speed noise per wheel."),
-                &Config::odom_slip, 0.05);
-  t->add_int(spec("seed", "Seed", 0, 2147483647, "", "Same seed, same bytes."), &Config::seed, 1);
-  t->add_enum({"compression", "Bag compression", {}, {}, {}, {}, "", "Chunk compression.", {}, s},
-              &Config::compression, "lz4", {"none", "lz4", "bz2"});
+  add_robot_params(*t, 0.01, -0.005, 0.05);
   return t;
 }
 

@@ -69,6 +69,11 @@ void add_motion(const std::vector<TruthSample>& truth, const std::vector<OdomSam
   }
 }
 
+agrimap::pipeline::ParamSpec sim_param(const char* key, const char* label, double lo, double hi,
+                                       const char* unit, const char* help) {
+  return {key, label, {}, {}, lo, hi, unit, help, {}, {"simulate"}};
+}
+
 agrimap::io::BagCompression parse_compression(const std::string& name) {
   if (name == "bz2") return agrimap::io::BagCompression::kBz2;
   if (name == "lz4") return agrimap::io::BagCompression::kLz4;

@@ -10,6 +10,7 @@
 #include "model/trajectory.h"
 #include "motion.h"
 #include "pipeline/exportable.h"
+#include "pipeline/param_table.h"
 
 namespace agrisim {
 
@@ -19,6 +20,46 @@ struct SimRecording {
   agrimap::Trajectory truth;   // base_link in map
   nlohmann::json description;  // scene, sensor, geometry used by the evaluations
 };
+
+// Parameters every simulated robot run has: wheel-odometry errors, seed, bag compression.
+struct RobotSimParams {
+  double odom_left_error;   // relative radius error of the left wheel
+  double odom_right_error;  // relative radius error of the right wheel
+  double odom_slip;         // relative speed noise per wheel
+  int seed;                 // same seed, same bytes
+  std::string compression;  // none | lz4 | bz2
+};
+
+// A parameter of an agrisim pipeline; all are read by its single step "simulate".
+agrimap::pipeline::ParamSpec sim_param(const char* key, const char* label, double lo, double hi,
+                                       const char* unit, const char* help);
+
+// Declares the RobotSimParams fields of a scene's Config (which derives from it).
+template <class Config>
+void add_robot_params(agrimap::pipeline::ParamTable<Config>& t, double left, double right,
+                      double slip) {
+  t.add_double(sim_param("odom_left_error", "Left wheel error", -0.1, 0.1, "",
+                         "Relative radius error of the left wheel."),
+               &Config::odom_left_error, left);
+  t.add_double(sim_param("odom_right_error", "Right wheel error", -0.1, 0.1, "",
+                         "Relative radius error of the right wheel."),
+               &Config::odom_right_error, right);
+  t.add_double(sim_param("odom_slip", "Wheel slip", 0, 0.5, "", "Relative speed noise per wheel."),
+               &Config::odom_slip, slip);
+  t.add_int(sim_param("seed", "Seed", 0, 2147483647, "", "Same seed, same bytes."), &Config::seed,
+            1);
+  t.add_enum({"compression",
+              "Bag compression",
+              {},
+              {},
+              {},
+              {},
+              "",
+              "Chunk compression.",
+              {},
+              {"simulate"}},
+             &Config::compression, "lz4", {"none", "lz4", "bz2"});
+}
 
 // "none", "lz4" or "bz2" (the choices of every agrisim `compression` parameter).
 agrimap::io::BagCompression parse_compression(const std::string& name);
