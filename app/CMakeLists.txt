@@ -1,1 +1,5 @@
 add_subdirectory(cli)
+if(AGRIMAP_BUILD_GUI)
+  add_subdirectory(render)
+  add_subdirectory(workbench)
+endif()

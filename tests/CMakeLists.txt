@@ -6,3 +6,7 @@ add_dependencies(cli_test agrimap-cli agrimap_plugin_cloud_preprocess agrimap_pl
 
 add_test(NAME linkage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_linkage.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(linkage PROPERTIES LABELS cli)
+
+if(AGRIMAP_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

@@ -111,6 +111,7 @@ RunOutcome Session::rerun() {
 }
 
 RunOutcome Session::run_frames(std::size_t n) {
+  pause_.store(false);  // a pause asked for while nothing ran is stale
   const bool to_end = n == static_cast<std::size_t>(-1);
   const std::size_t total = source_->size();
   while (to_end ? !finished() : next_frame_ < std::min(n, total)) {

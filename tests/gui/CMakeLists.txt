@@ -26,3 +26,13 @@ if(AGRIMAP_XVFB_RUN)
 else()
   message(STATUS "xvfb-run not found: the gui tests are built but not registered")
 endif()
+
+# The demo project opened as scripts/demo.sh opens it, run to the end and photographed.
+if(AGRIMAP_XVFB_RUN)
+  set(demo_png ${CMAKE_BINARY_DIR}/screenshots/workbench-demo.png)
+  add_test(NAME gui_demo_project
+           COMMAND sh -c "rm -f '${demo_png}' && ${AGRIMAP_XVFB_RUN} -a -s '-screen 0 1600x1000x24' \
+$<TARGET_FILE:agrimap> --project ${PROJECT_BINARY_DIR}/share/agrimap/demo/demo.agrimap.json \
+--run --screenshot '${demo_png}' && test -s '${demo_png}'")
+  set_tests_properties(gui_demo_project PROPERTIES LABELS gui TIMEOUT 300)
+endif()

@@ -5,7 +5,7 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QWheelEvent>
-#include <numeric>
+#include <algorithm>
 #include <vector>
 
 #include "gui_test_classes.h"
@@ -30,8 +30,11 @@ void send_wheel(VtkView& view, QPoint pos, int delta) {
   QApplication::sendEvent(&view, &e);
 }
 
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+// Median [ms]: robust against the odd slow frame on a shared machine.
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -91,9 +94,7 @@ class ViewTest : public QObject {
     QVERIFY(view_->interacting());  // still within settle_ms() of the last movement
 
     // The quiet period ends: a full frame follows by itself.
-    QSignalSpy frames(view_.get(), &VtkView::frame_rendered);
     QTRY_VERIFY_WITH_TIMEOUT(!view_->interacting(), VtkView::settle_ms() * 10);
-    QVERIFY(frames.wait(20000) || view_->last_frame_full());
     QVERIFY(wait_full_frame(*view_));
     QCOMPARE(view_->drawn_points(), cloud_->size());
 
@@ -105,8 +106,8 @@ class ViewTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!view_->interacting(), VtkView::settle_ms() * 10);
     QVERIFY(wait_full_frame(*view_));
     QCOMPARE(view_->drawn_points(), cloud_->size());
-    qInfo("167k points: full frame %.1f ms, interactive (%zu-point budget) %.1f ms", mean(full_ms),
-          kBudget, mean(moving_ms));
+    qInfo("167k points, median frame: full %.1f ms, interactive (%zu-point budget) %.1f ms",
+          median(full_ms), kBudget, median(moving_ms));
   }
 
   void budget_is_shared_between_layers() {

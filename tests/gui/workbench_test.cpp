@@ -1,16 +1,20 @@
 // The main window end to end: opening cturtle, the generated parameter panel, validation
 // messages, a background run that leaves the UI responsive, and the `agrimap` binary's
 // --screenshot mode as a separate process.
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QDragEnterEvent>
 #include <QLineEdit>
+#include <QMimeData>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
 #include <QTimer>
 #include <QToolButton>
+#include <QUrl>
 
 #include "gui_test_classes.h"
 #include "gui_test_util.h"
@@ -63,6 +67,18 @@ class WorkbenchTest : public QObject {
     QVERIFY(share_differing(shot.copy(area), view.background()) > 0.02);
   }
 
+  void dropping_a_file_opens_it() {
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(cturtle_path())});
+    QDragEnterEvent enter(QPoint(700, 400), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_.get(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(700, 400), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_.get(), &drop);
+    QCOMPARE(window_->dataset_dock()->stream_rows(), 1);
+    QVERIFY(window_->view()->has_layer("input"));
+  }
+
   void open_errors_name_the_file() {
     const Status st = window_->open_file("/nonexistent/field.pcd");
     QVERIFY(!st.ok());
@@ -104,6 +120,21 @@ class WorkbenchTest : public QObject {
     QVERIFY(dock->panel()->message("a").isEmpty());
   }
 
+  void overrides_are_validated_together() {
+    QVERIFY(window_->open_file(cturtle_path()).ok());
+    auto* dock = window_->pipeline_dock();
+    QVERIFY(dock->select_pipeline("gui_test"));
+    // a=7 alone would fail "b > a" (b is 5); with b=9 in the same call it is fine.
+    QVERIFY(dock->apply_overrides({"a=7", "b=9"}).empty());
+    QCOMPARE(std::get<std::int64_t>(dock->values().at("a")), std::int64_t{7});
+    QCOMPARE(dock->panel()->editor("b")->findChild<QSpinBox*>()->value(), 9);
+    const auto issues = dock->apply_overrides({"a=9"});
+    QCOMPARE(issues.size(), std::size_t{1});
+    QCOMPARE(issues[0].key, std::string("b"));
+    QVERIFY(!dock->apply_overrides({"delay=-1"}).empty());  // below its minimum
+    QCOMPARE(std::get<std::int64_t>(dock->values().at("a")), std::int64_t{7});
+  }
+
   void a_run_leaves_the_ui_responsive_and_shows_products() {
     QVERIFY(window_->open_file(cturtle_path()).ok());
     auto* dock = window_->pipeline_dock();
@@ -116,20 +147,28 @@ class WorkbenchTest : public QObject {
     QTimer ticker;
     connect(&ticker, &QTimer::timeout, [&ticks] { ++ticks; });
     ticker.start(20);
-    QSignalSpy stopped(window_->worker(), &workbench::SessionWorker::stopped);
+    // Queued to the UI thread like MainWindow's own handler, and connected after it, so when
+    // this runs the products are already layers (a QSignalSpy would record on the worker).
+    bool done = false;
+    connect(window_->worker(), &workbench::SessionWorker::stopped, window_.get(),
+            [&done](const workbench::SessionSnapshot&, const workbench::SessionResult& r) {
+              done = done || r.state == pipeline::RunState::kDone;
+            });
     dock->run();
-    QTRY_VERIFY_WITH_TIMEOUT(
-        !stopped.isEmpty() && stopped.last().at(1).value<workbench::SessionResult>().state ==
-                                  pipeline::RunState::kDone,
-        30000);
+    QTRY_VERIFY_WITH_TIMEOUT(done, 30000);
     ticker.stop();
     // 1.5 s of work on the worker: the UI thread's 20 ms timer kept firing meanwhile.
     qInfo("UI timer ticks during a 1.5 s run: %d", ticks);
     QVERIFY(ticks > 20);
-    QVERIFY(window_->view()->has_layer("copy"));
+    render::VtkView& view = *window_->view();
+    QVERIFY(view.has_layer("copy"));
     QVERIFY(window_->log_dock()->text().contains("copied 83599 points"));
-    QVERIFY(wait_full_frame(*window_->view()));
-    QCOMPARE(window_->view()->drawn_points(), std::size_t{167198 + 83599 + 167198});
+    // The result is shown; the file's cloud and the frame input ("cloud") start hidden.
+    QVERIFY(view.layer_visible("copy"));
+    QVERIFY(!view.layer_visible("input"));
+    QVERIFY(view.has_layer("cloud") && !view.layer_visible("cloud"));
+    QVERIFY(wait_full_frame(view));
+    QCOMPARE(view.drawn_points(), std::size_t{83599});
   }
 
   void command_line_screenshot() {
@@ -153,6 +192,14 @@ class WorkbenchTest : public QObject {
     QVERIFY(bad.waitForFinished(60000));
     QVERIFY(bad.exitCode() != 0);
     QVERIFY(bad.readAllStandardError().contains("x.pcd"));
+    QProcess unknown;
+    unknown.start(QStringLiteral(AGRIMAP_GUI_BINARY),
+                  {"--open", cturtle_path(), "--pipeline", "no_such_pipeline", "--screenshot",
+                   out + ".bad.png"});
+    QVERIFY(unknown.waitForFinished(60000));
+    QVERIFY(unknown.exitCode() != 0);
+    QVERIFY(unknown.readAllStandardError().contains("no_such_pipeline"));
+    QVERIFY(!QFile::exists(out + ".bad.png"));
   }
 
  private:

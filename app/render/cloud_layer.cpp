@@ -1,0 +1,143 @@
+#include "render/cloud_layer.h"
+
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+
+#include "render/point_budget.h"
+
+namespace agrimap::render {
+namespace {
+
+// Polydata over the first `n` entries of the shared arrays; VTK does not own the memory
+// (save = 1), the CloudLayer that holds the full arrays outlives it.
+vtkSmartPointer<vtkPolyData> prefix_polydata(vtkFloatArray* xyz, vtkUnsignedCharArray* rgb,
+                                             vtkIdTypeArray* ids, std::size_t n) {
+  const auto count = static_cast<vtkIdType>(n);
+  auto xyz_view = vtkSmartPointer<vtkFloatArray>::New();
+  xyz_view->SetNumberOfComponents(3);
+  auto rgb_view = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  rgb_view->SetNumberOfComponents(3);
+  rgb_view->SetName("rgb");
+  auto ids_view = vtkSmartPointer<vtkIdTypeArray>::New();
+  if (count > 0) {
+    xyz_view->SetArray(xyz->GetPointer(0), 3 * count, 1);
+    rgb_view->SetArray(rgb->GetPointer(0), 3 * count, 1);
+    ids_view->SetArray(ids->GetPointer(0), count, 1);
+  }
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->InsertNextValue(0);
+  if (count > 0) offsets->InsertNextValue(count);  // one poly-vertex cell of all points
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  verts->SetData(offsets, ids_view);
+
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(xyz_view);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  poly->GetPointData()->SetScalars(rgb_view);
+  return poly;
+}
+
+vtkSmartPointer<vtkActor> point_actor(vtkPolyData* data) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  mapper->SetScalarModeToUsePointData();
+  mapper->SetColorModeToDirectScalars();  // the RGB bytes are colours, not values to map
+  mapper->ScalarVisibilityOn();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetRepresentationToPoints();
+  actor->GetProperty()->LightingOff();  // points have no normals; keep the map's colours
+  return actor;
+}
+
+}  // namespace
+
+CloudLayer::CloudLayer(std::shared_ptr<const Cloud> cloud, ColorMode mode, Rgb8 solid,
+                       float point_px)
+    : cloud_(cloud ? std::move(cloud) : std::make_shared<const Cloud>()),
+      order_(shuffled_order(cloud_->size())),
+      mode_(mode),
+      solid_(solid) {
+  const Cloud& c = *cloud_;
+  count_ = c.size();
+
+  const auto n = static_cast<vtkIdType>(count_);
+  xyz_ = vtkSmartPointer<vtkFloatArray>::New();
+  xyz_->SetNumberOfComponents(3);
+  xyz_->SetNumberOfTuples(n);
+  rgb_ = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  rgb_->SetNumberOfComponents(3);
+  rgb_->SetNumberOfTuples(n);
+  ids_ = vtkSmartPointer<vtkIdTypeArray>::New();
+  ids_->SetNumberOfTuples(n);
+  float* xyz = xyz_->GetPointer(0);
+  vtkIdType* ids = ids_->GetPointer(0);
+  for (vtkIdType k = 0; k < n; ++k) {
+    const auto& p = c[order_[static_cast<std::size_t>(k)]];
+    xyz[3 * k] = p.x;
+    xyz[3 * k + 1] = p.y;
+    xyz[3 * k + 2] = p.z;
+    ids[k] = k;
+  }
+  set_color_mode(mode);
+  full_ = prefix_polydata(xyz_, rgb_, ids_, count_);
+  full_actor_ = point_actor(full_);
+  subset_ = count_;
+  subset_data_ = prefix_polydata(xyz_, rgb_, ids_, 0);
+  subset_actor_ = point_actor(subset_data_);
+  actors_ = {full_actor_, subset_actor_};
+  set_point_size(point_px);
+  apply_visibility();
+}
+
+void CloudLayer::set_budget(std::size_t points) {
+  points = std::min(points, count_);
+  if (points == subset_) return;
+  subset_ = points;
+  // A subset as large as the cloud is never drawn: keep it empty rather than upload a
+  // second full vertex buffer.
+  subset_data_ = prefix_polydata(xyz_, rgb_, ids_, subset_ < count_ ? subset_ : 0);
+  vtkPolyDataMapper::SafeDownCast(subset_actor_->GetMapper())->SetInputData(subset_data_);
+  apply_visibility();
+}
+
+void CloudLayer::set_interactive(bool on) {
+  interactive_ = on;
+  apply_visibility();
+}
+
+std::size_t CloudLayer::drawn_points() const {
+  if (!visible_) return 0;
+  return uses_subset() ? subset_ : count_;
+}
+
+bool CloudLayer::bounds(double out[6]) const {
+  if (count_ == 0) return false;
+  full_->GetBounds(out);
+  return true;
+}
+
+void CloudLayer::set_point_size(float px) {
+  full_actor_->GetProperty()->SetPointSize(px);
+  subset_actor_->GetProperty()->SetPointSize(px);
+}
+
+bool CloudLayer::set_color_mode(ColorMode mode) {
+  mode_ = mode;
+  const std::vector<std::uint8_t> colors = cloud_colors(*cloud_, order_, mode, solid_);
+  std::copy(colors.begin(), colors.end(), rgb_->GetPointer(0));
+  rgb_->Modified();  // the subset's array views the same bytes; both mappers re-upload
+  if (subset_data_) subset_data_->GetPointData()->GetScalars()->Modified();
+  return true;
+}
+
+void CloudLayer::apply_visibility() {
+  full_actor_->SetVisibility(visible_ && !uses_subset());
+  subset_actor_->SetVisibility(visible_ && uses_subset());
+}
+
+}  // namespace agrimap::render

@@ -1,0 +1,59 @@
+// Internal: a point cloud drawn as vertices, with a precomputed random subset for
+// interactive frames. Points are stored once in shuffled order, so the subset is a prefix
+// of the same arrays (no copy) and only its small vertex buffer is uploaded again when the
+// budget changes.
+#pragma once
+
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <memory>
+
+#include "model/point_types.h"
+#include "render/cloud_colors.h"
+#include "render/layer.h"
+
+namespace agrimap::render {
+
+class CloudLayer : public Layer {
+ public:
+  // `cloud` points are drawn in their own frame as world coordinates [m]; `solid` is used
+  // for ColorMode::kSolid only.
+  CloudLayer(std::shared_ptr<const Cloud> cloud, ColorMode mode, Rgb8 solid, float point_px);
+
+  std::size_t point_count() const override { return count_; }
+  void set_budget(std::size_t points) override;
+  void set_interactive(bool on) override;
+  std::size_t drawn_points() const override;
+  bool bounds(double out[6]) const override;
+  void set_point_size(float px) override;
+  bool set_color_mode(ColorMode mode) override;
+  std::optional<ColorMode> color_mode() const override { return mode_; }
+
+ protected:
+  void apply_visibility() override;
+
+ private:
+  bool uses_subset() const { return interactive_ && subset_ < count_; }
+
+  std::shared_ptr<const Cloud> cloud_;  // kept for recolouring; shared with the products
+  std::vector<std::uint32_t> order_;    // cloud index of each drawn point (shuffled)
+  ColorMode mode_;
+  Rgb8 solid_;
+  std::size_t count_ = 0;
+  std::size_t subset_ = 0;  // points drawn while interacting
+  bool interactive_ = false;
+  // Full arrays, shuffled order; the subset's arrays point into these.
+  vtkSmartPointer<vtkFloatArray> xyz_;
+  vtkSmartPointer<vtkUnsignedCharArray> rgb_;
+  vtkSmartPointer<vtkIdTypeArray> ids_;  // 0..n-1: connectivity of one poly-vertex cell
+  vtkSmartPointer<vtkPolyData> full_;
+  vtkSmartPointer<vtkPolyData> subset_data_;
+  vtkSmartPointer<vtkActor> full_actor_;
+  vtkSmartPointer<vtkActor> subset_actor_;
+};
+
+}  // namespace agrimap::render

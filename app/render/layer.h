@@ -1,0 +1,67 @@
+// Internal: one named thing drawn by VtkView (a cloud, a polyline, a box). Holds its VTK
+// actors; the view decides visibility and, for clouds, the interactive point budget.
+#pragma once
+
+#include <vtkActor.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "render/cloud_colors.h"
+
+namespace agrimap::render {
+
+class Layer {
+ public:
+  virtual ~Layer() = default;
+
+  void attach(vtkRenderer* renderer) {
+    for (auto& a : actors_) renderer->AddActor(a);
+  }
+  // Removes the actors and frees their GPU buffers in `renderer`'s window; the view makes
+  // its context current first (freeing them later, under another context, would delete that
+  // context's buffers).
+  void detach(vtkRenderer* renderer) {
+    for (auto& a : actors_) {
+      if (renderer->GetRenderWindow()) a->ReleaseGraphicsResources(renderer->GetRenderWindow());
+      renderer->RemoveActor(a);
+    }
+  }
+  void set_visible(bool visible) {
+    visible_ = visible;
+    apply_visibility();
+  }
+  bool visible() const { return visible_; }
+
+  // Points that count against the interactive budget (0 for lines and boxes).
+  virtual std::size_t point_count() const { return 0; }
+  // Number of points to draw while the camera moves; at most point_count().
+  virtual void set_budget(std::size_t /*points*/) {}
+  // true: draw the budgeted subset; false: draw everything.
+  virtual void set_interactive(bool /*on*/) {}
+  // Points the layer draws in its current mode (0 when hidden).
+  virtual std::size_t drawn_points() const { return 0; }
+  // [device px] size of drawn points, for layers that draw points.
+  virtual void set_point_size(float /*px*/) {}
+  // Recolours a cloud layer; false for layers without per-point colours.
+  virtual bool set_color_mode(ColorMode /*mode*/) { return false; }
+  virtual std::optional<ColorMode> color_mode() const { return std::nullopt; }
+  // Whether reset_camera() should frame this layer (a huge default ROI box should not).
+  virtual bool frames_camera() const { return true; }
+  // Axis-aligned bounds [m] in the view's world frame: xmin xmax ymin ymax zmin zmax; false
+  // when empty.
+  virtual bool bounds(double out[6]) const = 0;
+
+ protected:
+  virtual void apply_visibility() {
+    for (auto& a : actors_) a->SetVisibility(visible_);
+  }
+  std::vector<vtkSmartPointer<vtkActor>> actors_;
+  bool visible_ = true;
+};
+
+}  // namespace agrimap::render

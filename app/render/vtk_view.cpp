@@ -1,0 +1,246 @@
+// VtkView: layers, camera and the interactive point budget. The OpenGL plumbing lives in
+// vtk_view_gl.cpp.
+#include "render/vtk_view.h"
+
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <algorithm>
+#include <cmath>
+
+#include "render/cloud_layer.h"
+#include "render/line_layers.h"
+#include "render/point_budget.h"
+#include "render/vtk_view_impl.h"
+
+namespace agrimap::render {
+namespace {
+
+Rgb8 to_rgb8(const QColor& c) {
+  return {static_cast<std::uint8_t>(c.red()), static_cast<std::uint8_t>(c.green()),
+          static_cast<std::uint8_t>(c.blue())};
+}
+
+}  // namespace
+
+VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<Impl>()) {
+  d_->window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  d_->renderer = vtkSmartPointer<vtkRenderer>::New();
+  d_->renderer->SetBackground(background_.redF(), background_.greenF(), background_.blueF());
+  d_->window->AddRenderer(d_->renderer);
+  d_->interactor = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
+  d_->interactor->SetRenderWindow(d_->window);
+  // The interactor must not render by itself (it would render outside paintGL, with no
+  // framebuffer of ours bound); its render requests become update() instead.
+  d_->interactor->EnableRenderOff();
+  d_->interactor->AddObserver(vtkCommand::RenderEvent, this, &VtkView::request_frame);
+  auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+  d_->interactor->SetInteractorStyle(style);
+  d_->bridge = std::make_unique<VtkEventBridge>(d_->interactor);
+
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 240);
+  settle_timer_.setSingleShot(true);
+  settle_timer_.setInterval(settle_ms());
+  connect(&settle_timer_, &QTimer::timeout, this, &VtkView::end_interaction);
+  connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+    if (!frame_pending_) return;
+    frame_pending_ = false;
+    emit frame_rendered(static_cast<double>(frame_clock_.nsecsElapsed()) * 1e-6);
+  });
+}
+
+VtkView::~VtkView() {
+  for (auto& [id, layer] : d_->layers) drop(std::move(layer));
+  release_graphics();
+  // ~QOpenGLWidget destroys the context after this object's members are gone.
+  if (context()) disconnect(context(), nullptr, this, nullptr);
+  d_->interactor->RemoveAllObservers();
+  d_->window->RemoveAllObservers();
+}
+
+void VtkView::add_layer(const std::string& id, std::unique_ptr<Layer> layer) {
+  auto it = d_->layers.find(id);
+  bool visible = true;
+  if (it != d_->layers.end()) {
+    visible = it->second->visible();
+    drop(std::move(it->second));
+  } else {
+    d_->order.push_back(id);
+  }
+  layer->set_visible(visible);
+  layer->set_interactive(interacting_);
+  layer->attach(d_->renderer);
+  d_->layers[id] = std::move(layer);
+  apply_budget();
+  if (!d_->camera_framed) reset_camera();
+  emit layers_changed();
+  update();
+}
+
+void VtkView::drop(std::unique_ptr<Layer> layer) {
+  // The layer's buffers belong to our context: free them while it is current.
+  const bool switch_context = d_->gl_ready && QOpenGLContext::currentContext() != context();
+  if (switch_context) makeCurrent();
+  layer->detach(d_->renderer);
+  layer.reset();
+  if (switch_context) doneCurrent();
+}
+
+void VtkView::set_cloud_layer(const std::string& id, std::shared_ptr<const agrimap::Cloud> cloud,
+                              ColorMode mode, QColor solid) {
+  add_layer(id, std::make_unique<CloudLayer>(std::move(cloud), mode, to_rgb8(solid), d_->point_px));
+}
+
+void VtkView::set_polyline_layer(const std::string& id, const std::vector<Eigen::Vector3d>& points,
+                                 QColor colour, float width_px) {
+  const double rgb[3] = {colour.redF(), colour.greenF(), colour.blueF()};
+  add_layer(id, std::make_unique<PolylineLayer>(points, rgb, width_px));
+}
+
+void VtkView::set_box_layer(const std::string& id, const agrimap::Roi& roi, QColor colour) {
+  const double rgb[3] = {colour.redF(), colour.greenF(), colour.blueF()};
+  add_layer(id, std::make_unique<BoxLayer>(roi, rgb, 1.5f));
+}
+
+void VtkView::set_layer_color_mode(const std::string& id, ColorMode mode) {
+  auto it = d_->layers.find(id);
+  if (it != d_->layers.end() && it->second->set_color_mode(mode)) update();
+}
+
+std::optional<ColorMode> VtkView::layer_color_mode(const std::string& id) const {
+  auto it = d_->layers.find(id);
+  return it == d_->layers.end() ? std::nullopt : it->second->color_mode();
+}
+
+void VtkView::set_layer_visible(const std::string& id, bool visible) {
+  auto it = d_->layers.find(id);
+  if (it == d_->layers.end() || it->second->visible() == visible) return;
+  it->second->set_visible(visible);
+  apply_budget();  // hidden layers give their share of the budget to the others
+  emit layers_changed();
+  update();
+}
+
+bool VtkView::layer_visible(const std::string& id) const {
+  auto it = d_->layers.find(id);
+  return it != d_->layers.end() && it->second->visible();
+}
+
+void VtkView::remove_layer(const std::string& id) {
+  auto it = d_->layers.find(id);
+  if (it == d_->layers.end()) return;
+  drop(std::move(it->second));
+  d_->layers.erase(it);
+  d_->order.erase(std::find(d_->order.begin(), d_->order.end(), id));
+  apply_budget();
+  emit layers_changed();
+  update();
+}
+
+bool VtkView::has_layer(const std::string& id) const { return d_->layers.count(id) != 0; }
+
+std::vector<std::string> VtkView::layer_ids() const { return d_->order; }
+
+void VtkView::reset_camera() {
+  double all[6] = {1, -1, 1, -1, 1, -1};  // empty: min > max
+  bool any = false;
+  for (const auto& [id, layer] : d_->layers) {
+    double b[6];
+    if (!layer->visible() || !layer->frames_camera() || !layer->bounds(b)) continue;
+    for (int i = 0; i < 3; ++i) {
+      all[2 * i] = any ? std::min(all[2 * i], b[2 * i]) : b[2 * i];
+      all[2 * i + 1] = any ? std::max(all[2 * i + 1], b[2 * i + 1]) : b[2 * i + 1];
+    }
+    any = true;
+  }
+  if (!any) return;
+  const double c[3] = {(all[0] + all[1]) / 2, (all[2] + all[3]) / 2, (all[4] + all[5]) / 2};
+  // Oblique view from the south (-y), 40 deg above the horizon, z up: the usual way to
+  // look at a field or a street scan.
+  const double elev = 40.0 * M_PI / 180.0;
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  cam->SetFocalPoint(c);
+  cam->SetPosition(c[0], c[1] - std::cos(elev), c[2] + std::sin(elev));
+  cam->SetViewUp(0, 0, 1);
+  d_->renderer->ResetCamera(all);
+  // ResetCamera fits the bounding sphere; the box's projection is smaller, so move closer.
+  cam->Dolly(1.4);
+  d_->renderer->ResetCameraClippingRange(all);
+  d_->camera_framed = true;
+  update();
+}
+
+void VtkView::set_point_budget(std::size_t points) {
+  budget_ = points;
+  apply_budget();
+  update();
+}
+
+std::size_t VtkView::total_points() const {
+  std::size_t n = 0;
+  for (const auto& [id, layer] : d_->layers) n += layer->visible() ? layer->point_count() : 0;
+  return n;
+}
+
+void VtkView::apply_budget() {
+  std::vector<Layer*> clouds;
+  std::vector<std::size_t> counts;
+  for (auto& [id, layer] : d_->layers) {
+    if (layer->point_count() == 0 || !layer->visible()) continue;
+    clouds.push_back(layer.get());
+    counts.push_back(layer->point_count());
+  }
+  const auto shares = allocate_budget(counts, budget_);
+  for (std::size_t i = 0; i < clouds.size(); ++i) clouds[i]->set_budget(shares[i]);
+}
+
+void VtkView::request_frame() { update(); }
+
+void VtkView::begin_interaction() {
+  settle_timer_.stop();
+  if (interacting_) return;
+  interacting_ = true;
+  for (auto& [id, layer] : d_->layers) layer->set_interactive(true);
+}
+
+void VtkView::end_interaction() {
+  if (buttons_down_) return;  // a drag paused longer than settle_ms(): still interacting
+  interacting_ = false;
+  for (auto& [id, layer] : d_->layers) layer->set_interactive(false);
+  update();
+}
+
+bool VtkView::event(QEvent* e) {
+  switch (e->type()) {
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseButtonDblClick:
+      buttons_down_ = true;
+      begin_interaction();
+      break;
+    case QEvent::Wheel:
+      begin_interaction();
+      settle_timer_.start();
+      break;
+    case QEvent::MouseButtonRelease:
+      buttons_down_ = static_cast<QMouseEvent*>(e)->buttons() != Qt::NoButton;
+      if (!buttons_down_) settle_timer_.start();
+      break;
+    default:
+      break;
+  }
+  const double dpr = devicePixelRatioF();
+  const int height_px = static_cast<int>(std::lround(height() * dpr));
+  if (d_->gl_ready && d_->bridge->forward(e, dpr, height_px)) {
+    e->accept();
+    // Enter/Leave and focus handling still belong to QWidget.
+    if (e->type() == QEvent::Enter || e->type() == QEvent::Leave) QOpenGLWidget::event(e);
+    return true;
+  }
+  return QOpenGLWidget::event(e);
+}
+
+}  // namespace agrimap::render

@@ -1,0 +1,108 @@
+// A 3D view of point clouds, polylines and boxes: VTK renders through a
+// vtkGenericOpenGLRenderWindow into this Qt6 QOpenGLWidget's framebuffer (VTK's own Qt widget
+// is built for Qt5 on Debian and cannot be linked). While the camera moves, cloud layers
+// draw a random subset within a point budget; when it stops they draw in full.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <QColor>
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+#include <QTimer>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/point_types.h"
+#include "model/roi.h"
+#include "render/cloud_colors.h"
+
+class vtkObject;
+
+namespace agrimap::render {
+
+class Layer;
+
+class VtkView : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit VtkView(QWidget* parent = nullptr);
+  ~VtkView() override;
+
+  // Adds or replaces the cloud layer `id`. Points [m] are drawn in the cloud's own frame,
+  // which the view treats as its world frame (z up). `solid` is the colour of kSolid.
+  void set_cloud_layer(const std::string& id, std::shared_ptr<const agrimap::Cloud> cloud,
+                       ColorMode mode, QColor solid = QColor(230, 230, 230));
+  // Adds or replaces a polyline layer (e.g. a trajectory): `points` [m], joined in order.
+  void set_polyline_layer(const std::string& id, const std::vector<Eigen::Vector3d>& points,
+                          QColor colour, float width_px = 2.f);
+  // Adds or replaces a wireframe box layer showing the ROI's box [m] (range limits not drawn).
+  void set_box_layer(const std::string& id, const agrimap::Roi& roi, QColor colour);
+  // Recolours cloud layer `id`; ignored for other layers. nullopt: not a cloud layer.
+  void set_layer_color_mode(const std::string& id, ColorMode mode);
+  std::optional<ColorMode> layer_color_mode(const std::string& id) const;
+  void set_layer_visible(const std::string& id, bool visible);
+  bool layer_visible(const std::string& id) const;
+  void remove_layer(const std::string& id);
+  bool has_layer(const std::string& id) const;
+  std::vector<std::string> layer_ids() const;  // in the order they were first added
+  // Frames all visible cloud and polyline layers, looking down at them obliquely, z up.
+  void reset_camera();
+
+  // Most points all cloud layers together draw while the camera moves (default 300k).
+  void set_point_budget(std::size_t points);
+  std::size_t point_budget() const { return budget_; }
+  // Points drawn in the last rendered frame, all layers together.
+  std::size_t drawn_points() const { return drawn_points_; }
+  // Points of all visible cloud layers, i.e. what a full frame draws.
+  std::size_t total_points() const;
+  // True while the budget applies: a button is down, or the wheel turned in the last
+  // settle_ms().
+  bool interacting() const { return interacting_; }
+  // True when the last rendered frame drew every visible point (no budget applied).
+  bool last_frame_full() const { return last_frame_full_; }
+  static constexpr int settle_ms() { return 200; }  // [ms] of quiet before a full redraw
+  QColor background() const { return background_; }
+
+ signals:
+  // After each frame reaches the screen: `ms` from the start of paintGL to frameSwapped.
+  void frame_rendered(double ms);
+  // A layer was added, removed or changed visibility.
+  void layers_changed();
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+  bool event(QEvent* e) override;
+
+ private:
+  struct Impl;
+  void request_frame();  // VTK's interactor asked for a render
+  // VTK's render window asks whether the context is current / to make it current.
+  void on_make_current(vtkObject*, unsigned long, void*);
+  void on_is_current(vtkObject*, unsigned long, void* call_data);
+  void begin_interaction();
+  void end_interaction();
+  void apply_budget();
+  void add_layer(const std::string& id, std::unique_ptr<Layer> layer);
+  void release_graphics();
+  void drop(std::unique_ptr<Layer> layer);  // detaches and frees it under our context
+
+  std::unique_ptr<Impl> d_;
+  std::size_t budget_ = 300000;
+  std::size_t drawn_points_ = 0;
+  bool interacting_ = false;
+  bool buttons_down_ = false;
+  bool last_frame_full_ = true;
+  bool frame_pending_ = false;  // paintGL ran; frameSwapped will report its time
+  QElapsedTimer frame_clock_;
+  QTimer settle_timer_;
+  QColor background_{24, 26, 31};
+};
+
+}  // namespace agrimap::render

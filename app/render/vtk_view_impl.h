@@ -1,0 +1,33 @@
+// Internal: the VTK side of VtkView, kept out of vtk_view.h so that users of the widget
+// compile without VTK's headers.
+#pragma once
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/layer.h"
+#include "render/vtk_event_bridge.h"
+#include "render/vtk_view.h"
+
+namespace agrimap::render {
+
+struct VtkView::Impl {
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
+  vtkSmartPointer<vtkRenderer> renderer;
+  vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor;
+  std::unique_ptr<VtkEventBridge> bridge;
+  std::map<std::string, std::unique_ptr<Layer>> layers;
+  std::vector<std::string> order;  // ids in the order they were first added
+  bool camera_framed = false;      // reset_camera() ran once with something to frame
+  bool gl_ready = false;           // initializeGL ran and the context is alive
+  float point_px = 2.f;            // [device px] point size of cloud layers
+};
+
+}  // namespace agrimap::render

@@ -1,0 +1,41 @@
+# agrimap: the Qt6 workbench (main window, one controller per dock, session worker thread).
+add_library(agrimap_workbench STATIC
+  command_line.cpp
+  dataset_dock.cpp
+  layers_dock.cpp
+  log_dock.cpp
+  main_window.cpp
+  param_editors.cpp
+  param_panel.cpp
+  pipeline_dock.cpp
+  product_layers.cpp
+  roi_editor.cpp
+  session_worker.cpp
+  startup_script.cpp
+  step_list.cpp)
+set_target_properties(agrimap_workbench PROPERTIES AUTOMOC ON)
+target_include_directories(agrimap_workbench PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(agrimap_workbench PUBLIC agrimap_render agrimap_core Qt6::Widgets)
+agrimap_set_warnings(agrimap_workbench)
+
+add_executable(agrimap main.cpp)
+target_link_libraries(agrimap PRIVATE agrimap_workbench)
+target_compile_definitions(agrimap PRIVATE AGRIMAP_VERSION="${PROJECT_VERSION}")
+set_target_properties(agrimap PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+agrimap_set_warnings(agrimap)
+install(TARGETS agrimap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Translations: lupdate reads only app/ (by default it follows every include into PCL, Eigen
+# and Boost and runs for minutes). The .qm files are embedded under :/i18n.
+set(AGRIMAP_TS_FILES
+  ${PROJECT_SOURCE_DIR}/translations/agrimap_en.ts
+  ${PROJECT_SOURCE_DIR}/translations/agrimap_zh_CN.ts
+  ${PROJECT_SOURCE_DIR}/translations/agrimap_de.ts)
+file(GLOB_RECURSE AGRIMAP_TR_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/app/workbench/*.cpp ${PROJECT_SOURCE_DIR}/app/workbench/*.h
+  ${PROJECT_SOURCE_DIR}/app/render/*.cpp ${PROJECT_SOURCE_DIR}/app/render/*.h)
+qt_add_translations(agrimap
+  TS_FILES ${AGRIMAP_TS_FILES}
+  SOURCES ${AGRIMAP_TR_SOURCES}
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/app
+  LUPDATE_OPTIONS -no-obsolete -locations none)

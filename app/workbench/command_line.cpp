@@ -1,0 +1,67 @@
+#include "workbench/command_line.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+
+namespace agrimap::workbench {
+
+QStringList supported_languages() { return {"en", "zh_CN", "de"}; }
+
+Expected<CommandLine> parse_command_line(const QStringList& arguments) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      QCoreApplication::translate("CommandLine", "agrimap workbench: maps from robot recordings"));
+  p.addHelpOption();
+  p.addVersionOption();
+  const QCommandLineOption project(
+      "project",
+      QCoreApplication::translate("CommandLine",
+                                  "Open a project: its input, pipeline and "
+                                  "parameters."),
+      "FILE");
+  const QCommandLineOption open("open", QCoreApplication::translate("CommandLine", "Open FILE."),
+                                "FILE");
+  const QCommandLineOption pipeline(
+      "pipeline", QCoreApplication::translate("CommandLine", "Select pipeline ID."), "ID");
+  const QCommandLineOption set(
+      "set", QCoreApplication::translate("CommandLine", "Set a parameter (repeatable)."),
+      "key=value");
+  const QCommandLineOption run(
+      "run", QCoreApplication::translate("CommandLine", "Run the pipeline to the end."));
+  const QCommandLineOption screenshot(
+      "screenshot",
+      QCoreApplication::translate("CommandLine", "Save a screenshot of the window and exit."),
+      "PNG");
+  const QCommandLineOption lang(
+      "lang", QCoreApplication::translate("CommandLine", "Language: en, zh_CN or de."), "LANG");
+  p.addOptions({project, open, pipeline, set, run, screenshot, lang});
+  p.process(arguments);  // exits on --help, --version
+
+  CommandLine c;
+  c.project = p.value(project);
+  c.open = p.value(open);
+  if (!c.project.isEmpty() && (!c.open.isEmpty() || p.isSet(pipeline))) {
+    return Error{"--project names the input and pipeline: give no --open or --pipeline with it"};
+  }
+  c.pipeline = p.value(pipeline);
+  for (const QString& s : p.values(set)) {
+    if (!s.contains('=')) return Error{"--set expects key=value, got '" + s.toStdString() + "'"};
+    c.sets.push_back(s.toStdString());
+  }
+  c.run = p.isSet(run);
+  c.screenshot = p.value(screenshot);
+  c.lang = p.value(lang);
+  if (!c.lang.isEmpty() && !supported_languages().contains(c.lang)) {
+    return Error{"--lang: unknown language '" + c.lang.toStdString() + "' (use en, zh_CN or de)"};
+  }
+  if (!p.positionalArguments().isEmpty()) {
+    return Error{"unexpected argument '" + p.positionalArguments().first().toStdString() +
+                 "' (use --open FILE)"};
+  }
+  if (c.run && c.open.isEmpty() && c.project.isEmpty()) {
+    return Error{"--run needs --open FILE or --project FILE"};
+  }
+  return c;
+}
+
+}  // namespace agrimap::workbench

@@ -1,0 +1,32 @@
+// The workbench's command line:
+//   agrimap [--project FILE.json] [--open FILE] [--pipeline ID] [--set key=value ...] [--run]
+//   [--screenshot PNG]
+//           [--lang en|zh_CN|de]
+#pragma once
+
+#include <QStringList>
+#include <string>
+#include <vector>
+
+#include "model/expected.h"
+
+namespace agrimap::workbench {
+
+struct CommandLine {
+  QString project;                // project file: its input, pipeline and parameters
+  QString open;                   // file to open at start
+  QString pipeline;               // pipeline id to select
+  std::vector<std::string> sets;  // key=value parameter overrides, in order
+  bool run = false;               // run the pipeline to the end after opening
+  QString screenshot;             // save a PNG of the window and exit
+  QString lang;                   // "" = system locale
+};
+
+// Languages with a translation; "en" is the source language.
+QStringList supported_languages();
+
+// Parses QCoreApplication::arguments(). --help and --version print and exit(0) as usual;
+// everything else that is wrong is an Error with a one-line message.
+Expected<CommandLine> parse_command_line(const QStringList& arguments);
+
+}  // namespace agrimap::workbench

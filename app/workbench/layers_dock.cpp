@@ -1,0 +1,75 @@
+#include "workbench/layers_dock.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+#include "render/vtk_view.h"
+
+namespace agrimap::workbench {
+
+using render::ColorMode;
+
+LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
+    : QDockWidget(tr("Layers"), parent), view_(view) {
+  setObjectName("layers_dock");
+  auto* body = new QWidget;
+  auto* layout = new QVBoxLayout(body);
+  list_ = new QListWidget;
+  colour_ = new QComboBox;
+  colour_->addItem(tr("Height"), static_cast<int>(ColorMode::kHeight));
+  colour_->addItem(tr("Intensity"), static_cast<int>(ColorMode::kIntensity));
+  colour_->addItem(tr("Solid"), static_cast<int>(ColorMode::kSolid));
+  colour_->setEnabled(false);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Colour by"), colour_);
+  auto* reset = new QPushButton(tr("Reset camera"));
+  layout->addWidget(list_, 1);
+  layout->addLayout(form);
+  layout->addWidget(reset);
+  setWidget(body);
+
+  connect(&view_, &render::VtkView::layers_changed, this, &LayersDock::refresh);
+  connect(list_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+    view_.set_layer_visible(item->data(Qt::UserRole).toString().toStdString(),
+                            item->checkState() == Qt::Checked);
+  });
+  connect(list_, &QListWidget::currentItemChanged, this, &LayersDock::on_selection);
+  connect(colour_, &QComboBox::activated, this, [this] {
+    if (QListWidgetItem* item = list_->currentItem()) {
+      view_.set_layer_color_mode(item->data(Qt::UserRole).toString().toStdString(),
+                                 static_cast<ColorMode>(colour_->currentData().toInt()));
+    }
+  });
+  connect(reset, &QPushButton::clicked, &view_, &render::VtkView::reset_camera);
+  refresh();
+}
+
+void LayersDock::refresh() {
+  const QString current = list_->currentItem() ? list_->currentItem()->text() : QString();
+  QSignalBlocker block(list_);
+  list_->clear();
+  for (const auto& id : view_.layer_ids()) {
+    auto* item = new QListWidgetItem(QString::fromStdString(id), list_);
+    item->setData(Qt::UserRole, QString::fromStdString(id));
+    item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
+    item->setCheckState(view_.layer_visible(id) ? Qt::Checked : Qt::Unchecked);
+    if (item->text() == current) list_->setCurrentItem(item);
+  }
+  // Keep a layer selected so that "Colour by" always says what it applies to.
+  if (!list_->currentItem() && list_->count() > 0) list_->setCurrentRow(0);
+  on_selection();
+}
+
+void LayersDock::on_selection() {
+  QListWidgetItem* item = list_->currentItem();
+  const auto mode = item ? view_.layer_color_mode(item->data(Qt::UserRole).toString().toStdString())
+                         : std::nullopt;
+  colour_->setEnabled(mode.has_value());
+  if (mode) colour_->setCurrentIndex(colour_->findData(static_cast<int>(*mode)));
+}
+
+}  // namespace agrimap::workbench

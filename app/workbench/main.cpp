@@ -1,0 +1,70 @@
+// agrimap: the Qt6 workbench. See command_line.h for the options.
+#include <QApplication>
+#include <QLibraryInfo>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QTranslator>
+#include <cstdio>
+
+#include "pipeline/registry.h"
+#include "workbench/command_line.h"
+#include "workbench/main_window.h"
+#include "workbench/startup_script.h"
+
+namespace {
+
+// Must run before QApplication: VTK needs a 3.2 core context, and multisampling off keeps
+// software GL (llvmpipe) at about twice the frame rate.
+void set_default_gl_format() {
+  QSurfaceFormat f;
+  f.setRenderableType(QSurfaceFormat::OpenGL);
+  f.setVersion(3, 2);
+  f.setProfile(QSurfaceFormat::CoreProfile);
+  f.setSamples(0);
+  f.setDepthBufferSize(24);
+  f.setStencilBufferSize(8);
+  f.setAlphaBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(f);
+  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+}
+
+// Our strings from the embedded .qm files, Qt's own (dialog buttons) from Qt's folder.
+void install_translations(QApplication& app, const QString& lang) {
+  const QLocale locale = lang.isEmpty() ? QLocale::system() : QLocale(lang);
+  QLocale::setDefault(locale);
+  auto* ours = new QTranslator(&app);
+  if (ours->load(locale, "agrimap", "_", ":/i18n")) app.installTranslator(ours);
+  auto* qt = new QTranslator(&app);
+  if (qt->load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+    app.installTranslator(qt);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  set_default_gl_format();
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("agrimap");
+  QApplication::setApplicationVersion(AGRIMAP_VERSION);
+  auto cl = agrimap::workbench::parse_command_line(QApplication::arguments());
+  if (!cl.ok()) {
+    std::fprintf(stderr, "agrimap: error: %s\n", cl.error().c_str());
+    return 2;
+  }
+  install_translations(app, cl->lang);
+
+  agrimap::pipeline::PluginRegistry registry;  // outlives the window: it owns the pipelines
+  registry.load_directory(agrimap::pipeline::default_plugin_dir());
+  agrimap::workbench::MainWindow window(registry);
+  window.resize(1400, 900);
+  const bool scripted = !cl->screenshot.isEmpty();
+  window.set_error_dialogs(!scripted);
+  window.show();
+
+  agrimap::workbench::StartupScript script(window, *cl);
+  QObject::connect(&script, &agrimap::workbench::StartupScript::finished, &app,
+                   [](int code) { QApplication::exit(code); });
+  QTimer::singleShot(0, &script, &agrimap::workbench::StartupScript::start);
+  return QApplication::exec();
+}

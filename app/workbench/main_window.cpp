@@ -1,0 +1,171 @@
+#include "workbench/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLocale>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPainter>
+#include <QStatusBar>
+
+#include "model/cloud.h"
+#include "render/vtk_view.h"
+#include "workbench/dataset_dock.h"
+#include "workbench/layers_dock.h"
+#include "workbench/log_dock.h"
+#include "workbench/pipeline_dock.h"
+#include "workbench/product_layers.h"
+#include "workbench/session_worker.h"
+
+namespace agrimap::workbench {
+
+MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent)
+    : QMainWindow(parent), registry_(registry), worker_(std::make_unique<SessionWorker>()) {
+  setWindowTitle(tr("agrimap workbench"));
+  setAcceptDrops(true);
+  view_ = new render::VtkView;
+  setCentralWidget(view_);
+  products_ = std::make_unique<ProductLayers>(*view_);
+  dataset_dock_ = new DatasetDock(this);
+  pipeline_dock_ = new PipelineDock(registry, *worker_, this);
+  layers_dock_ = new LayersDock(*view_, this);
+  log_dock_ = new LogDock(this);
+  addDockWidget(Qt::LeftDockWidgetArea, dataset_dock_);
+  addDockWidget(Qt::LeftDockWidgetArea, pipeline_dock_);
+  addDockWidget(Qt::RightDockWidgetArea, layers_dock_);
+  addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
+  // [px] initial sizes: the left column holds the parameter panel, so it gets the width.
+  resizeDocks({dataset_dock_, layers_dock_}, {400, 200}, Qt::Horizontal);
+  resizeDocks({dataset_dock_, pipeline_dock_, log_dock_}, {150, 600, 110}, Qt::Vertical);
+  build_menus();
+
+  connect(worker_.get(), &SessionWorker::progress, this,
+          [this](const SessionSnapshot& s) { products_->show(s.products, s.shown); });
+  connect(worker_.get(), &SessionWorker::stopped, this,
+          [this](const SessionSnapshot& s, const SessionResult& r) {
+            products_->show(s.products, s.shown);
+            if (r.state == pipeline::RunState::kFailed) {
+              log(pipeline::LogLevel::kError, QString::fromStdString(r.error));
+            }
+          });
+  connect(worker_.get(), &SessionWorker::log, log_dock_, &LogDock::append);
+  connect(view_, &render::VtkView::frame_rendered, this, [this](double ms) {
+    statusBar()->showMessage(tr("%1 of %2 points, %3 ms")
+                                 .arg(QLocale().toString(qulonglong(view_->drawn_points())),
+                                      QLocale().toString(qulonglong(view_->total_points())))
+                                 .arg(ms, 0, 'f', 0));
+  });
+  for (const auto& f : registry.failures()) {
+    log(pipeline::LogLevel::kWarning,
+        tr("plugin %1 not loaded: %2")
+            .arg(QString::fromStdString(f.path), QString::fromStdString(f.reason)));
+  }
+  if (registry.plugins().empty()) {
+    log(pipeline::LogLevel::kWarning,
+        tr("no pipeline plugins in %1")
+            .arg(QString::fromStdString(pipeline::default_plugin_dir())));
+  }
+}
+
+MainWindow::~MainWindow() {
+  worker_.reset();  // joins the session thread while the docks it reports to still exist
+}
+
+void MainWindow::build_menus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::choose_file);
+  open->setShortcut(QKeySequence::Open);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Reset camera"), view_, &render::VtkView::reset_camera);
+  view->addSeparator();
+  for (QDockWidget* d :
+       {static_cast<QDockWidget*>(dataset_dock_), static_cast<QDockWidget*>(pipeline_dock_),
+        static_cast<QDockWidget*>(layers_dock_), static_cast<QDockWidget*>(log_dock_)}) {
+    view->addAction(d->toggleViewAction());
+  }
+}
+
+void MainWindow::choose_file() {
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open a recording"), QString(),
+                                   tr("Point clouds (*.pcd *.ply *.bin);;All files (*)"));
+  if (!path.isEmpty()) (void)open_file(path);
+}
+
+Status MainWindow::open_file(const QString& path) {
+  auto opened = io::open_dataset(path.toStdString());
+  if (!opened.ok()) {
+    log(pipeline::LogLevel::kError, QString::fromStdString(opened.error()));
+    if (error_dialogs_) {
+      QMessageBox::warning(this, tr("Cannot open"), QString::fromStdString(opened.error()));
+    }
+    return Error{opened.error()};
+  }
+  dataset_ = *opened;
+  products_->clear();
+  for (const auto& id : view_->layer_ids()) view_->remove_layer(id);
+  dataset_dock_->set_dataset(dataset_.get());
+  show_first_cloud();
+  pipeline_dock_->set_dataset(dataset_);
+  setWindowTitle(tr("%1 — agrimap workbench").arg(QFileInfo(path).fileName()));
+  log(pipeline::LogLevel::kInfo,
+      tr("opened %1 (%2 streams)").arg(path).arg(dataset_->streams().size()));
+  return {};
+}
+
+void MainWindow::show_first_cloud() {
+  for (const auto& s : dataset_->streams()) {
+    if (s.type != "PointCloud2" || !s.readable || s.count == 0) continue;
+    pipeline::Context ctx;
+    ctx.set_log_callback([this](const pipeline::LogEntry& e) {
+      log_dock_->append(static_cast<int>(e.level), QString::fromStdString(e.source),
+                        QString::fromStdString(e.message));
+    });
+    auto product = dataset_->read(s.name, 0, ctx);
+    if (!product.ok()) {
+      log(pipeline::LogLevel::kError, QString::fromStdString(product.error()));
+      return;
+    }
+    if (auto frame = product->shared<PointCloudFrame>(); frame && frame->cloud) {
+      view_->set_cloud_layer("input", frame->cloud,
+                             frame->has_field("intensity") ? render::ColorMode::kIntensity
+                                                           : render::ColorMode::kHeight);
+      view_->reset_camera();
+    }
+    return;
+  }
+}
+
+QImage MainWindow::screenshot() {
+  QPixmap shot = grab();
+  const QImage gl = view_->grabFramebuffer();
+  QPainter painter(&shot);
+  painter.drawImage(QRect(view_->mapTo(this, QPoint(0, 0)), view_->size()), gl);
+  painter.end();
+  return shot.toImage();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  const auto urls = e->mimeData()->urls();
+  if (!urls.isEmpty() && urls.first().isLocalFile()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  const auto urls = e->mimeData()->urls();
+  if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+  e->acceptProposedAction();
+  (void)open_file(urls.first().toLocalFile());
+}
+
+void MainWindow::log(pipeline::LogLevel level, const QString& message) {
+  log_dock_->append(static_cast<int>(level), "workbench", message);
+}
+
+}  // namespace agrimap::workbench

@@ -1,0 +1,73 @@
+// The workbench main window: the 3D view in the centre, one dock per concern (Dataset,
+// Pipeline, Layers, Log), each with its own controller class. This class only wires them
+// and owns file opening (menu, Ctrl+O, drag and drop, --open).
+#pragma once
+
+#include <QMainWindow>
+#include <memory>
+
+#include "io/dataset.h"
+#include "model/expected.h"
+#include "pipeline/context.h"
+#include "pipeline/registry.h"
+
+namespace agrimap::render {
+class VtkView;
+}
+
+namespace agrimap::workbench {
+
+class DatasetDock;
+class LayersDock;
+class LogDock;
+class PipelineDock;
+class ProductLayers;
+class SessionWorker;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a recording, lists its streams, shows its first cloud as layer "input" and
+  // prepares a session of the selected pipeline. Errors name the file; they are logged and,
+  // when error dialogs are on, shown in a message box.
+  Status open_file(const QString& path);
+  void set_error_dialogs(bool on) { error_dialogs_ = on; }
+  // The whole window with the 3D view's framebuffer painted in (QWidget::grab alone may
+  // leave an OpenGL child blank).
+  QImage screenshot();
+
+  render::VtkView* view() const { return view_; }
+  PipelineDock* pipeline_dock() const { return pipeline_dock_; }
+  DatasetDock* dataset_dock() const { return dataset_dock_; }
+  LayersDock* layers_dock() const { return layers_dock_; }
+  LogDock* log_dock() const { return log_dock_; }
+  SessionWorker* worker() const { return worker_.get(); }
+  const pipeline::PluginRegistry& registry() const { return registry_; }
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+ private:
+  void build_menus();
+  void choose_file();
+  void show_first_cloud();
+  void log(pipeline::LogLevel level, const QString& message);
+
+  const pipeline::PluginRegistry& registry_;
+  std::unique_ptr<SessionWorker> worker_;
+  std::shared_ptr<io::Dataset> dataset_;
+  render::VtkView* view_;
+  std::unique_ptr<ProductLayers> products_;
+  DatasetDock* dataset_dock_;
+  PipelineDock* pipeline_dock_;
+  LayersDock* layers_dock_;
+  LogDock* log_dock_;
+  bool error_dialogs_ = true;
+};
+
+}  // namespace agrimap::workbench

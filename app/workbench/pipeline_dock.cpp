@@ -1,0 +1,196 @@
+#include "workbench/pipeline_dock.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include "workbench/param_panel.h"
+#include "workbench/step_list.h"
+
+namespace agrimap::workbench {
+namespace {
+QString q(const std::string& s) { return QString::fromStdString(s); }
+}  // namespace
+
+PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWorker& worker,
+                           QWidget* parent)
+    : QDockWidget(tr("Pipeline"), parent), registry_(registry), worker_(worker) {
+  setObjectName("pipeline_dock");
+  auto* body = new QWidget;
+  auto* layout = new QVBoxLayout(body);
+  choice_ = new QComboBox;
+  for (const auto& entry : registry_.plugins()) {
+    for (const auto& def : entry.pipelines) choice_->addItem(q(def->label), q(def->id));
+  }
+  description_ = new QLabel;
+  description_->setWordWrap(true);
+  panel_ = new ParamPanel;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panel_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  // Editors shrink to the dock's width instead of scrolling sideways (spin boxes size
+  // themselves for their widest value, e.g. "-1000000000.00 m").
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+
+  auto* buttons = new QHBoxLayout;
+  step_ = new QPushButton(tr("Step"));
+  run_ = new QPushButton(tr("Run"));
+  pause_ = new QPushButton(tr("Pause"));
+  reset_ = new QPushButton(tr("Reset"));
+  step_->setToolTip(tr("Run one frame, or one batch step after the frames"));
+  run_->setToolTip(tr("Run to the end in the background"));
+  pause_->setToolTip(tr("Stop after the current frame"));
+  reset_->setToolTip(tr("Back to the first frame; cached results are kept"));
+  for (auto* b : {step_, run_, pause_, reset_}) buttons->addWidget(b);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  status_ = new QLabel;
+  status_->setWordWrap(true);
+  steps_ = new StepList;
+
+  // Parameters above, step list below, split so that neither clips the other.
+  auto* split = new QSplitter(Qt::Vertical);
+  split->addWidget(scroll);
+  split->addWidget(steps_);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 0);
+  split->setChildrenCollapsible(false);
+  split->setSizes({520, 150});  // [px] initial: parameters first, a few rows of steps
+  layout->addWidget(choice_);
+  layout->addWidget(description_);
+  layout->addWidget(split, 1);
+  layout->addLayout(buttons);
+  layout->addWidget(progress_);
+  layout->addWidget(status_);
+  setWidget(body);
+
+  connect(choice_, &QComboBox::currentIndexChanged, this, &PipelineDock::on_pipeline_chosen);
+  connect(panel_, &ParamPanel::edited, this, &PipelineDock::on_edited);
+  connect(step_, &QPushButton::clicked, &worker_, &SessionWorker::step);
+  connect(run_, &QPushButton::clicked, this, &PipelineDock::run);
+  connect(pause_, &QPushButton::clicked, &worker_, &SessionWorker::pause);
+  connect(reset_, &QPushButton::clicked, &worker_, &SessionWorker::reset);
+  connect(&worker_, &SessionWorker::opened, this, &PipelineDock::on_opened);
+  connect(&worker_, &SessionWorker::param_checked, this, &PipelineDock::on_param_checked);
+  connect(&worker_, &SessionWorker::progress, this, &PipelineDock::on_progress);
+  connect(&worker_, &SessionWorker::stopped, this, &PipelineDock::on_stopped);
+  connect(&worker_, &SessionWorker::busy_changed, this, &PipelineDock::update_buttons);
+  on_pipeline_chosen();
+}
+
+void PipelineDock::set_dataset(std::shared_ptr<io::Dataset> dataset) {
+  dataset_ = std::move(dataset);
+  open_session();
+}
+
+bool PipelineDock::select_pipeline(const std::string& id) {
+  const int index = choice_->findData(q(id));
+  if (index < 0) return false;
+  choice_->setCurrentIndex(index);  // emits on_pipeline_chosen when it changes
+  return true;
+}
+
+std::string PipelineDock::pipeline_id() const { return def_ ? def_->id : std::string(); }
+
+std::vector<pipeline::Issue> PipelineDock::apply_overrides(
+    const std::vector<std::string>& assignments) {
+  if (!def_) return {{"", tr("no pipeline is selected").toStdString()}};
+  pipeline::ParamValues next = values_;
+  auto issues = def_->apply_overrides(assignments, next);
+  if (issues.empty()) issues = def_->validate(next);
+  if (!issues.empty()) return issues;
+  if (next != values_) worker_.set_params(next);
+  values_ = next;
+  panel_->set_values(values_);
+  return {};
+}
+
+void PipelineDock::run() { worker_.run(); }
+
+void PipelineDock::on_pipeline_chosen() {
+  def_ = registry_.find_pipeline(choice_->currentData().toString().toStdString());
+  values_ = def_ ? def_->defaults() : pipeline::ParamValues{};
+  description_->setText(def_ ? q(def_->description) : tr("No pipeline plugins were found."));
+  panel_->build(def_.get());
+  steps_->set_pipeline(def_.get());
+  open_session();
+}
+
+void PipelineDock::open_session() {
+  ready_ = false;
+  progress_->setValue(0);
+  if (def_ && dataset_) {
+    status_->setText(tr("Preparing the session…"));
+    worker_.open(def_, dataset_, values_);
+  } else {
+    worker_.close();
+    status_->setText(dataset_ ? QString() : tr("Open a file to run a pipeline."));
+  }
+  update_buttons();
+}
+
+void PipelineDock::on_opened(const QString& error) {
+  ready_ = error.isEmpty();
+  status_->setText(ready_ ? tr("Ready.") : tr("Cannot run on this file: %1").arg(error));
+  update_buttons();
+}
+
+void PipelineDock::on_edited(const std::string& key, const pipeline::ParamValue& value) {
+  // A running session stops after its current frame, then takes the new value and re-runs.
+  if (worker_.busy()) worker_.pause();
+  worker_.set_param(key, value);
+}
+
+void PipelineDock::on_param_checked(const ParamResult& result) {
+  panel_->show_issues(result.key, result.issues);
+  if (result.issues.empty()) values_ = result.values;
+}
+
+void PipelineDock::on_progress(const SessionSnapshot& s) {
+  progress_->setValue(static_cast<int>(s.fraction * 1000));
+  status_->setText(q(s.what));
+  steps_->show_stats(s.stats);
+}
+
+void PipelineDock::on_stopped(const SessionSnapshot& s, const SessionResult& r) {
+  steps_->show_stats(s.stats);
+  const QString where = tr("frames %1/%2, batch steps %3/%4")
+                            .arg(s.frames_done)
+                            .arg(s.frames_total)
+                            .arg(s.batch_done)
+                            .arg(s.batch_total);
+  progress_->setValue(s.finished ? 1000 : static_cast<int>(s.fraction * 1000));
+  switch (r.state) {
+    case pipeline::RunState::kFailed:
+      status_->setText(tr("Failed: %1").arg(q(r.error)));
+      break;
+    case pipeline::RunState::kPaused:
+      status_->setText(tr("Paused at %1.").arg(where));
+      break;
+    case pipeline::RunState::kCancelled:
+      status_->setText(tr("Cancelled."));
+      break;
+    case pipeline::RunState::kDone:
+      status_->setText(tr("Done: %1.").arg(where));
+      break;
+    case pipeline::RunState::kIdle:
+      status_->setText(tr("Ready: %1.").arg(where));
+      break;
+  }
+}
+
+void PipelineDock::update_buttons() {
+  const bool busy = worker_.busy();
+  step_->setEnabled(ready_ && !busy);
+  run_->setEnabled(ready_ && !busy);
+  reset_->setEnabled(ready_ && !busy);
+  pause_->setEnabled(busy);
+}
+
+}  // namespace agrimap::workbench

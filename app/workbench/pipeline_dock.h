@@ -1,0 +1,70 @@
+// The Pipeline dock and its controller: pipeline choice, generated parameter panel,
+// Step / Run / Pause / Reset, progress and the step list. The session itself runs on the
+// SessionWorker's thread; this class only sends commands and shows what comes back.
+#pragma once
+
+#include <QDockWidget>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/dataset.h"
+#include "pipeline/registry.h"
+#include "workbench/session_worker.h"
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace agrimap::workbench {
+
+class ParamPanel;
+class StepList;
+
+class PipelineDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  PipelineDock(const pipeline::PluginRegistry& registry, SessionWorker& worker,
+               QWidget* parent = nullptr);
+
+  // The dataset sessions run on (nullptr: none); opens a new session when a pipeline is set.
+  void set_dataset(std::shared_ptr<io::Dataset> dataset);
+  // Chooses a pipeline by id; false when the registry has no such pipeline.
+  bool select_pipeline(const std::string& id);
+  std::string pipeline_id() const;
+  // `key=value` overrides as the CLI takes them (--set); applied only when all are valid.
+  std::vector<pipeline::Issue> apply_overrides(const std::vector<std::string>& assignments);
+  const pipeline::ParamValues& values() const { return values_; }
+  ParamPanel* panel() const { return panel_; }
+  void run();  // the Run button
+  bool session_ready() const { return ready_; }
+
+ private:
+  void on_pipeline_chosen();
+  void open_session();
+  void on_opened(const QString& error);
+  void on_edited(const std::string& key, const pipeline::ParamValue& value);
+  void on_param_checked(const ParamResult& result);
+  void on_progress(const SessionSnapshot& s);
+  void on_stopped(const SessionSnapshot& s, const SessionResult& r);
+  void update_buttons();
+
+  const pipeline::PluginRegistry& registry_;
+  SessionWorker& worker_;
+  std::shared_ptr<io::Dataset> dataset_;
+  std::shared_ptr<const pipeline::PipelineDef> def_;
+  pipeline::ParamValues values_;
+  bool ready_ = false;  // the worker holds a session for def_ on dataset_
+
+  QComboBox* choice_;
+  QLabel* description_;
+  ParamPanel* panel_;
+  QPushButton *step_, *run_, *pause_, *reset_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  StepList* steps_;
+};
+
+}  // namespace agrimap::workbench

@@ -1,0 +1,73 @@
+// Runs a pipeline::Session on its own thread so that long runs never freeze the UI. The UI
+// thread calls the public methods; each is queued to the worker thread except pause() and
+// cancel(), which act at once (Session's control calls are thread-safe).
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QThread>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "io/dataset.h"
+#include "pipeline/session.h"
+#include "workbench/session_snapshot.h"
+
+namespace agrimap::workbench {
+
+class SessionWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit SessionWorker(QObject* parent = nullptr);
+  ~SessionWorker() override;
+
+  // Replaces the session: `pipeline` on `dataset`, with `values` over the defaults.
+  void open(std::shared_ptr<const pipeline::PipelineDef> pipeline,
+            std::shared_ptr<io::Dataset> dataset, pipeline::ParamValues values);
+  void close();  // drops the session (e.g. before a new file opens)
+  // Validates and applies; when the session had results, re-runs to where it was.
+  void set_param(const std::string& key, const pipeline::ParamValue& value);
+  // Several values at once, validated together (for `--set a=.. --set b=..` where each
+  // alone would fail a cross-field check). Reported with an empty key.
+  void set_params(const pipeline::ParamValues& values);
+  void step();
+  void run();
+  void reset();
+  void pause();   // any thread: stops after the current frame
+  void cancel();  // any thread: stops within the current frame
+  // Blocks until the queued commands before it have run (tests, --screenshot).
+  void wait_idle();
+  bool busy() const { return pending_ > 0; }
+
+ signals:
+  void opened(QString error);  // empty on success
+  void progress(agrimap::workbench::SessionSnapshot snapshot);
+  void stopped(agrimap::workbench::SessionSnapshot snapshot,
+               agrimap::workbench::SessionResult result);
+  void param_checked(agrimap::workbench::ParamResult result);
+  void log(int level, QString source, QString message);  // level: pipeline::LogLevel
+  void busy_changed(bool busy);
+
+ private:
+  template <class Fn>
+  void queue(Fn fn);
+  void apply_params(const std::string& key, const pipeline::ParamValues& values);
+  SessionSnapshot snapshot() const;
+  void finish(pipeline::RunOutcome outcome);
+  // One step, then `fn` (run or rerun) for the rest.
+  pipeline::RunOutcome run_from_start(pipeline::RunOutcome (pipeline::Session::*fn)());
+
+  QThread thread_;
+  QObject* context_;  // lives on thread_: queued lambdas run there
+  std::mutex mutex_;  // guards session_ against pause/cancel from the UI thread
+  std::shared_ptr<pipeline::Session> session_;
+  QElapsedTimer since_report_;  // [ms] throttles progress reports
+  double fraction_ = 0.0;
+  std::string what_;
+  int pending_ = 0;  // commands queued and not finished (UI thread only)
+};
+
+}  // namespace agrimap::workbench
