@@ -9,6 +9,7 @@
 #include "io/export.h"
 #include "pipeline/exportable.h"
 #include "pipeline/hash.h"
+#include "pipeline/param_json.h"
 #include "pipeline/project.h"
 #include "pipeline/registry.h"
 #include "report.h"
@@ -135,6 +136,15 @@ int run_command(const RunOptions& opt) {
   std::error_code ec;
   fs::create_directories(opt.out, ec);
   if (ec) return print_error(opt.out + ": cannot create output folder (" + ec.message() + ")"), 1;
+  std::vector<ReportInput> inputs;
+  if (!input.empty()) {
+    const auto hash = pipeline::hash_file(input);
+    inputs.push_back({input, hash.ok() ? "xxh3:" + pipeline::to_hex(*hash) : ""});
+  }
+  io::ExportProvenance provenance;
+  provenance.pipeline = def->id + "@" + std::to_string(def->version);
+  provenance.parameters_json = pipeline::values_to_json(session.params()).dump();
+  for (const auto& in : inputs) provenance.input_hashes[in.path] = in.hash;
   std::vector<ReportProduct> written;
   int rc = 0;
   if (outcome.state == pipeline::RunState::kDone) {
@@ -155,13 +165,15 @@ int run_command(const RunOptions& opt) {
         for (const auto& f : *files) written.push_back({name, f, it->second.type_name()});
         continue;
       }
-      auto path = io::export_product(it->second, name, opt.out);
-      if (!path.ok()) {
-        print_error(path.error());
+      auto paths = io::export_product_files(it->second, name, opt.out, provenance);
+      if (!paths.ok()) {
+        print_error(paths.error());
         rc = 1;
         continue;
       }
-      written.push_back({name, fs::path(*path).filename().string(), it->second.type_name()});
+      for (const auto& p : *paths) {
+        written.push_back({name, fs::path(p).filename().string(), it->second.type_name()});
+      }
     }
   }
   const auto hash = pipeline::hash_file(input);

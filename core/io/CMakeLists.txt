@@ -3,14 +3,21 @@
 find_package(rosbag_storage REQUIRED)  # catkin-style variables, no imported targets
 pkg_check_modules(ROS1 REQUIRED IMPORTED_TARGET rostime roscpp_serialization cpp_common)
 find_package(ZLIB REQUIRED)
+find_package(GDAL 3.6 CONFIG REQUIRED)  # GeoTIFF export; headers stay in geotiff_writer.cpp
+# ROS 2 bags: rosbag2 sqlite3 and MCAP chunks (zstd, lz4); headers stay in their .cpp files.
+pkg_check_modules(ROS2DEPS REQUIRED IMPORTED_TARGET sqlite3 libzstd)
 
 add_library(agrimap_io SHARED atomic_file.cpp cloud_dataset.cpp cloud_io.cpp dataset.cpp
   export.cpp file_key.cpp ros1_convert.cpp rosbag_dataset.cpp rosbag_writer.cpp
-  laser_log_dataset.cpp carmen_log.cpp breezyslam_dat.cpp las_reader.cpp las_dataset.cpp)
+  laser_log_dataset.cpp carmen_log.cpp breezyslam_dat.cpp las_reader.cpp las_dataset.cpp
+  provenance.cpp grid_map_io.cpp geotiff_writer.cpp trajectory_export.cpp
+  cdr_reader.cpp ros2_messages.cpp ros2_dataset.cpp rosbag2_sqlite.cpp mcap_records.cpp
+  mcap_dataset.cpp)
 target_include_directories(agrimap_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_include_directories(agrimap_io SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS})
 target_link_libraries(agrimap_io PUBLIC agrimap_model agrimap_pipeline PRIVATE ${PCL_IO_LIBRARIES}
-  ${rosbag_storage_LIBRARIES} PkgConfig::ROS1 ZLIB::ZLIB)
+  ${rosbag_storage_LIBRARIES} PkgConfig::ROS1 ZLIB::ZLIB GDAL::GDAL
+  PkgConfig::ROS2DEPS PkgConfig::LZ4)
 agrimap_set_warnings(agrimap_io)
 install(TARGETS agrimap_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
@@ -21,3 +28,38 @@ agrimap_add_test(io_rosbag_write_test SOURCES rosbag_write_test.cpp LIBS agrimap
 agrimap_add_test(io_las_test SOURCES las_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_laser_log_test SOURCES laser_log_test.cpp LIBS agrimap_io ZLIB::ZLIB)
 agrimap_add_test(io_dataset_test SOURCES dataset_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_export_test SOURCES export_test.cpp LIBS agrimap_io GDAL::GDAL)
+agrimap_add_test(io_ros2_bag_test SOURCES ros2_bag_test.cpp LIBS agrimap_io PkgConfig::ROS2DEPS PkgConfig::LZ4 ZLIB::ZLIB)
+agrimap_add_test(io_cdr_test SOURCES cdr_test.cpp LIBS agrimap_io)
+
+# libFuzzer harnesses for the hand-written parsers (CDR, MCAP, LAS, CARMEN). Needs clang:
+#   CC=clang-14 CXX=clang++-14 cmake -B build-fuzz -DAGRIMAP_FUZZ=ON ... && ninja fuzz_short
+# agrimap_io itself is then built with coverage and AddressSanitizer instrumentation.
+option(AGRIMAP_FUZZ "Build libFuzzer harnesses for the hand-written parsers (clang)" OFF)
+set(AGRIMAP_FUZZ_SECONDS 30 CACHE STRING "Run time of each harness in the fuzz_short target [s]")
+if(AGRIMAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AGRIMAP_FUZZ needs clang (e.g. CXX=clang++-14 with libclang-rt-14-dev)")
+  endif()
+  target_compile_options(agrimap_io PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer)
+  target_link_options(agrimap_io PRIVATE -fsanitize=address,undefined)
+  set(fuzz_runs)
+  foreach(f cdr mcap las carmen)
+    add_executable(fuzz_${f} fuzz/fuzz_${f}.cpp)
+    target_link_libraries(fuzz_${f} PRIVATE agrimap_io)
+    target_compile_options(fuzz_${f} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${f} PRIVATE -fsanitize=fuzzer,address,undefined)
+    set_target_properties(fuzz_${f} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+    agrimap_set_warnings(fuzz_${f})
+    # The corpus grows in the build tree; the checked-in seeds are read-only inputs.
+    list(APPEND fuzz_runs COMMAND ${CMAKE_COMMAND} -E make_directory
+         ${PROJECT_BINARY_DIR}/fuzz/corpus_${f}
+         COMMAND $<TARGET_FILE:fuzz_${f}> -max_total_time=${AGRIMAP_FUZZ_SECONDS}
+         -rss_limit_mb=2048 -timeout=10 ${PROJECT_BINARY_DIR}/fuzz/corpus_${f}
+         ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/${f})
+  endforeach()
+  add_custom_target(fuzz_short ${fuzz_runs} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz
+                    DEPENDS fuzz_cdr fuzz_mcap fuzz_las fuzz_carmen
+                    COMMENT "Running each parser fuzzer for ${AGRIMAP_FUZZ_SECONDS} s" VERBATIM)
+endif()

@@ -106,7 +106,8 @@ Expected<LaserLog> read_carmen_log(const std::string& path) {
       for (int k = 0; k < 5 && ok; ++k) ok = f.num(2 + k, &v[k]);
       ok = ok && f.num(9 + std::size_t(n), &m) && m >= 0 && m <= kMaxBeams;
       LaserScan scan;
-      const std::size_t beams = ok ? std::size_t(n) : 0, p = 10 + beams + std::size_t(m);
+      // Casting a negative or huge m is undefined: only when the checks above passed.
+      const std::size_t beams = ok ? std::size_t(n) : 0, p = 10 + beams + (ok ? std::size_t(m) : 0);
       ok = ok && read_ranges(f, 9, beams, &scan);
       double pose[12] = {};
       for (int k = 0; k < 12 && ok; ++k) ok = f.num(p + k, &pose[k]);

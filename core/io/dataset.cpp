@@ -8,6 +8,7 @@
 #include "io/cloud_dataset.h"
 #include "io/las_dataset.h"
 #include "io/laser_log_dataset.h"
+#include "io/ros2_dataset.h"
 #include "io/rosbag_dataset.h"
 #include "pipeline/hash.h"
 
@@ -90,11 +91,19 @@ Expected<std::shared_ptr<Dataset>> open_dataset(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) return Error{path + ": no such file"};
   std::string ext = std::filesystem::path(path).extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  // ROS 2: a rosbag2 folder, its metadata.yaml or a .db3; MCAP by magic or extension.
+  if (std::filesystem::is_directory(path, ec) ||
+      std::filesystem::path(path).filename() == "metadata.yaml" || ext == ".db3") {
+    return open_rosbag2(path);
+  }
   if (ext == ".pcd" || ext == ".ply" || ext == ".bin") return CloudFileDataset::open(path);
   // Content first: a ROS 1 bag starts with its version line whatever the file is called.
   char magic[13] = {};
   std::ifstream(path, std::ios::binary).read(magic, 12);
   if (std::string(magic) == "#ROSBAG V2.0" || ext == ".bag") return RosBagDataset::open(path);
+  if (std::string(magic, 8) == std::string("\x89MCAP0\r\n", 8) || ext == ".mcap") {
+    return open_mcap(path);
+  }
   if (std::string(magic, 4) == "LASF" || ext == ".las" || ext == ".laz") {
     return LasDataset::open(path);
   }

@@ -46,8 +46,9 @@ class Dataset {
 };
 
 // Opens by content and extension: .pcd .ply (PCL), .bin (KITTI), ROS 1 .bag (by its
-// "#ROSBAG V2.0" line or extension), LAS (LAZ refused), CARMEN .log/.log.gz, BreezySLAM
-// .dat. Errors name the file.
+// "#ROSBAG V2.0" line or extension), ROS 2 bags (a rosbag2 folder, its metadata.yaml or a
+// .db3: sqlite3 storage; MCAP by its magic or .mcap), LAS (LAZ refused), CARMEN
+// .log/.log.gz, BreezySLAM .dat. Errors name the file.
 Expected<std::shared_ptr<Dataset>> open_dataset(const std::string& path);
 
 // Presents the dataset to a pipeline: each pipeline input is bound to a stream (by `choices`

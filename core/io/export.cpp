@@ -3,28 +3,62 @@
 #include <filesystem>
 
 #include "io/cloud_io.h"
+#include "io/geotiff_writer.h"
+#include "io/grid_map_io.h"
 #include "io/rosbag_writer.h"
+#include "io/trajectory_export.h"
 #include "model/cloud.h"
 #include "model/laser_scan.h"
+#include "model/occupancy_grid.h"
+#include "model/trajectory.h"
 
 namespace agrimap::io {
 
-Expected<std::string> export_product(const pipeline::Product& product, const std::string& name,
-                                     const std::string& dir) {
-  const std::filesystem::path base = std::filesystem::path(dir) / name;
+Expected<std::vector<std::string>> export_product_files(const pipeline::Product& product,
+                                                        const std::string& name,
+                                                        const std::string& dir,
+                                                        const ExportProvenance& provenance) {
+  const std::string base = (std::filesystem::path(dir) / name).string();
   if (const auto* cloud = product.get<PointCloudFrame>()) {
-    const std::string path = base.string() + ".pcd";
+    const std::string path = base + ".pcd";
     if (auto s = write_cloud_file(path, *cloud); !s.ok()) return Error{s.error()};
-    return path;
+    return std::vector<std::string>{path};
   }
   if (const auto* scan = product.get<LaserScan>()) {  // a one-message ROS 1 bag on /scan
-    const std::string path = base.string() + ".bag";
+    const std::string path = base + ".bag";
     Ros1BagContent content;
     content.scans["/scan"].push_back(*scan);
     if (auto s = write_ros1_bag(path, content); !s.ok()) return Error{s.error()};
-    return path;
+    return std::vector<std::string>{path};
   }
-  return Error{"product '" + name + "' has no file writer yet (type " + product.type() + ")"};
+  if (const auto* grid = product.get<OccupancyGrid>()) {
+    auto files = write_nav2_map(*grid, base, provenance);
+    if (!files.ok()) return Error{"product '" + name + "': " + files.error()};
+    const std::string tif = base + ".tif";
+    if (auto s = write_geotiff(*grid, tif, provenance); !s.ok()) {
+      return Error{"product '" + name + "': " + s.error()};
+    }
+    files->push_back(tif);
+    return files;
+  }
+  if (const auto* trajectory = product.get<Trajectory>()) {
+    const std::string tum = base + ".tum", csv = base + ".csv";
+    if (auto s = write_tum_with_provenance(*trajectory, tum, provenance); !s.ok()) {
+      return Error{"product '" + name + "': " + s.error()};
+    }
+    if (auto s = write_trajectory_csv(*trajectory, csv); !s.ok()) {
+      return Error{"product '" + name + "': " + s.error()};
+    }
+    return std::vector<std::string>{tum, csv};
+  }
+  return Error{"product '" + name + "' has no file writer yet (type " + product.type_name() + ")"};
+}
+
+Expected<std::string> export_product(const pipeline::Product& product, const std::string& name,
+                                     const std::string& dir) {
+  auto files = export_product_files(product, name, dir);
+  if (!files.ok()) return Error{files.error()};
+  return files->front();
 }
 
 }  // namespace agrimap::io

@@ -15,7 +15,7 @@ target_include_directories(agrimap_pipeline PUBLIC ${PROJECT_BINARY_DIR}/generat
 agrimap_add_test(pipeline_project_test SOURCES project_test.cpp LIBS agrimap_pipeline)
 agrimap_add_test(pipeline_registry_test SOURCES registry_test.cpp LIBS agrimap_pipeline)
 if(AGRIMAP_BUILD_TESTS)
-  foreach(p good bad_version)
+  foreach(p good bad_version bad_abi)
     add_library(test_${p} MODULE testdata/${p}_plugin.cpp)
     target_link_libraries(test_${p} PRIVATE agrimap_pipeline)
     set_target_properties(test_${p} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY

@@ -58,6 +58,15 @@ bool PluginRegistry::load_file(const std::string& path) {
     dlclose(h);
     return false;
   }
+  using AbiFn = unsigned long long (*)();
+  auto abi = reinterpret_cast<AbiFn>(dlsym(h, "agrimap_plugin_abi"));
+  if (!abi || abi() != abi_signature()) {
+    failures_.push_back({path,
+                         "plugin was built against another agrimap (its type layouts "
+                         "differ): rebuild it"});
+    dlclose(h);
+    return false;
+  }
   std::unique_ptr<Plugin> plugin;
   try {
     plugin.reset(create());

@@ -17,6 +17,8 @@ TEST(Registry, LoadsGoodPluginsAndReportsBadOnesByPathAndReason) {
   fs::copy_file(built / "test_good.so", dir / "a_good.so", fs::copy_options::overwrite_existing);
   fs::copy_file(built / "test_bad_version.so", dir / "b_bad_version.so",
                 fs::copy_options::overwrite_existing);
+  fs::copy_file(built / "test_bad_abi.so", dir / "b_bad_abi.so",
+                fs::copy_options::overwrite_existing);
   std::ofstream(dir / "c_garbage.so") << "not an ELF file";
   std::ofstream(dir / "readme.txt") << "ignored: not a .so";
 
@@ -29,11 +31,13 @@ TEST(Registry, LoadsGoodPluginsAndReportsBadOnesByPathAndReason) {
   EXPECT_EQ(def->plugin_id, "test_good");
   EXPECT_EQ(def->params.size(), 1u);
 
-  ASSERT_EQ(registry.failures().size(), 2u);
-  EXPECT_EQ(registry.failures()[0].path, (dir / "b_bad_version.so").string());
-  EXPECT_EQ(registry.failures()[0].reason, "plugin API version 2, this agrimap needs 1");
-  EXPECT_EQ(registry.failures()[1].path, (dir / "c_garbage.so").string());
-  EXPECT_FALSE(registry.failures()[1].reason.empty());
+  ASSERT_EQ(registry.failures().size(), 3u);
+  EXPECT_EQ(registry.failures()[0].path, (dir / "b_bad_abi.so").string());
+  EXPECT_NE(registry.failures()[0].reason.find("rebuild it"), std::string::npos);
+  EXPECT_EQ(registry.failures()[1].path, (dir / "b_bad_version.so").string());
+  EXPECT_EQ(registry.failures()[1].reason, "plugin API version 2, this agrimap needs 1");
+  EXPECT_EQ(registry.failures()[2].path, (dir / "c_garbage.so").string());
+  EXPECT_FALSE(registry.failures()[2].reason.empty());
 
   // The same plugin twice is refused by id.
   EXPECT_FALSE(registry.load_file((dir / "a_good.so").string()));

@@ -1,0 +1,27 @@
+// CDR-encoded ROS 2 messages -> agrimap model products. The CDR is read into Debian's ROS 1
+// message structs (identical fields apart from the header's `seq`, which ROS 2 dropped) and
+// converted by the same ros1_convert code as the ROS 1 reader, so both give the same products.
+// Internal to agrimap_io.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "model/expected.h"
+#include "pipeline/context.h"
+#include "pipeline/product.h"
+
+namespace agrimap::io::ros2 {
+
+// "sensor_msgs/msg/LaserScan" -> "sensor_msgs/LaserScan" (the ROS 1 spelling agrimap lists).
+std::string ros1_type_name(const std::string& ros2_type);
+// True when decode() knows the type (LaserScan, PointCloud2, Odometry, Imu, NavSatFix).
+bool can_decode(const std::string& ros2_type);
+// Decodes one CDR message. `where` names the message in errors and warnings (non-finite
+// ranges, dropped points go to ctx.warn).
+Expected<pipeline::Product> decode(const std::string& ros2_type, const std::uint8_t* data,
+                                   std::size_t size, std::uint64_t key, const std::string& where,
+                                   pipeline::Context& ctx);
+
+}  // namespace agrimap::io::ros2

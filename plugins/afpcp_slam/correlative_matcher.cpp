@@ -1,0 +1,63 @@
+#include "correlative_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry2d.h"
+
+namespace agrimap::afpcp {
+
+double angular_search_step(double resolution, const std::vector<Eigen::Vector2d>& points) {
+  double d = resolution;
+  for (const auto& p : points) d = std::max(d, p.norm());
+  return std::acos(std::clamp(1.0 - resolution * resolution / (2.0 * d * d), -1.0, 1.0));
+}
+
+double match_score(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2d>& points,
+                   const Pose2& pose) {
+  if (points.empty()) return 0.0;
+  double sum = 0.0;
+  for (const auto& p : points) {
+    const Eigen::Vector2i c = grid.cell(transform(pose, p));
+    sum += grid.probability(c.x(), c.y());
+  }
+  return sum / static_cast<double>(points.size());
+}
+
+MatchResult match_correlative(const ProbabilityGrid& grid,
+                              const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
+                              const CorrelativeOptions& o) {
+  MatchResult best;
+  best.pose = initial;
+  if (points.empty() || grid.empty()) return best;
+  const double r = grid.resolution();
+  const double step = angular_search_step(r, points);
+  const int n_angles = static_cast<int>(std::ceil(o.angular_window / step));
+  const int n_cells = static_cast<int>(std::ceil(o.linear_window / r));
+  const double inv = 1.0 / static_cast<double>(points.size());
+  std::vector<Eigen::Vector2i> cells(points.size());
+  best.score = -1.0;
+  for (int a = -n_angles; a <= n_angles; ++a) {
+    const double dyaw = a * step;
+    const Pose2 rotated{initial.x, initial.y, wrap_angle(initial.yaw + dyaw)};
+    for (std::size_t i = 0; i < points.size(); ++i)
+      cells[i] = grid.cell(transform(rotated, points[i]));
+    for (int dy = -n_cells; dy <= n_cells; ++dy) {
+      for (int dx = -n_cells; dx <= n_cells; ++dx) {
+        double sum = 0.0;
+        for (const auto& c : cells) sum += grid.probability(c.x() + dx, c.y() + dy);
+        const double penalty =
+            std::hypot(dx * r, dy * r) * o.translation_cost + std::abs(dyaw) * o.rotation_cost;
+        const double score = sum * inv * std::exp(-penalty * penalty);
+        if (score > best.score) {
+          best.score = score;
+          best.pose = Pose2{initial.x + dx * r, initial.y + dy * r, rotated.yaw};
+        }
+      }
+    }
+  }
+  best.converged = true;
+  return best;
+}
+
+}  // namespace agrimap::afpcp

@@ -1,0 +1,141 @@
+#include "local_slam.h"
+
+#include <cmath>
+#include <unordered_set>
+
+#include "geometry2d.h"
+
+namespace agrimap::afpcp {
+namespace {
+
+constexpr std::size_t kMaxMatchPoints = 400;  // matching cost bound (Cartographer: adaptive)
+
+// Coarser voxels until at most kMaxMatchPoints remain.
+std::vector<Eigen::Vector2d> match_points_of(const std::vector<Eigen::Vector2d>& returns,
+                                             double resolution) {
+  double size = resolution;
+  std::vector<Eigen::Vector2d> out = voxel_filter(returns, size);
+  while (out.size() > kMaxMatchPoints && size < 2.0) {
+    size *= 1.5;
+    out = voxel_filter(returns, size);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::size_t product_bytes(const std::shared_ptr<const LocalSlamState>& state) {
+  if (!state) return 0;
+  std::size_t b = sizeof(LocalSlamState) + state->frames.size() * sizeof(FramePose) +
+                  state->nodes.size() * sizeof(Node);
+  for (int i : state->active) b += state->submaps[static_cast<std::size_t>(i)]->grid.bytes();
+  return b;
+}
+
+std::vector<Eigen::Vector2d> voxel_filter(const std::vector<Eigen::Vector2d>& points, double size) {
+  if (size <= 0.0) return points;
+  std::unordered_set<std::uint64_t> seen;
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : points) {
+    const auto cx = static_cast<std::int64_t>(std::floor(p.x() / size));
+    const auto cy = static_cast<std::int64_t>(std::floor(p.y() / size));
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffULL);
+    if (seen.insert(key).second) out.push_back(p);
+  }
+  return out;
+}
+
+RangeData range_data_from_scan(const LaserScan& scan, const LocalSlamOptions& o) {
+  RangeData rd;
+  const double lo = std::max(o.range_min, scan.range_min);
+  const double hi = scan.range_max > 0 ? std::min(o.range_max, scan.range_max) : o.range_max;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const double a = scan.angle(i);
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    const double r = scan.ranges[i];
+    if (std::isfinite(r) && r >= lo && r <= hi) {
+      rd.returns.push_back(r * dir);
+    } else if (!std::isnan(r) && !(r < lo) && o.missing_data_ray_length > 0.0) {
+      rd.misses.push_back(o.missing_data_ray_length * dir);  // +inf or beyond range_max
+    }
+  }
+  rd.returns = voxel_filter(rd.returns, o.voxel_size);
+  return rd;
+}
+
+LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
+                         const LaserScan& scan, const OdometryTrack& odometry,
+                         const LocalSlamOptions& o) {
+  auto next =
+      previous ? std::make_shared<LocalSlamState>(*previous) : std::make_shared<LocalSlamState>();
+  LocalSlamUpdate up;
+  auto rd = std::make_shared<const RangeData>(range_data_from_scan(scan, o));
+  auto pts = std::make_shared<const std::vector<Eigen::Vector2d>>(
+      match_points_of(rd->returns, o.resolution));
+
+  // Prediction: the previous pose moved by the odometry motion since the previous frame.
+  const Pose2 last = next->frames.empty() ? Pose2{} : next->frames.back().local_pose;
+  std::optional<Pose2> odom_now;
+  if (o.use_odometry && !odometry.empty()) odom_now = odometry.at(scan.stamp);
+  Pose2 predicted = last;
+  if (odom_now && next->last_odometry) {
+    predicted = compose(last, compose(inverse(*next->last_odometry), *odom_now));
+    up.odometry_used = true;
+  }
+  if (odom_now) next->last_odometry = odom_now;
+
+  up.pose = predicted;
+  if (!next->active.empty() && !pts->empty()) {
+    const Submap& target = *next->submaps[static_cast<std::size_t>(next->active.front())];
+    Pose2 initial = predicted;
+    if (o.online_correlative)
+      initial = match_correlative(target.grid, *pts, predicted, o.correlative).pose;
+    up.match = match_ceres(target.grid, *pts, predicted, initial, o.ceres);
+    up.pose = up.match.pose;
+    up.matched = true;
+    next->last_score = up.match.score;
+  }
+
+  // Motion filter.
+  const double dt = scan.stamp - next->last_insert_stamp;
+  const double dyaw = std::abs(angle_difference(up.pose.yaw, next->last_insert_pose.yaw));
+  up.inserted = next->nodes.empty() || dt >= o.motion_filter_time ||
+                distance(up.pose, next->last_insert_pose) >= o.motion_filter_distance ||
+                dyaw >= o.motion_filter_angle;
+  if (up.inserted && !rd->returns.empty()) {
+    if (next->active.empty() ||
+        next->submaps[static_cast<std::size_t>(next->active.back())]->insertions >=
+            o.scans_per_submap) {
+      auto fresh = std::make_shared<Submap>();
+      fresh->local_pose = up.pose;
+      fresh->grid = ProbabilityGrid(o.resolution);
+      next->submaps.push_back(fresh);
+      next->active.push_back(static_cast<int>(next->submaps.size()) - 1);
+    }
+    Node node{scan.stamp, up.pose, rd, pts, {}};
+    std::vector<int> still_active;
+    for (int i : next->active) {
+      auto copy = std::make_shared<Submap>(*next->submaps[static_cast<std::size_t>(i)]);
+      copy->grid.insert(*rd, up.pose, o.hit_probability, o.miss_probability);
+      ++copy->insertions;
+      copy->finished = copy->insertions >= 2 * o.scans_per_submap;
+      if (!copy->finished) still_active.push_back(i);
+      next->submaps[static_cast<std::size_t>(i)] = copy;
+      node.submaps.push_back(i);
+    }
+    next->active = still_active;
+    next->nodes.push_back(std::move(node));
+    next->last_insert_stamp = scan.stamp;
+    next->last_insert_pose = up.pose;
+  } else {
+    up.inserted = false;
+  }
+  next->frames.push_back({scan.stamp, up.pose, static_cast<int>(next->nodes.size()) - 1});
+  up.returns_local.reserve(rd->returns.size());
+  for (const auto& p : rd->returns) up.returns_local.push_back(transform(up.pose, p));
+  up.state = next;
+  return up;
+}
+
+}  // namespace agrimap::afpcp

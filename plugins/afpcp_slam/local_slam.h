@@ -1,0 +1,101 @@
+// Local SLAM, Cartographer-style (Hess et al. 2016, Sec. IV): scans are matched against the
+// older of two active probability-grid submaps (real-time correlative search, then the Ceres
+// matcher), the odometry motion is the prediction, and a motion filter decides which scans
+// are inserted. The state is an immutable value: add_scan() returns the next one, sharing
+// every finished submap and scan with the previous state.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "correlative_matcher.h"
+#include "deskew.h"
+#include "model/laser_scan.h"
+#include "probability_grid.h"
+
+namespace agrimap::afpcp {
+
+// A submap: its grid in the local SLAM frame and the pose of its first scan there.
+struct Submap {
+  Pose2 local_pose;  // T_local_submap [m, rad]
+  ProbabilityGrid grid;
+  int insertions = 0;
+  bool finished = false;  // no further insertions
+};
+
+// An inserted scan (a pose-graph node).
+struct Node {
+  double stamp = 0.0;                                                // [s]
+  Pose2 local_pose;                                                  // T_local_base
+  std::shared_ptr<const RangeData> range_data;                       // in the base frame
+  std::shared_ptr<const std::vector<Eigen::Vector2d>> match_points;  // sparser, base frame
+  std::vector<int> submaps;  // indices of the submaps it went into
+};
+
+// The pose of every frame, with the last node at or before it.
+struct FramePose {
+  double stamp = 0.0;  // [s]
+  Pose2 local_pose;    // T_local_base
+  int node = -1;       // index into nodes, -1 before the first
+};
+
+// Everything local SLAM knows after a frame.
+struct LocalSlamState {
+  std::vector<std::shared_ptr<const Submap>> submaps;  // all, in creation order
+  std::vector<int> active;                             // at most two, oldest first
+  std::vector<Node> nodes;
+  std::vector<FramePose> frames;
+  std::optional<Pose2> last_odometry;  // T_odom_base at the previous frame
+  double last_insert_stamp = 0.0;      // [s]
+  Pose2 last_insert_pose;              // T_local_base of the last node
+  double last_score = 0.0;             // of the last match
+};
+
+// The step's memory estimate: the active grids plus the scan list (finished submaps are
+// shared between frames and counted once by the cache's owner).
+std::size_t product_bytes(const std::shared_ptr<const LocalSlamState>& state);
+
+// Parameters of local SLAM (see config.h for their table entries).
+struct LocalSlamOptions {
+  double resolution = 0.05;                  // [m/cell]
+  double voxel_size = 0.025;                 // [m]
+  double range_min = 0.2, range_max = 15.0;  // [m] beams outside are no return
+  double missing_data_ray_length = 5.0;      // [m]
+  double hit_probability = 0.55, miss_probability = 0.49;
+  int scans_per_submap = 35;
+  bool use_odometry = true;
+  bool online_correlative = true;
+  CorrelativeOptions correlative;
+  CeresMatchOptions ceres;
+  double motion_filter_distance = 0.2;  // [m]
+  double motion_filter_angle = 0.0175;  // [rad]
+  double motion_filter_time = 5.0;      // [s]
+};
+
+// What add_scan did.
+struct LocalSlamUpdate {
+  std::shared_ptr<const LocalSlamState> state;
+  Pose2 pose;             // T_local_base of this scan
+  bool inserted = false;  // the motion filter let it into the submaps
+  bool matched = false;   // matched against a submap
+  MatchResult match;      // of the Ceres matcher
+  bool odometry_used = false;
+  std::vector<Eigen::Vector2d> returns_local;  // this scan's returns in the local frame [m]
+};
+
+// Beams with ranges in [range_min, range_max] become returns (voxel-filtered), others free
+// rays of missing_data_ray_length; points in the scan frame = base frame [m].
+RangeData range_data_from_scan(const LaserScan& scan, const LocalSlamOptions& options);
+
+// Voxel filter: one point per cell of `size` [m] (the first seen); size <= 0 keeps all.
+std::vector<Eigen::Vector2d> voxel_filter(const std::vector<Eigen::Vector2d>& points, double size);
+
+// One frame of local SLAM; `previous` may be null (first frame). `odometry` T_odom_base
+// samples around the scan (may be empty).
+LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
+                         const LaserScan& scan, const OdometryTrack& odometry,
+                         const LocalSlamOptions& options);
+
+}  // namespace agrimap::afpcp

@@ -1,0 +1,64 @@
+// Global SLAM over local SLAM's output (Hess et al. 2016, Sec. V): a pose graph of submaps and
+// nodes with intra-submap constraints from local SLAM, loop closures found by branch and bound
+// on finished submaps, and a sparse pose adjustment solved with Ceres (Huber loss on loop
+// closures). Poses are T_map_base / T_map_submap [m, rad] in the optimised map frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fast_correlative_matcher.h"
+#include "local_slam.h"
+#include "model/occupancy_grid.h"
+#include "pipeline/context.h"
+
+namespace agrimap::afpcp {
+
+// A relative pose T_submap_node measured by local SLAM or a loop closure.
+struct Constraint {
+  int submap = 0, node = 0;
+  Pose2 relative;      // T_submap_node
+  bool loop = false;   // from loop closure (robust loss)
+  double score = 0.0;  // matcher score of a loop closure
+};
+
+struct GlobalSlamOptions {
+  bool loop_closure = true;
+  BranchAndBoundOptions search;
+  CeresMatchOptions refine;   // Ceres refinement of each loop closure
+  double max_distance = 8.0;  // [m] node to submap origin for a search
+  int branch_depth = 7;
+  int node_stride = 3;
+  double translation_weight = 100.0;  // [1/m]
+  double rotation_weight = 100.0;     // [1/rad]
+  double huber_scale = 1.0;
+  int iterations = 50;
+};
+
+// The optimised graph and the solver's status.
+struct PoseGraphResult {
+  std::vector<Pose2> node_poses;    // T_map_base per node
+  std::vector<Pose2> submap_poses;  // T_map_submap per submap
+  std::vector<Constraint> constraints;
+  int loop_closures = 0;
+  bool converged = false;
+  double initial_cost = 0.0, final_cost = 0.0;
+  std::vector<std::string> warnings;
+};
+
+// Builds and solves the graph; reports progress and honours cancel through `ctx`. Without
+// loop closure (or with none found) the poses are local SLAM's.
+PoseGraphResult optimize_pose_graph(const LocalSlamState& state, const GlobalSlamOptions& options,
+                                    pipeline::Context& ctx);
+
+// Every frame's pose in the map frame: its last node's correction applied to its local pose.
+Trajectory assemble_trajectory(const LocalSlamState& state, const PoseGraphResult& graph);
+
+// All node scans re-inserted at their optimised poses into one grid of `resolution` [m].
+OccupancyGrid assemble_map(const LocalSlamState& state, const PoseGraphResult& graph,
+                           double resolution, double hit_probability, double miss_probability,
+                           pipeline::Context& ctx);
+
+std::size_t product_bytes(const PoseGraphResult& graph);
+
+}  // namespace agrimap::afpcp
