@@ -4,7 +4,7 @@ agrimap_add_plugin(afpcp_slam
   SOURCES plugin.cpp
   LIBRARY_SOURCES config.cpp cloud_stages.cpp deskew.cpp probability_grid.cpp
                   correlative_matcher.cpp ceres_matcher.cpp local_slam.cpp
-                  fast_correlative_matcher.cpp pose_graph.cpp slam_export.cpp pipelines.cpp
+                  fast_correlative_matcher.cpp pose_graph.cpp pipelines.cpp
   LIBS Ceres::ceres
   TESTS cloud_stages_test.cpp deskew_test.cpp matcher_test.cpp pipelines_test.cpp pose_graph_test.cpp
         greenhouse_e2e_test.cpp)

@@ -1,13 +1,11 @@
 #include "pipelines.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "cloud_stages.h"
 #include "deskew.h"
 #include "model/cloud.h"
 #include "model/laser_scan.h"
-#include "slam_export.h"
 
 namespace agrimap::afpcp {
 
@@ -137,14 +135,10 @@ std::string run_map(const Config& c, StepIO& io, Context& ctx) {
   const auto& trajectory = io.require<Trajectory>("trajectory");
   OccupancyGrid map =
       assemble_map(*state, graph, c.map_resolution, c.hit_probability, c.miss_probability, ctx);
-  std::ostringstream report;
-  report << "{\n  \"frames\": " << state->frames.size() << ",\n  \"nodes\": " << state->nodes.size()
-         << ",\n  \"submaps\": " << state->submaps.size()
-         << ",\n  \"loop_closures\": " << graph.loop_closures
-         << ",\n  \"optimizer_converged\": " << (graph.converged ? "true" : "false")
-         << ",\n  \"path_length_m\": " << trajectory.path_length() << "\n}\n";
-  io.output("slam_export",
-            pipeline::ExportablePtr(std::make_shared<SlamExport>(trajectory, map, report.str())));
+  ctx.info(std::to_string(state->frames.size()) + " frames, " +
+           std::to_string(graph.loop_closures) + " loop closures, optimiser " +
+           (graph.converged ? "converged" : "did not converge") + ", path " +
+           std::to_string(trajectory.path_length()) + " m");
   io.output("map", std::move(map));
   return {};
 }
@@ -180,11 +174,11 @@ void add_slam_steps(PipelineBuilder<Config>& b) {
           1,
           StepKind::kBatch,
           {"local_state", "pose_graph", "trajectory"},
-          {"map", "slam_export"},
+          {"map"},
           false,
-          "The optimised occupancy grid and the export bundle."},
+          "The optimised occupancy grid."},
          run_map);
-  b.exports({"slam_export"});
+  b.exports({"trajectory", "map"});  // TUM + CSV; PGM + Nav2 YAML + GeoTIFF
 }
 
 InputSpec odometry_input(bool optional) {
