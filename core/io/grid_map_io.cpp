@@ -96,13 +96,7 @@ Expected<GreyImage> read_pgm(const std::string& path) {
 std::string format_nav2_yaml(const OccupancyGrid& grid, const std::string& image,
                              const ExportProvenance& provenance) {
   std::string s;
-  const std::string lines = provenance_lines(provenance);
-  std::size_t start = 0;
-  while (start < lines.size()) {
-    const std::size_t end = lines.find('\n', start);
-    s += "# " + lines.substr(start, end - start) + "\n";
-    start = end == std::string::npos ? lines.size() : end + 1;
-  }
+  s += provenance_comments(provenance, "# ");
   s += "image: " + image + "\nresolution: ";
   append_number(&s, grid.resolution());
   s += "\norigin: [";

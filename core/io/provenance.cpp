@@ -27,4 +27,16 @@ std::string provenance_lines(const ExportProvenance& p) {
   return s;
 }
 
+std::string provenance_comments(const ExportProvenance& provenance, const std::string& marker) {
+  const std::string lines = provenance_lines(provenance);
+  std::string out;
+  std::size_t start = 0;
+  while (start < lines.size()) {
+    const std::size_t end = lines.find('\n', start);
+    out += marker + lines.substr(start, end - start) + "\n";
+    start = end == std::string::npos ? lines.size() : end + 1;
+  }
+  return out;
+}
+
 }  // namespace agrimap::io

@@ -17,5 +17,7 @@ struct ExportProvenance {
 // The provenance as "key: value" lines (no comment marker), one line per item: the JSON is
 // flattened to one line, hashes are "path=hash" pairs. Empty fields are left out.
 std::string provenance_lines(const ExportProvenance& provenance);
+// The same lines, each behind `marker` ("# " for YAML and TUM comments).
+std::string provenance_comments(const ExportProvenance& provenance, const std::string& marker);
 
 }  // namespace agrimap::io

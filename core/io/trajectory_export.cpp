@@ -38,13 +38,7 @@ Status write_trajectory_csv(const Trajectory& trajectory, const std::string& pat
 Status write_tum_with_provenance(const Trajectory& trajectory, const std::string& path,
                                  const ExportProvenance& provenance) {
   std::string text;
-  const std::string lines = provenance_lines(provenance);
-  std::size_t start = 0;
-  while (start < lines.size()) {
-    const std::size_t end = lines.find('\n', start);
-    text += "# " + lines.substr(start, end - start) + "\n";
-    start = end == std::string::npos ? lines.size() : end + 1;
-  }
+  text += provenance_comments(provenance, "# ");
   text += "# frame " + trajectory.frame_id + " body " + trajectory.child_frame_id + "\n";
   return write_file_atomically(path, text + format_tum(trajectory));
 }
