@@ -1,6 +1,7 @@
 #include "io/cloud_io.h"
 
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
@@ -14,6 +15,10 @@
 
 namespace agrimap::io {
 namespace {
+
+// PCL prints its diagnostics ("Failed to find match for field 'ring'", header complaints) to
+// stderr; agrimap reports every failure itself, with the file's name, so PCL stays quiet.
+void quiet_pcl() { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
 
 std::string lower_ext(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
@@ -55,6 +60,7 @@ Status check_pcd(const std::string& path, pcl::PCLPointCloud2& header) {
 }  // namespace
 
 Expected<PointCloudFrame> read_cloud_file(const std::string& path, std::size_t* dropped) {
+  quiet_pcl();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return Error{path + ": no such file"};
   const std::string ext = lower_ext(path);
@@ -134,6 +140,7 @@ Expected<PointCloudFrame> read_kitti_bin(const std::string& path) {
 }
 
 Status write_cloud_file(const std::string& path, const PointCloudFrame& frame) {
+  quiet_pcl();
   if (!frame.cloud) return Error{path + ": no cloud to write"};
   const std::string ext = lower_ext(path);
   if (ext != ".pcd" && ext != ".ply") {
