@@ -5,7 +5,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/install-deps.sh
-export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/agrimap-ccache}"
+export CCACHE_DIR="${CCACHE_DIR:-${HOME:-/root}/.cache/agrimap-ccache}"
 # Paths relative to the checkout, so that another clone of the same sources hits the cache.
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 jobs="$(nproc 2>/dev/null || echo 2)"
