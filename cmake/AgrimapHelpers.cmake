@@ -22,6 +22,7 @@ function(agrimap_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     AGRIMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AGRIMAP_BINARY_DIR="${PROJECT_BINARY_DIR}"

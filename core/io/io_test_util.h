@@ -9,11 +9,11 @@
 #include <iterator>
 #include <string>
 
+#include "test_files.h"
+
 namespace agrimap::io::test {
 
-inline std::string shared_data(const std::string& relative) {
-  return std::string(AGRIMAP_SHARED_DATA_DIR) + "/" + relative;
-}
+using agrimap::test::shared_data;
 
 // Skips the test only when the whole shared data folder is absent (an outside checkout).
 #define AGRIMAP_REQUIRE_SHARED_DATA()                                                 \
@@ -21,10 +21,7 @@ inline std::string shared_data(const std::string& relative) {
     GTEST_SKIP() << "shared data folder " << AGRIMAP_SHARED_DATA_DIR << " is absent"; \
   }
 
-inline std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+inline std::string read_bytes(const std::string& path) { return agrimap::test::read_bytes(path); }
 
 inline std::string temp_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /

@@ -4,14 +4,13 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "greenhouse_pipeline.h"
 #include "io/dataset.h"
 #include "model/cloud.h"
 #include "pipeline/exportable.h"
 #include "pipeline/session.h"
+#include "test_files.h"
 
 namespace agrisim {
 namespace {
@@ -19,19 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 using agrimap::pipeline::Context;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("agrisim_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return agrimap::test::scratch_dir("agrisim", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return agrimap::test::read_bytes(p); }
 
 // Runs the pipeline for `duration` seconds of driving and writes the recording.
 fs::path simulate(const std::string& name, double duration, int seed) {

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_files.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -26,18 +28,10 @@ const std::string kCli = std::string(AGRIMAP_BINARY_DIR) + "/bin/agrimap-cli";
 const std::string kData = AGRIMAP_SHARED_DATA_DIR;
 
 fs::path scratch(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("agrimap_cli_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return agrimap::test::scratch_dir("agrimap_cli_test", name);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return agrimap::test::read_bytes(p); }
 
 Result run(const std::string& args) {
   const fs::path err = scratch("stderr") / "err.txt";
