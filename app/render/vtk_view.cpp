@@ -2,6 +2,9 @@
 // vtk_view_gl.cpp.
 #include "render/vtk_view.h"
 
+#include <QCoreApplication>
+#include <QSurfaceFormat>
+
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
@@ -17,6 +20,19 @@
 #include "render/vtk_view_impl.h"
 
 namespace agrimap::render {
+
+void set_default_surface_format() {
+  QSurfaceFormat f;
+  f.setRenderableType(QSurfaceFormat::OpenGL);
+  f.setVersion(3, 2);
+  f.setProfile(QSurfaceFormat::CoreProfile);
+  f.setSamples(0);
+  f.setDepthBufferSize(24);
+  f.setStencilBufferSize(8);
+  f.setAlphaBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(f);
+  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+}
 namespace {
 
 Rgb8 to_rgb8(const QColor& c) {

@@ -24,6 +24,10 @@ class vtkObject;
 
 namespace agrimap::render {
 
+// The default OpenGL surface VTK needs (3.2 core, no multisampling: software GL draws about
+// twice as fast without it) and shared contexts. Call before constructing QApplication.
+void set_default_surface_format();
+
 class Layer;
 
 class VtkView : public QOpenGLWidget {

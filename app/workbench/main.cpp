@@ -1,32 +1,17 @@
 // agrimap: the Qt6 workbench. See command_line.h for the options.
 #include <QApplication>
 #include <QLibraryInfo>
-#include <QSurfaceFormat>
 #include <QTimer>
 #include <QTranslator>
 #include <cstdio>
 
 #include "pipeline/registry.h"
+#include "render/vtk_view.h"
 #include "workbench/command_line.h"
 #include "workbench/main_window.h"
 #include "workbench/startup_script.h"
 
 namespace {
-
-// Must run before QApplication: VTK needs a 3.2 core context, and multisampling off keeps
-// software GL (llvmpipe) at about twice the frame rate.
-void set_default_gl_format() {
-  QSurfaceFormat f;
-  f.setRenderableType(QSurfaceFormat::OpenGL);
-  f.setVersion(3, 2);
-  f.setProfile(QSurfaceFormat::CoreProfile);
-  f.setSamples(0);
-  f.setDepthBufferSize(24);
-  f.setStencilBufferSize(8);
-  f.setAlphaBufferSize(8);
-  QSurfaceFormat::setDefaultFormat(f);
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-}
 
 // Our strings from the embedded .qm files, Qt's own (dialog buttons) from Qt's folder.
 void install_translations(QApplication& app, const QString& lang) {
@@ -43,7 +28,7 @@ void install_translations(QApplication& app, const QString& lang) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  set_default_gl_format();
+  agrimap::render::set_default_surface_format();  // before QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("agrimap");
   QApplication::setApplicationVersion(AGRIMAP_VERSION);

@@ -1,23 +1,14 @@
 // Runs every GUI test class in one QApplication (one OpenGL setup, one X connection).
 #include <QApplication>
-#include <QSurfaceFormat>
 #include <QTest>
 #include <memory>
 #include <vector>
 
 #include "gui_test_classes.h"
+#include "render/vtk_view.h"
 
 int main(int argc, char** argv) {
-  // The same GL setup as the workbench's main(): before QApplication.
-  QSurfaceFormat f;
-  f.setVersion(3, 2);
-  f.setProfile(QSurfaceFormat::CoreProfile);
-  f.setSamples(0);
-  f.setDepthBufferSize(24);
-  f.setStencilBufferSize(8);
-  f.setAlphaBufferSize(8);
-  QSurfaceFormat::setDefaultFormat(f);
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  agrimap::render::set_default_surface_format();  // as the workbench does
   QApplication app(argc, argv);
 
   int failed = 0;
