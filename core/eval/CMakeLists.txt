@@ -5,7 +5,6 @@ add_library(agrimap_eval SHARED
   alignment.cpp
   pairs.cpp
   trajectory.cpp
-  text_fields.cpp
   relative_error.cpp
   crop_row.cpp
   grid_labels.cpp

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "eval/text_fields.h"
 #include "eval/trajectory.h"
+#include "model/text_fields.h"
 
 namespace agrimap::eval {
 namespace {

@@ -7,7 +7,7 @@ find_package(GDAL 3.6 CONFIG REQUIRED)  # GeoTIFF export; headers stay in geotif
 # ROS 2 bags: rosbag2 sqlite3 and MCAP chunks (zstd, lz4); headers stay in their .cpp files.
 pkg_check_modules(ROS2DEPS REQUIRED IMPORTED_TARGET sqlite3 libzstd)
 
-add_library(agrimap_io SHARED atomic_file.cpp cloud_dataset.cpp cloud_io.cpp dataset.cpp
+add_library(agrimap_io SHARED cloud_dataset.cpp cloud_io.cpp dataset.cpp
   export.cpp file_key.cpp ros1_convert.cpp rosbag_dataset.cpp rosbag_writer.cpp
   laser_log_dataset.cpp carmen_log.cpp breezyslam_dat.cpp las_reader.cpp las_dataset.cpp
   provenance.cpp grid_map_io.cpp geotiff_writer.cpp trajectory_export.cpp

@@ -1,18 +1,11 @@
-// Write-then-rename, so that a failed save never destroys the previous file.
+// Write-then-rename for every writer in core/io; implemented in core/model/atomic_file.h.
 #pragma once
 
-#include <functional>
-#include <string>
-
-#include "model/expected.h"
+#include "model/atomic_file.h"
 
 namespace agrimap::io {
 
-// Calls `write(tmp_path)` for a temporary path beside `path`, then renames it over `path`.
-// On any failure the temporary file is removed and `path` is left as it was.
-Status write_atomically(const std::string& path,
-                        const std::function<Status(const std::string& tmp_path)>& write);
-// Convenience for text and binary blobs.
-Status write_file_atomically(const std::string& path, const std::string& bytes);
+using agrimap::write_atomically;
+using agrimap::write_file_atomically;
 
 }  // namespace agrimap::io

@@ -1,5 +1,5 @@
-add_library(agrimap_model SHARED model.cpp trajectory.cpp occupancy_grid.cpp laser_scan.cpp
-  odometry.cpp transform_tree.cpp)
+add_library(agrimap_model SHARED model.cpp atomic_file.cpp text_fields.cpp trajectory.cpp
+  occupancy_grid.cpp laser_scan.cpp odometry.cpp transform_tree.cpp)
 target_include_directories(agrimap_model PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_include_directories(agrimap_model SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(agrimap_model PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES})

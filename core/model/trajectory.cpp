@@ -1,5 +1,8 @@
 #include "model/trajectory.h"
 
+#include "model/atomic_file.h"
+#include "model/text_fields.h"
+
 #include <unistd.h>
 
 #include <Eigen/SVD>
@@ -15,49 +18,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Splits a line on spaces, tabs and commas and parses every field as a finite double.
-// Returns false and the offending field when one does not parse.
-bool parse_numbers(const std::string& line, std::vector<double>* out, std::string* bad) {
-  out->clear();
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() &&
-           (line[i] == ' ' || line[i] == '\t' || line[i] == ',' || line[i] == '\r')) {
-      ++i;
-    }
-    if (i >= line.size()) break;
-    std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != ',' &&
-           line[j] != '\r') {
-      ++j;
-    }
-    double value = 0.0;
-    const char* first = line.data() + i;
-    const char* last = line.data() + j;
-    if (*first == '+') ++first;  // from_chars rejects a leading '+'
-    const auto [ptr, ec] = std::from_chars(first, last, value);
-    if (ec != std::errc() || ptr != last || !std::isfinite(value)) {
-      *bad = line.substr(i, j - i);
-      return false;
-    }
-    out->push_back(value);
-    i = j;
-  }
-  return true;
-}
-
-// Removes a trailing '#' comment.
-std::string strip_comment(const std::string& line) {
-  const auto hash = line.find('#');
-  return hash == std::string::npos ? line : line.substr(0, hash);
-}
-
-void append_number(std::string* s, double v) {
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v);
-  s->append(buf, ec == std::errc() ? ptr : buf);
-}
-
 Expected<std::string> read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{"cannot open '" + path + "' for reading"};
@@ -65,30 +25,6 @@ Expected<std::string> read_text(const std::string& path) {
   s << in.rdbuf();
   if (in.bad()) return Error{"read error in '" + path + "'"};
   return s.str();
-}
-
-// Temporary file in the destination folder, then rename: readers never see half a file.
-Status write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Error{"cannot open '" + tmp + "' for writing"};
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      return Error{"write error in '" + tmp + "'"};
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    return Error{"cannot rename '" + tmp + "' to '" + path + "': " + ec.message()};
-  }
-  return Status::Ok();
 }
 
 }  // namespace
@@ -149,7 +85,7 @@ Expected<Trajectory> parse_tum(const std::string& text, const std::string& sourc
   std::vector<double> v;
   for (int line_no = 1; std::getline(in, line); ++line_no) {
     const std::string where = source_name + ":" + std::to_string(line_no) + ": ";
-    if (!parse_numbers(strip_comment(line), &v, &bad)) {
+    if (!parse_number_fields(line, &v, &bad)) {
       return Error{where + "'" + bad + "' is not a finite number"};
     }
     if (v.empty()) continue;
@@ -178,7 +114,7 @@ std::string format_tum(const Trajectory& trajectory) {
     const double values[8] = {p.stamp, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
     for (int i = 0; i < 8; ++i) {
       if (i) s += ' ';
-      append_number(&s, values[i]);
+      s += format_number(values[i]);
     }
     s += '\n';
   }
@@ -186,7 +122,7 @@ std::string format_tum(const Trajectory& trajectory) {
 }
 
 Status write_tum(const Trajectory& trajectory, const std::string& path) {
-  return write_atomically(path, format_tum(trajectory));
+  return write_file_atomically(path, format_tum(trajectory));
 }
 
 Expected<Trajectory> parse_kitti(const std::string& text, const std::string& source_name) {
@@ -196,7 +132,7 @@ Expected<Trajectory> parse_kitti(const std::string& text, const std::string& sou
   std::vector<double> v;
   for (int line_no = 1; std::getline(in, line); ++line_no) {
     const std::string where = source_name + ":" + std::to_string(line_no) + ": ";
-    if (!parse_numbers(line, &v, &bad)) {
+    if (!parse_number_fields(line, &v, &bad, /*comments=*/false)) {
       return Error{where + "'" + bad + "' is not a finite number"};
     }
     if (v.empty()) continue;
@@ -229,7 +165,7 @@ std::string format_kitti(const Trajectory& trajectory) {
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 4; ++c) {
         if (r || c) s += ' ';
-        append_number(&s, M(r, c));
+        s += format_number(M(r, c));
       }
     }
     s += '\n';
@@ -238,7 +174,7 @@ std::string format_kitti(const Trajectory& trajectory) {
 }
 
 Status write_kitti(const Trajectory& trajectory, const std::string& path) {
-  return write_atomically(path, format_kitti(trajectory));
+  return write_file_atomically(path, format_kitti(trajectory));
 }
 
 }  // namespace agrimap

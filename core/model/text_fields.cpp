@@ -1,20 +1,21 @@
-#include "eval/text_fields.h"
+#include "model/text_fields.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <system_error>
 
-namespace agrimap::eval {
+namespace agrimap {
 namespace {
 
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r'; }
 
 }  // namespace
 
-bool parse_number_fields(const std::string& line, std::vector<double>* out, std::string* bad) {
+bool parse_number_fields(const std::string& line, std::vector<double>* out, std::string* bad,
+                         bool comments) {
   out->clear();
-  const std::size_t end = std::min(line.find('#'), line.size());
+  const std::size_t end = comments ? std::min(line.find('#'), line.size()) : line.size();
   std::size_t i = 0;
   while (i < end) {
     while (i < end && is_separator(line[i])) ++i;
@@ -42,4 +43,4 @@ std::string format_number(double value) {
   return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
 }
 
-}  // namespace agrimap::eval
+}  // namespace agrimap

@@ -1,4 +1,4 @@
-#include "io/atomic_file.h"
+#include "model/atomic_file.h"
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
-namespace agrimap::io {
+namespace agrimap {
 
 Status write_atomically(const std::string& path,
                         const std::function<Status(const std::string& tmp_path)>& write) {
@@ -41,4 +41,4 @@ Status write_file_atomically(const std::string& path, const std::string& bytes) 
   });
 }
 
-}  // namespace agrimap::io
+}  // namespace agrimap
