@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/registry.h"
+
 namespace agrimap::cli {
 
 struct RunOptions {
@@ -30,6 +32,9 @@ int plugins_command(bool json);
 int eval_traj_command(const EvalTrajOptions& options);
 int info_command(const std::string& path, bool json);
 int run_command(const RunOptions& options);
+
+// One warning line on stderr per plugin that failed to load (path and reason).
+void warn_plugin_failures(const pipeline::PluginRegistry& registry);
 
 // One-line error on stderr: "agrimap-cli: error: <message>".
 void print_error(const std::string& message);

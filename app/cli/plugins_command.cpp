@@ -38,11 +38,15 @@ int plugins_command(bool json) {
                   << p->params.size() << " parameters)\n";
       }
     }
-    for (const auto& f : registry.failures()) {
-      std::cerr << "agrimap-cli: warning: plugin " << f.path << " not loaded: " << f.reason << "\n";
-    }
+    warn_plugin_failures(registry);
   }
   return 0;
+}
+
+void warn_plugin_failures(const pipeline::PluginRegistry& registry) {
+  for (const auto& f : registry.failures()) {
+    std::cerr << "agrimap-cli: warning: plugin " << f.path << " not loaded: " << f.reason << "\n";
+  }
 }
 
 void print_error(const std::string& message) {

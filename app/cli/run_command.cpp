@@ -56,9 +56,7 @@ std::map<std::string, std::string> parse_streams(const std::vector<std::string>&
 int run_command(const RunOptions& opt) {
   pipeline::PluginRegistry registry;
   registry.load_directory(pipeline::default_plugin_dir());
-  for (const auto& f : registry.failures()) {
-    std::cerr << "agrimap-cli: warning: plugin " << f.path << " not loaded: " << f.reason << "\n";
-  }
+  warn_plugin_failures(registry);
   auto lookup = [&](const std::string& id) { return registry.find_pipeline(id); };
 
   std::shared_ptr<const pipeline::PipelineDef> def;
