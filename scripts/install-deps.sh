@@ -20,6 +20,8 @@ PACKAGES=(
   # tests
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth x11-utils imagemagick
   python3 python3-numpy nlohmann-json3-dev libcli11-dev libxxhash-dev
+  # map YAML (Nav2 map_server files)
+  libyaml-cpp-dev
 )
 
 missing=()

@@ -6,14 +6,10 @@
 
 #include "commands.h"
 #include "eval/trajectory.h"
+#include "eval_inputs.h"
 
 namespace agrimap::cli {
 namespace {
-
-nlohmann::json stats_json(const eval::Statistics& s) {
-  return {{"max", s.max}, {"mean", s.mean}, {"median", s.median}, {"rmse", s.rmse},
-          {"std", s.std}, {"min", s.min},   {"count", s.count}};
-}
 
 void print_stats(const char* what, const char* unit, const eval::Statistics& s) {
   std::printf("%-18s max %.4f  mean %.4f  median %.4f  rmse %.4f  std %.4f  min %.4f %s (n=%zu)\n",
@@ -70,7 +66,7 @@ int eval_traj_command(const EvalTrajOptions& o) {
   print_stats("APE rotation", "deg", ape->rotation);
   print_stats("RPE translation", "m", rpe->translation);
   print_stats("RPE rotation", "deg", rpe->rotation);
-  for (const auto& w : ape->warnings) std::cerr << "agrimap-cli: warning: " << w << "\n";
+  print_warnings(ape->warnings);
   return 0;
 }
 

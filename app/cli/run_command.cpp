@@ -51,6 +51,28 @@ std::map<std::string, std::string> parse_streams(const std::vector<std::string>&
   return out;
 }
 
+// The run as a project file beside `path`: inputs relative to its folder (with their content
+// hashes), streams, pipeline, every parameter value and the exports.
+Status save_project(const std::string& path, const pipeline::PipelineDef& def,
+                    const std::string& input, const std::map<std::string, std::string>& streams,
+                    const pipeline::ParamValues& values, const std::vector<std::string>& exports) {
+  pipeline::Project project;
+  project.file = path;
+  if (!input.empty()) {
+    const fs::path folder = fs::absolute(path).parent_path();
+    const auto hash = pipeline::hash_file(input);
+    if (!hash.ok()) return Error{hash.error()};
+    project.inputs.push_back({fs::absolute(input).lexically_relative(folder).string(),
+                              "xxh3:" + pipeline::to_hex(*hash)});
+  }
+  project.streams = streams;
+  project.pipeline_id = def.id;
+  project.pipeline_version = def.version;
+  project.parameters = values;
+  project.exports = exports;
+  return io::write_file_atomically(path, pipeline::project_to_text(project));
+}
+
 }  // namespace
 
 int run_command(const RunOptions& opt) {
@@ -189,6 +211,10 @@ int run_command(const RunOptions& opt) {
       return print_error("cancelled"), 130;
     default:
       return print_error(outcome.error.empty() ? "run did not finish" : outcome.error), 1;
+  }
+  if (!opt.save_project.empty()) {
+    auto s = save_project(opt.save_project, *def, input, streams, session.params(), exports);
+    if (!s.ok()) return print_error(s.error()), 1;
   }
   if (!opt.quiet) std::cerr << "agrimap-cli: wrote " << report_path << "\n";
   return rc;

@@ -6,18 +6,19 @@ find_package(ZLIB REQUIRED)
 find_package(GDAL 3.6 CONFIG REQUIRED)  # GeoTIFF export; headers stay in geotiff_writer.cpp
 # ROS 2 bags: rosbag2 sqlite3 and MCAP chunks (zstd, lz4); headers stay in their .cpp files.
 pkg_check_modules(ROS2DEPS REQUIRED IMPORTED_TARGET sqlite3 libzstd)
+find_package(yaml-cpp REQUIRED)  # Nav2 map YAML reading; headers stay in grid_map_io.cpp
 
 add_library(agrimap_io SHARED cloud_dataset.cpp cloud_io.cpp dataset.cpp
   export.cpp file_key.cpp ros1_convert.cpp rosbag_dataset.cpp rosbag_writer.cpp
   laser_log_dataset.cpp carmen_log.cpp breezyslam_dat.cpp las_reader.cpp las_dataset.cpp
   provenance.cpp grid_map_io.cpp geotiff_writer.cpp trajectory_export.cpp
   cdr_reader.cpp ros2_messages.cpp ros2_dataset.cpp rosbag2_sqlite.cpp mcap_records.cpp
-  mcap_dataset.cpp)
+  mcap_dataset.cpp geotiff_reader.cpp geojson.cpp)
 target_include_directories(agrimap_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_include_directories(agrimap_io SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS})
 target_link_libraries(agrimap_io PUBLIC agrimap_model agrimap_pipeline PRIVATE ${PCL_IO_LIBRARIES}
   ${rosbag_storage_LIBRARIES} PkgConfig::ROS1 ZLIB::ZLIB GDAL::GDAL
-  PkgConfig::ROS2DEPS PkgConfig::LZ4)
+  PkgConfig::ROS2DEPS PkgConfig::LZ4 yaml-cpp)
 agrimap_set_warnings(agrimap_io)
 install(TARGETS agrimap_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
@@ -31,6 +32,8 @@ agrimap_add_test(io_dataset_test SOURCES dataset_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_export_test SOURCES export_test.cpp LIBS agrimap_io GDAL::GDAL)
 agrimap_add_test(io_ros2_bag_test SOURCES ros2_bag_test.cpp LIBS agrimap_io PkgConfig::ROS2DEPS PkgConfig::LZ4 ZLIB::ZLIB)
 agrimap_add_test(io_cdr_test SOURCES cdr_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_geojson_test SOURCES geojson_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_map_read_test SOURCES grid_map_io_test.cpp geotiff_reader_test.cpp LIBS agrimap_io)
 
 # libFuzzer harnesses for the hand-written parsers (CDR, MCAP, LAS, CARMEN). Needs clang:
 #   CC=clang-14 CXX=clang++-14 cmake -B build-fuzz -DAGRIMAP_FUZZ=ON ... && ninja fuzz_short

@@ -2,12 +2,15 @@
 
 #include <filesystem>
 
+#include "io/atomic_file.h"
 #include "io/cloud_io.h"
+#include "io/geojson.h"
 #include "io/geotiff_writer.h"
 #include "io/grid_map_io.h"
 #include "io/rosbag_writer.h"
 #include "io/trajectory_export.h"
 #include "model/cloud.h"
+#include "model/lane_graph.h"
 #include "model/laser_scan.h"
 #include "model/occupancy_grid.h"
 #include "model/trajectory.h"
@@ -20,9 +23,12 @@ Expected<std::vector<std::string>> export_product_files(const pipeline::Product&
                                                         const ExportProvenance& provenance) {
   const std::string base = (std::filesystem::path(dir) / name).string();
   if (const auto* cloud = product.get<PointCloudFrame>()) {
-    const std::string path = base + ".pcd";
-    if (auto s = write_cloud_file(path, *cloud); !s.ok()) return Error{s.error()};
-    return std::vector<std::string>{path};
+    std::vector<std::string> files;
+    for (const char* ext : {".pcd", ".ply"}) {  // write_cloud_file picks the format by name
+      files.push_back(base + ext);
+      if (auto s = write_cloud_file(files.back(), *cloud); !s.ok()) return Error{s.error()};
+    }
+    return files;
   }
   if (const auto* scan = product.get<LaserScan>()) {  // a one-message ROS 1 bag on /scan
     const std::string path = base + ".bag";
@@ -42,14 +48,30 @@ Expected<std::vector<std::string>> export_product_files(const pipeline::Product&
     return files;
   }
   if (const auto* trajectory = product.get<Trajectory>()) {
-    const std::string tum = base + ".tum", csv = base + ".csv";
+    const std::string tum = base + ".tum", csv = base + ".csv", geojson = base + ".geojson";
     if (auto s = write_tum_with_provenance(*trajectory, tum, provenance); !s.ok()) {
       return Error{"product '" + name + "': " + s.error()};
     }
     if (auto s = write_trajectory_csv(*trajectory, csv); !s.ok()) {
       return Error{"product '" + name + "': " + s.error()};
     }
-    return std::vector<std::string>{tum, csv};
+    if (auto s = write_trajectory_geojson(*trajectory, geojson, provenance); !s.ok()) {
+      return Error{"product '" + name + "': " + s.error()};
+    }
+    return std::vector<std::string>{tum, csv, geojson};
+  }
+  if (const auto* graph = product.get<LaneGraph>()) {
+    const std::string geojson = base + ".geojson", nodes = base + "_nodes.csv",
+                      edges = base + "_edges.csv";
+    for (const auto& [path, text] :
+         {std::pair{geojson, format_lane_graph_geojson(*graph, provenance)},
+          std::pair{nodes, format_lane_nodes_csv(*graph)},
+          std::pair{edges, format_lane_edges_csv(*graph)}}) {
+      if (auto s = write_file_atomically(path, text); !s.ok()) {
+        return Error{"product '" + name + "': " + s.error()};
+      }
+    }
+    return std::vector<std::string>{geojson, nodes, edges};
   }
   return Error{"product '" + name + "' has no file writer yet (type " + product.type_name() + ")"};
 }

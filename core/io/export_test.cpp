@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "io/geojson.h"
 #include "io/geotiff_writer.h"
 #include "io/grid_map_io.h"
 #include "io/io_test_util.h"
@@ -202,7 +203,7 @@ TEST(Export, TrajectoryWritesTumAndCsv) {
       2.25, {4, 5, 6}, Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()))));
   auto files = export_product_files(pipeline::Product::make(t, 3), "traj", dir, {"", "p@1"});
   ASSERT_TRUE(files.ok()) << files.error();
-  ASSERT_EQ(files->size(), 2u);
+  ASSERT_EQ(files->size(), 3u);
   auto back = read_tum((*files)[0]);
   ASSERT_TRUE(back.ok()) << back.error();
   ASSERT_EQ(back->size(), 2u);
@@ -212,6 +213,11 @@ TEST(Export, TrajectoryWritesTumAndCsv) {
   const std::string csv = test::read_bytes((*files)[1]);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "stamp,x,y,z,qx,qy,qz,qw,yaw");
   EXPECT_NE(csv.find("\n1.5,1,2,3,0,0,0,1,0\n"), std::string::npos) << csv;
+  auto path = read_geojson_parts((*files)[2], "line");
+  ASSERT_TRUE(path.ok()) << path.error();
+  ASSERT_EQ(path->size(), 1u);
+  ASSERT_EQ((*path)[0].size(), 2u);
+  EXPECT_EQ((*path)[0][1], Eigen::Vector2d(4, 5));
   EXPECT_FALSE(export_product_files(pipeline::Product::make(42, 1), "n", dir).ok());
 }
 

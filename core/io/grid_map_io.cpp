@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <yaml-cpp/yaml.h>
+
 #include "io/atomic_file.h"
 
 namespace agrimap::io {
@@ -39,6 +41,49 @@ bool read_int(const std::string& d, std::size_t* p, int* v) {
   return true;
 }
 
+// Reads `key` of a YAML map as T; errors name the file and the key.
+template <typename T>
+Expected<T> yaml_value(const YAML::Node& root, const char* key, const std::string& path,
+                       const char* what) {
+  const YAML::Node node = root[key];
+  if (!node) return Error{path + ": missing key '" + key + "'"};
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    return Error{path + ": key '" + key + "' must be " + what};
+  }
+}
+
+Expected<Nav2MapParams> yaml_params(const YAML::Node& root, const std::string& path) {
+  Nav2MapParams p;
+  if (root["mode"]) {
+    auto mode = yaml_value<std::string>(root, "mode", path, "a string");
+    if (!mode.ok()) return Error{mode.error()};
+    if (*mode != "trinary" && *mode != "scale" && *mode != "raw") {
+      return Error{path + ": key 'mode' must be trinary, scale or raw, not '" + *mode + "'"};
+    }
+    p.mode = *mode;
+  }
+  if (root["negate"]) {
+    auto negate = yaml_value<int>(root, "negate", path, "0 or 1");
+    if (!negate.ok()) return Error{negate.error()};
+    if (*negate != 0 && *negate != 1) return Error{path + ": key 'negate' must be 0 or 1"};
+    p.negate = *negate == 1;
+  }
+  for (auto [key, value] : {std::pair{"occupied_thresh", &p.occupied_thresh},
+                            std::pair{"free_thresh", &p.free_thresh}}) {
+    if (!root[key]) continue;
+    auto v = yaml_value<double>(root, key, path, "a number");
+    if (!v.ok()) return Error{v.error()};
+    if (!(*v >= 0.0 && *v <= 1.0)) return Error{path + ": key '" + key + "' must be in 0..1"};
+    *value = *v;
+  }
+  if (p.mode == "scale" && !(p.free_thresh < p.occupied_thresh)) {
+    return Error{path + ": free_thresh must be below occupied_thresh in scale mode"};
+  }
+  return p;
+}
+
 }  // namespace
 
 std::uint8_t pgm_pixel(std::int8_t v) {
@@ -48,11 +93,16 @@ std::uint8_t pgm_pixel(std::int8_t v) {
   return kPgmUnknown;
 }
 
-std::int8_t nav2_occupancy(std::uint8_t pixel) {
-  const double occ = (255.0 - pixel) / 255.0;  // negate 0
-  if (occ > kNav2OccupiedThresh) return 100;
-  if (occ < kNav2FreeThresh) return 0;
-  return -1;
+std::int8_t nav2_occupancy(std::uint8_t pixel) { return nav2_occupancy(pixel, Nav2MapParams{}); }
+
+std::int8_t nav2_occupancy(std::uint8_t pixel, const Nav2MapParams& params) {
+  if (params.mode == "raw") return pixel <= 100 ? static_cast<std::int8_t>(pixel) : -1;
+  const double occ = (params.negate ? pixel : 255.0 - pixel) / 255.0;
+  if (occ > params.occupied_thresh) return 100;
+  if (occ < params.free_thresh) return 0;
+  if (params.mode != "scale") return -1;
+  const double ratio = (occ - params.free_thresh) / (params.occupied_thresh - params.free_thresh);
+  return static_cast<std::int8_t>(std::lround(ratio * 100.0));
 }
 
 Expected<std::string> format_pgm(const OccupancyGrid& grid) {
@@ -111,6 +161,51 @@ std::string format_nav2_yaml(const OccupancyGrid& grid, const std::string& image
   append_number(&s, kNav2FreeThresh);
   s += "\nmode: trinary\n";
   return s;
+}
+
+Expected<OccupancyGrid> read_nav2_map(const std::string& yaml_path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_path);
+  } catch (const YAML::BadFile&) {
+    return Error{yaml_path + ": cannot open"};
+  } catch (const YAML::Exception& e) {
+    return Error{yaml_path + ": not valid YAML (line " + std::to_string(e.mark.line + 1) + ")"};
+  }
+  if (!root.IsMap()) return Error{yaml_path + ": not a Nav2 map YAML (expected a mapping)"};
+  auto image = yaml_value<std::string>(root, "image", yaml_path, "a file name");
+  if (!image.ok()) return Error{image.error()};
+  auto resolution = yaml_value<double>(root, "resolution", yaml_path, "a number");
+  if (!resolution.ok()) return Error{resolution.error()};
+  if (!(*resolution > 0.0) || !std::isfinite(*resolution)) {
+    return Error{yaml_path + ": key 'resolution' must be positive"};
+  }
+  auto origin = yaml_value<std::vector<double>>(root, "origin", yaml_path, "[x, y, yaw]");
+  if (!origin.ok()) return Error{origin.error()};
+  if (origin->size() != 3) return Error{yaml_path + ": key 'origin' must be [x, y, yaw]"};
+  auto params = yaml_params(root, yaml_path);
+  if (!params.ok()) return Error{params.error()};
+
+  std::filesystem::path image_path(*image);
+  if (image_path.is_relative())
+    image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
+  auto pgm = read_pgm(image_path.string());
+  if (!pgm.ok()) return Error{yaml_path + ": image: " + pgm.error()};
+  GridGeometry g;
+  g.width = pgm->width;
+  g.height = pgm->height;
+  g.resolution = *resolution;
+  g.origin = Pose2{(*origin)[0], (*origin)[1], (*origin)[2]};
+  OccupancyGrid grid = OccupancyGrid::make(g);
+  for (int row = 0; row < g.height; ++row) {
+    const int cy = g.height - 1 - row;
+    for (int cx = 0; cx < g.width; ++cx) {
+      const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(g.width) +
+                            static_cast<std::size_t>(cx);
+      grid.at(cx, cy) = nav2_occupancy(pgm->pixels[i], *params);
+    }
+  }
+  return grid;
 }
 
 Expected<std::vector<std::string>> write_nav2_map(const OccupancyGrid& grid,

@@ -3,6 +3,8 @@
 //   occupied (value >= 65 %) -> 0 (black), free (value <= 19 %) -> 254 (white, the value
 //   Nav2's map_saver writes), unknown or in between -> 205.
 // Image row 0 is the top of the map (largest y), so grid rows are written last to first.
+// Reading takes any Nav2 map YAML (trinary, scale or raw mode, negate, its own thresholds)
+// with a PGM image; the YAML is parsed with yaml-cpp.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +36,19 @@ std::uint8_t pgm_pixel(std::int8_t occupancy);
 // 100, 0 or -1 (unknown).
 std::int8_t nav2_occupancy(std::uint8_t pixel);
 
+// How Nav2's map_server turns image pixels into occupancy (the keys of its map YAML).
+struct Nav2MapParams {
+  std::string mode = "trinary";  // trinary | scale | raw
+  bool negate = false;
+  double occupied_thresh = kNav2OccupiedThresh;
+  double free_thresh = kNav2FreeThresh;
+};
+// Occupancy of one grey pixel as Nav2 computes it: occ = (255 - p) / 255 (p when negated);
+// occ > occupied_thresh -> 100, occ < free_thresh -> 0, otherwise -1 in trinary mode and
+// the linear ratio between the thresholds (0..100) in scale mode; raw mode keeps p (0..100,
+// larger values unknown).
+std::int8_t nav2_occupancy(std::uint8_t pixel, const Nav2MapParams& params);
+
 // The grid as a P5 PGM image (bytes), flipped so the top row is the largest y.
 Expected<std::string> format_pgm(const OccupancyGrid& grid);
 // Reads a binary (P5) 8-bit PGM; comments in the header are skipped. Errors name the file.
@@ -42,6 +57,10 @@ Expected<GreyImage> read_pgm(const std::string& path);
 // provenance as leading '#' comment lines.
 std::string format_nav2_yaml(const OccupancyGrid& grid, const std::string& image,
                              const ExportProvenance& provenance);
+// Reads a Nav2 map YAML and its PGM image (path relative to the YAML unless absolute) into a
+// grid; the map is in frame "map". Errors name the file and the key (missing `image`,
+// `resolution` or `origin`, wrong types, unknown mode, thresholds outside 0..1).
+Expected<OccupancyGrid> read_nav2_map(const std::string& yaml_path);
 // Writes `<base>.pgm` and `<base>.yaml`, each atomically; returns both paths (pgm first).
 Expected<std::vector<std::string>> write_nav2_map(const OccupancyGrid& grid,
                                                   const std::string& base,

@@ -1,14 +1,11 @@
 // End-to-end tests of agrimap-cli as a user runs it: exit codes, one-line errors, JSON
 // listings, products and report.json.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
-#include "test_files.h"
+#include "cli_run.h"
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,34 +15,14 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Result {
-  int code;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using Result = agrimap::test::CliResult;
+using agrimap::test::kData;
 
-const std::string kCli = std::string(AGRIMAP_BINARY_DIR) + "/bin/agrimap-cli";
-const std::string kData = AGRIMAP_SHARED_DATA_DIR;
-
-fs::path scratch(const std::string& name) {
-  return agrimap::test::scratch_dir("agrimap_cli_test", name);
-}
+fs::path scratch(const std::string& name) { return agrimap::test::cli_scratch(name); }
 
 std::string slurp(const fs::path& p) { return agrimap::test::read_bytes(p); }
 
-Result run(const std::string& args) {
-  const fs::path err = scratch("stderr") / "err.txt";
-  // No display: the CLI must never need one.
-  const std::string cmd =
-      "env -u DISPLAY -u WAYLAND_DISPLAY " + kCli + " " + args + " 2>" + err.string();
-  std::FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, slurp(err)};
-}
+Result run(const std::string& args) { return agrimap::test::run_cli(args); }
 
 TEST(Cli, PrintsItsVersion) {
   const Result r = run("--version");
