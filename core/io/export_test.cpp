@@ -9,10 +9,12 @@
 #include <map>
 #include <sstream>
 
+#include "io/cloud_io.h"
 #include "io/geojson.h"
 #include "io/geotiff_writer.h"
 #include "io/grid_map_io.h"
 #include "io/io_test_util.h"
+#include "model/cloud.h"
 #include "model/occupancy_grid.h"
 #include "model/trajectory.h"
 
@@ -219,6 +221,35 @@ TEST(Export, TrajectoryWritesTumAndCsv) {
   ASSERT_EQ((*path)[0].size(), 2u);
   EXPECT_EQ((*path)[0][1], Eigen::Vector2d(4, 5));
   EXPECT_FALSE(export_product_files(pipeline::Product::make(42, 1), "n", dir).ok());
+}
+
+TEST(Export, PointCloudWritesPcdAndPlyThatReadBack) {
+  const std::string dir = test::temp_dir("export_cloud");
+  auto cloud = std::make_shared<Cloud>();
+  for (int i = 0; i < 5; ++i) {
+    PointXYZIRT p;
+    p.x = 0.5f * static_cast<float>(i);
+    p.y = -1.0f;
+    p.z = 2.0f + static_cast<float>(i);
+    p.intensity = 10.0f * static_cast<float>(i);
+    cloud->push_back(p);
+  }
+  PointCloudFrame frame;
+  frame.cloud = cloud;
+  frame.fields = {"x", "y", "z", "intensity"};
+  auto files = export_product_files(pipeline::Product::make(frame, 1), "cloud", dir);
+  ASSERT_TRUE(files.ok()) << files.error();
+  ASSERT_EQ(files->size(), 2u);
+  EXPECT_EQ(fs::path((*files)[0]).extension(), ".pcd");
+  EXPECT_EQ(fs::path((*files)[1]).extension(), ".ply");
+  for (const auto& f : *files) {
+    auto back = read_cloud_file(f);
+    ASSERT_TRUE(back.ok()) << back.error();
+    ASSERT_EQ(back->cloud->size(), 5u) << f;
+    EXPECT_FLOAT_EQ(back->cloud->points[4].x, 2.0f) << f;
+    EXPECT_FLOAT_EQ(back->cloud->points[4].z, 6.0f) << f;
+  }
+  EXPECT_EQ(test::read_bytes((*files)[1]).rfind("ply\n", 0), 0u);
 }
 
 }  // namespace
