@@ -22,6 +22,20 @@ PACKAGES=(
   python3 python3-numpy nlohmann-json3-dev libcli11-dev libxxhash-dev
 )
 
+# npm packages of the MCAP cross-check test (tests/mcap_js: @mcap/core,
+# @foxglove/rosmsg2-serialization). Node.js 20 comes with the machine (NodeSource), not from
+# Debian. `npm ci` runs only when package-lock.json is newer than the installed tree.
+mcap_js_deps() {
+  local dir
+  dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/mcap_js"
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "install-deps: npm not found; the MCAP JavaScript cross-check test will be skipped"
+  elif [ ! -f "$dir/node_modules/.package-lock.json" ] ||
+    [ "$dir/package-lock.json" -nt "$dir/node_modules/.package-lock.json" ]; then
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -31,6 +45,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
+  mcap_js_deps
   exit 0
 fi
 
@@ -44,3 +59,4 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 echo "install-deps: done"
+mcap_js_deps

@@ -4,9 +4,16 @@
 //   {"path", "format", "streams": [{"name", "type", "count", "readable", "first_stamp",
 //    "last_stamp", "rate_hz" (null when undefined), "cloud": {"points", "fields",
 //    "min": [x,y,z], "max": [x,y,z]} (PointCloud2 streams only)}],
-//    "las": {"version", "point_format", "points", "min", "max"} (LAS files only, CRS units)}
+//    "las": {"version", "point_format", "points", "record_length", "min", "max" (CRS units),
+//            "crs": {"name", "epsg" (null when none), "wkt", "linear_unit", "unit_in_metres"
+//                    (null when geographic), "source"} or null,
+//            "extra_bytes": [{"name", "type", "size", "offset", "scale", "value_offset",
+//                             "no_data" (null when none), "description"}],
+//            "warnings": [...]} (LAS files only)}
+// docs/file-formats.md documents every key.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -53,15 +60,66 @@ nlohmann::json cloud_summary(io::Dataset& ds, const io::StreamInfo& s, std::stri
   return j;
 }
 
+nlohmann::json or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+nlohmann::json las_json(const io::LasHeader& h) {
+  nlohmann::json crs = nullptr;
+  if (h.crs) {
+    crs = {{"name", h.crs->name},
+           {"epsg", h.crs->geo.epsg > 0 ? nlohmann::json(h.crs->geo.epsg) : nullptr},
+           {"wkt", h.crs->geo.wkt},
+           {"linear_unit", h.crs->linear_unit},
+           {"unit_in_metres", or_null(h.crs->unit_in_metres)},
+           {"source", h.crs->source}};
+  }
+  nlohmann::json extra = nlohmann::json::array();
+  for (const auto& f : h.extra_fields) {
+    extra.push_back({{"name", f.name},
+                     {"type", f.type_name},
+                     {"size", f.size},
+                     {"offset", f.offset},
+                     {"scale", f.scale},
+                     {"value_offset", f.value_offset},
+                     {"no_data", f.no_data ? nlohmann::json(*f.no_data) : nullptr},
+                     {"description", f.description}});
+  }
+  return {{"version", std::to_string(h.version_major) + "." + std::to_string(h.version_minor)},
+          {"point_format", h.point_format},
+          {"points", h.point_count},
+          {"record_length", h.record_length},
+          {"min", {h.min.x(), h.min.y(), h.min.z()}},
+          {"max", {h.max.x(), h.max.y(), h.max.z()}},
+          {"crs", crs},
+          {"extra_bytes", extra},
+          {"warnings", h.warnings}};
+}
+
+void print_las(const nlohmann::json& l) {
+  std::cout << "  LAS " << l["version"].get<std::string>() << ", point format "
+            << l["point_format"].get<int>() << ", " << l["points"].get<std::uint64_t>()
+            << " points, bounds " << l["min"].dump() << " .. " << l["max"].dump() << "\n";
+  if (l["crs"].is_null()) {
+    std::cout << "  CRS: none\n";
+  } else {
+    const auto& c = l["crs"];
+    std::cout << "  CRS: " << c["name"].get<std::string>()
+              << (c["epsg"].is_null() ? "" : " (EPSG:" + std::to_string(c["epsg"].get<int>()) + ")")
+              << ", unit " << c["linear_unit"].get<std::string>() << ", from "
+              << c["source"].get<std::string>() << "\n";
+  }
+  for (const auto& f : l["extra_bytes"]) {
+    std::cout << "  extra bytes: " << f["name"].get<std::string>() << " "
+              << f["type"].get<std::string>() << " at byte " << f["offset"].get<std::size_t>()
+              << ", scale " << f["scale"].get<double>() << ", offset "
+              << f["value_offset"].get<double>() << "\n";
+  }
+  for (const auto& w : l["warnings"]) std::cout << "  warning: " << w.get<std::string>() << "\n";
+}
+
 void print_text(const nlohmann::json& info) {
   std::cout << info["path"].get<std::string>()
             << "\n  format: " << info["format"].get<std::string>() << "\n";
-  if (info.contains("las")) {
-    const auto& l = info["las"];
-    std::cout << "  LAS " << l["version"].get<std::string>() << ", point format "
-              << l["point_format"].get<int>() << ", " << l["points"].get<std::uint64_t>()
-              << " points, bounds " << l["min"].dump() << " .. " << l["max"].dump() << "\n";
-  }
+  if (info.contains("las")) print_las(info["las"]);
   for (const auto& s : info["streams"]) {
     char line[512];
     const double rate = s["rate_hz"].is_null() ? 0.0 : s["rate_hz"].get<double>();
@@ -106,13 +164,7 @@ int info_command(const std::string& path, bool json) {
   nlohmann::json info{{"path", path}, {"format", (*ds)->format()}, {"streams", streams}};
   if (const auto* las = dynamic_cast<const io::LasDataset*>(ds->get())) {
     // Cloud bounds above are relative to the LAS min corner; these are in CRS units.
-    const auto& h = las->header();
-    info["las"] = {
-        {"version", std::to_string(h.version_major) + "." + std::to_string(h.version_minor)},
-        {"point_format", h.point_format},
-        {"points", h.point_count},
-        {"min", {h.min.x(), h.min.y(), h.min.z()}},
-        {"max", {h.max.x(), h.max.y(), h.max.z()}}};
+    info["las"] = las_json(las->header());
   }
   if (json) {
     std::cout << info.dump(2) << "\n";

@@ -63,3 +63,29 @@ if(AGRIMAP_FUZZ)
                     DEPENDS fuzz_cdr fuzz_mcap fuzz_las fuzz_carmen
                     COMMENT "Running each parser fuzzer for ${AGRIMAP_FUZZ_SECONDS} s" VERBATIM)
 endif()
+
+# LAS CRS (GeoTIFF keys, WKT VLR) through GDAL, and the extra-bytes descriptors.
+target_sources(agrimap_io PRIVATE las_vlr.cpp)
+# MCAP writer (ROS 2 CDR messages, ros2msg schemas, zstd/lz4 chunks, summary).
+target_sources(agrimap_io PRIVATE ros2_encode.cpp mcap_writer.cpp)
+agrimap_add_test(io_mcap_write_test SOURCES mcap_write_test.cpp LIBS agrimap_io PkgConfig::ROS2DEPS)
+
+# Independent decoders (npm @mcap/core, @foxglove/rosmsg2-serialization; scripts/install-deps.sh
+# runs `npm ci` in tests/mcap_js) read an MCAP file written by write_mcap.
+if(AGRIMAP_BUILD_TESTS)
+  add_executable(mcap_js_write_fixture ${PROJECT_SOURCE_DIR}/tests/mcap_js/write_fixture.cpp)
+  target_link_libraries(mcap_js_write_fixture PRIVATE agrimap_io nlohmann_json::nlohmann_json)
+  set_target_properties(mcap_js_write_fixture PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                        ${PROJECT_BINARY_DIR}/tests)
+  agrimap_set_warnings(mcap_js_write_fixture)
+  find_program(AGRIMAP_NODE node)
+  if(AGRIMAP_NODE)
+    add_test(NAME io_mcap_js_crosscheck
+             COMMAND ${AGRIMAP_NODE} check.mjs $<TARGET_FILE:mcap_js_write_fixture>
+                     ${PROJECT_BINARY_DIR}/mcap_js_crosscheck
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/mcap_js)
+    set_tests_properties(io_mcap_js_crosscheck PROPERTIES LABELS unit TIMEOUT 120)
+  else()
+    message(STATUS "node not found: the MCAP JavaScript cross-check test is not registered")
+  endif()
+endif()

@@ -37,6 +37,7 @@ Expected<pipeline::Product> LasDataset::read(const std::string& stream, std::siz
   }
   auto data = las_data();
   if (!data.ok()) return Error{data.error()};
+  for (const auto& w : header_.warnings) ctx.warn(path() + ": " + w);
   if ((*data)->frame.cloud->empty()) ctx.warn(path() + ": the cloud is empty");
   return pipeline::Product::make((*data)->frame, content_key_);
 }

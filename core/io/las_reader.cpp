@@ -30,6 +30,62 @@ std::string laz_message(const std::string& path) {
          "`pdal translate " + path + " out.las` or `las2las -i " + path + " -o out.las`";
 }
 
+// VLRs sit between the header and the points; a VLR that runs past them ends the list.
+void read_vlrs(std::ifstream& in, std::uint16_t header_size, LasHeader* hd) {
+  in.clear();
+  in.seekg(header_size);
+  std::uint64_t at = header_size;
+  for (std::uint32_t i = 0; i < hd->vlr_count; ++i) {
+    char v[54];
+    if (at + 54 > hd->point_offset || !in.read(v, 54)) {
+      hd->warnings.push_back("VLR " + std::to_string(i) + " of " + std::to_string(hd->vlr_count) +
+                             " runs into the point data; the " + "remaining VLRs are ignored");
+      return;
+    }
+    LasVlr vlr{text(v + 2, 16), get<std::uint16_t>(v + 18), text(v + 22, 32), {}};
+    const auto length = get<std::uint16_t>(v + 20);
+    vlr.data.resize(length);
+    if (at + 54 + length > hd->point_offset ||
+        !in.read(vlr.data.data(), static_cast<std::streamsize>(length))) {
+      hd->warnings.push_back("VLR " + std::to_string(i) + " (" + vlr.user_id + " " +
+                             std::to_string(vlr.record_id) + ") runs into the point data; " +
+                             "it and the remaining VLRs are ignored");
+      return;
+    }
+    at += 54 + length;
+    hd->vlrs.push_back(std::move(vlr));
+  }
+}
+
+// LAS 1.4 extended VLRs after the points; only the CRS and extra-bytes ones are kept.
+void read_evlrs(std::ifstream& in, std::uint64_t start, std::uint32_t count,
+                std::uint64_t file_size, LasHeader* hd) {
+  in.clear();
+  std::uint64_t at = start;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    char v[60];
+    in.seekg(static_cast<std::streamoff>(at));
+    if (at + 60 > file_size || !in.read(v, 60)) {
+      hd->warnings.push_back("EVLR " + std::to_string(i) + " lies beyond the end of the file");
+      return;
+    }
+    LasVlr vlr{text(v + 2, 16), get<std::uint16_t>(v + 18), text(v + 28, 32), {}};
+    const auto length = get<std::uint64_t>(v + 20);
+    if (length > file_size - at - 60) {
+      hd->warnings.push_back("EVLR " + std::to_string(i) + " (" + vlr.user_id +
+                             ") runs past the end of the file");
+      return;
+    }
+    at += 60 + length;
+    if ((vlr.user_id != "LASF_Projection" && vlr.user_id != "LASF_Spec") || length > (1u << 24)) {
+      continue;
+    }
+    vlr.data.resize(length);
+    in.read(vlr.data.data(), static_cast<std::streamsize>(length));
+    hd->vlrs.push_back(std::move(vlr));
+  }
+}
+
 }  // namespace
 
 bool LasHeader::has_rgb() const {
@@ -87,6 +143,15 @@ Expected<LasHeader> read_las_header(const std::string& path) {
       return Error{path + ": damaged LAS header (scale/offset)"};
     }
   }
+  read_vlrs(in, header_size, &hd);
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  if (hd.version_minor >= 4 && header_size >= 375 && got >= 375 && !ec) {
+    read_evlrs(in, get<std::uint64_t>(h + 235), get<std::uint32_t>(h + 243), file_size, &hd);
+  }
+  hd.crs = las_crs(hd.vlrs, &hd.warnings);
+  hd.extra_fields =
+      las_extra_fields(hd.vlrs, kFormatSize[hd.point_format], hd.record_length, &hd.warnings);
   return hd;
 }
 
@@ -115,6 +180,7 @@ Expected<LasData> read_las(const std::string& path) {
   const std::size_t gps_at = extended ? 22 : 20;
   const std::size_t rgb_at = extended ? 30 : (f == 2 ? 20 : 28);
   out.classification.resize(n);
+  out.extra.assign(hd.extra_fields.size(), std::vector<double>(n));
   out.return_number.resize(n);
   out.number_of_returns.resize(n);
   if (hd.has_rgb()) out.rgb.resize(n);
@@ -150,6 +216,9 @@ Expected<LasData> read_las(const std::string& path) {
       out.classification[i] =
           extended ? static_cast<std::uint8_t>(p[16]) : static_cast<std::uint8_t>(p[15]) & 0x1F;
       if (hd.has_gps_time()) out.gps_time[i] = get<double>(p + gps_at);
+      for (std::size_t e = 0; e < hd.extra_fields.size(); ++e) {
+        out.extra[e][i] = las_extra_value(hd.extra_fields[e], p);
+      }
       if (hd.has_rgb()) {
         for (int k = 0; k < 3; ++k) out.rgb[i][k] = get<std::uint16_t>(p + rgb_at + 2 * k);
       }

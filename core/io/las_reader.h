@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "io/las_vlr.h"
 #include "model/cloud.h"
 #include "model/expected.h"
 
@@ -24,6 +25,10 @@ struct LasHeader {
   Eigen::Vector3d scale = Eigen::Vector3d::Ones(), offset = Eigen::Vector3d::Zero();
   Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  // CRS units
   std::string system_id, software;
+  std::vector<LasVlr> vlrs;   // VLRs, and the LAS 1.4 EVLRs of LASF_Projection / LASF_Spec
+  std::optional<LasCrs> crs;  // from the GeoTIFF-key or WKT VLRs; nullopt when absent/unusable
+  std::vector<LasExtraField> extra_fields;  // declared by the extra-bytes VLR
+  std::vector<std::string> warnings;        // unusable CRS keys, bad VLRs ... (no file name)
   bool has_gps_time() const { return point_format == 1 || point_format >= 3; }
   bool has_rgb() const;
 };
@@ -40,9 +45,12 @@ struct LasData {
   std::vector<std::uint8_t> number_of_returns;
   std::vector<std::array<std::uint16_t, 3>> rgb;
   std::vector<double> gps_time;  // [s] as stored (GPS week or adjusted standard time)
+  // One array per header.extra_fields entry: scaled values, NaN for no-data / opaque bytes.
+  std::vector<std::vector<double>> extra;
 };
 
-// The header alone; errors name the file (not LAS, LAZ, damaged header).
+// The header, VLRs, CRS and extra-bytes layout; errors name the file (not LAS, LAZ, damaged
+// header). VLRs that run past their space, or an unusable CRS, are warnings, not errors.
 Expected<LasHeader> read_las_header(const std::string& path);
 // Header and points. A LAZ file (compressed bit in the format id, or .laz) is refused with a
 // message that says how to convert it. A file shorter than its header promises is an error.

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 #include <map>
 
@@ -142,6 +143,180 @@ TEST(Las, Format7FromTheSpecificationTables) {
   EXPECT_EQ(d->classification[0], 40);
   EXPECT_DOUBLE_EQ(d->gps_time[0], 123456.5);
   EXPECT_EQ(d->rgb[0][2], 30);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Las, CrsFromGeoTiffKeysOfTheSharedFiles) {
+  AGRIMAP_REQUIRE_SHARED_DATA();
+  // Haystack Rock: ProjectedCSTypeGeoKey 3645 (Oregon North, metres) + VerticalCSType 5703.
+  auto hay = read_las_header(shared_data("aerial/Haystack_Rock.las"));
+  ASSERT_TRUE(hay.ok()) << hay.error();
+  ASSERT_TRUE(hay->crs.has_value());
+  EXPECT_EQ(hay->crs->geo.epsg, 3645);
+  EXPECT_EQ(hay->crs->source, "geotiff-keys");
+  EXPECT_NE(hay->crs->name.find("Oregon North"), std::string::npos) << hay->crs->name;
+  EXPECT_EQ(hay->crs->linear_unit, "metre");
+  EXPECT_NE(hay->crs->geo.wkt.find("ID[\"EPSG\",5703]"), std::string::npos);  // NAVD88 height
+  EXPECT_TRUE(hay->warnings.empty());
+  // mvk-thin: EPSG:26995 (metres) overridden to US survey feet by ProjLinearUnitsGeoKey 9003.
+  // Its bounds are in feet (x ~2.05e6), so the unit must be feet and the EPSG code dropped.
+  auto mvk = read_las_header(shared_data("aerial/mvk-thin.las"));
+  ASSERT_TRUE(mvk.ok()) << mvk.error();
+  ASSERT_TRUE(mvk->crs.has_value());
+  EXPECT_EQ(mvk->crs->geo.epsg, 0);
+  EXPECT_EQ(mvk->crs->linear_unit, "US survey foot");
+  EXPECT_NEAR(mvk->crs->unit_in_metres, 1200.0 / 3937.0, 1e-12);
+  EXPECT_NE(mvk->crs->name.find("Mississippi West"), std::string::npos) << mvk->crs->name;
+  ASSERT_EQ(mvk->warnings.size(), 1u);
+  EXPECT_NE(mvk->warnings[0].find("EPSG:26995"), std::string::npos) << mvk->warnings[0];
+  // autzen-thin and sample_c carry no VLR at all (the shared README's "CRS in the VLRs" for
+  // autzen does not hold for this thinned copy): no CRS and no warning.
+  for (const char* f : {"aerial/autzen-thin.las", "aerial/sample_c.las"}) {
+    auto h = read_las_header(shared_data(f));
+    ASSERT_TRUE(h.ok()) << h.error();
+    EXPECT_FALSE(h->crs.has_value()) << f;
+    EXPECT_TRUE(h->warnings.empty()) << f;
+    EXPECT_TRUE(h->vlrs.empty()) << f;
+  }
+}
+
+// A LAS 1.2 point-format-0 file with the given VLRs, `extra` bytes per point and `points`.
+std::string las_file(const std::vector<LasVlr>& vlrs, std::uint16_t extra,
+                     const std::vector<std::string>& points) {
+  auto put = [](std::string& s, std::size_t at, auto v) { std::memcpy(&s[at], &v, sizeof(v)); };
+  std::string body;
+  for (const auto& v : vlrs) {
+    std::string r(54, '\0');
+    std::memcpy(&r[2], v.user_id.data(), v.user_id.size());
+    put(r, 18, v.record_id);
+    put(r, 20, static_cast<std::uint16_t>(v.data.size()));
+    body += r + v.data;
+  }
+  std::string h(227, '\0');
+  std::memcpy(&h[0], "LASF", 4);
+  h[24] = 1;
+  h[25] = 2;
+  put(h, 94, std::uint16_t{227});
+  put(h, 96, static_cast<std::uint32_t>(227 + body.size()));
+  put(h, 100, static_cast<std::uint32_t>(vlrs.size()));
+  put(h, 105, static_cast<std::uint16_t>(20 + extra));
+  put(h, 107, static_cast<std::uint32_t>(points.size()));
+  for (int k = 0; k < 3; ++k) put(h, 131 + 8 * k, 0.01);
+  std::string out = h + body;
+  for (const auto& p : points) out += p;
+  return out;
+}
+
+// One extra-bytes descriptor (LAS 1.4 R15 table 24).
+std::string descriptor(const std::string& name, std::uint8_t type, std::uint8_t options,
+                       double scale, double offset, std::int64_t no_data = 0) {
+  auto put = [](std::string& s, std::size_t at, auto v) { std::memcpy(&s[at], &v, sizeof(v)); };
+  std::string d(192, '\0');
+  d[2] = static_cast<char>(type);
+  d[3] = static_cast<char>(options);
+  std::memcpy(&d[4], name.data(), name.size());
+  put(d, 40, no_data);
+  put(d, 112, scale);
+  put(d, 136, offset);
+  std::memcpy(&d[160], "test field", 10);
+  return d;
+}
+
+TEST(Las, WktVlrAndExtraBytes) {
+  // Extra bytes: uint16 height (scale 0.01, offset 1, no-data 65535), then float64 tree_id.
+  const std::string eb = descriptor("height", 3, 0x01 | 0x08 | 0x10, 0.01, 1.0, 65535) +
+                         descriptor("tree_id", 10, 0, 0, 0);
+  const std::string wkt =
+      "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257223563]],"
+      "PRIMEM[\"Greenwich\",0],UNIT[\"degree\",0.0174532925199433],AUTHORITY[\"EPSG\",\"4326\"]]";
+  std::vector<std::string> points;
+  for (std::uint16_t raw : {std::uint16_t{250}, std::uint16_t{65535}}) {
+    std::string p(30, '\0');
+    std::memcpy(&p[20], &raw, 2);
+    const double id = raw == 250 ? 17.0 : 42.5;
+    std::memcpy(&p[22], &id, 8);
+    points.push_back(p);
+  }
+  const std::string dir = test::temp_dir("las_eb");
+  const auto path = test::write_bytes(
+      dir + "/eb.las",
+      las_file({{"LASF_Spec", 4, "", eb}, {"LASF_Projection", 2112, "", wkt}}, 10, points));
+  auto d = read_las(path);
+  ASSERT_TRUE(d.ok()) << d.error();
+  const auto& h = d->header;
+  EXPECT_TRUE(h.warnings.empty()) << h.warnings.front();
+  ASSERT_TRUE(h.crs.has_value());
+  EXPECT_EQ(h.crs->source, "wkt-vlr");
+  EXPECT_EQ(h.crs->geo.epsg, 4326);
+  EXPECT_EQ(h.crs->linear_unit, "degree");
+  ASSERT_EQ(h.extra_fields.size(), 2u);
+  EXPECT_EQ(h.extra_fields[0].name, "height");
+  EXPECT_EQ(h.extra_fields[0].type_name, "uint16");
+  EXPECT_EQ(h.extra_fields[0].offset, 20u);
+  EXPECT_DOUBLE_EQ(h.extra_fields[0].scale, 0.01);
+  EXPECT_DOUBLE_EQ(h.extra_fields[0].value_offset, 1.0);
+  EXPECT_EQ(h.extra_fields[0].description, "test field");
+  EXPECT_EQ(h.extra_fields[1].name, "tree_id");
+  EXPECT_EQ(h.extra_fields[1].type_name, "float64");
+  EXPECT_EQ(h.extra_fields[1].offset, 22u);
+  ASSERT_EQ(d->extra.size(), 2u);
+  EXPECT_DOUBLE_EQ(d->extra[0][0], 250 * 0.01 + 1.0);
+  EXPECT_TRUE(std::isnan(d->extra[0][1]));  // the declared no-data value
+  EXPECT_DOUBLE_EQ(d->extra[1][0], 17.0);
+  EXPECT_DOUBLE_EQ(d->extra[1][1], 42.5);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Las, UnusableCrsRecordsAndOversizedExtraBytesAreWarnings) {
+  auto keys = [](std::vector<std::uint16_t> k) {
+    return std::string(reinterpret_cast<const char*>(k.data()), 2 * k.size());
+  };
+  const std::string dir = test::temp_dir("las_badcrs");
+  struct Case {
+    std::vector<LasVlr> vlrs;
+    std::string warning;
+  };
+  const std::vector<Case> cases = {
+      // A user-defined projected CS with no projection keys: nothing to build a CRS from.
+      {{{"LASF_Projection", 34735, "", keys({1, 1, 0, 2, 1024, 0, 1, 1, 3072, 0, 1, 32767})}},
+       "give no supported CRS"},
+      // An EPSG code that does not exist.
+      {{{"LASF_Projection", 34735, "", keys({1, 1, 0, 1, 3072, 0, 1, 9})}},
+       "give no supported CRS"},
+      // A key directory that claims more keys than it holds.
+      {{{"LASF_Projection", 34735, "", keys({1, 1, 0, 9, 3072, 0, 1, 3645})}},
+       "damaged GeoKeyDirectory"},
+      {{{"LASF_Projection", 2112, "", "PROJCS[nonsense"}}, "not valid WKT"},
+      // 8 bytes declared (float64) but the record has only 4 extra bytes.
+      {{{"LASF_Spec", 4, "", descriptor("big", 10, 0, 0, 0)}}, "beyond the point record"},
+  };
+  for (const auto& c : cases) {
+    const auto path =
+        test::write_bytes(dir + "/bad.las", las_file(c.vlrs, 4, {std::string(24, '\0')}));
+    auto d = read_las(path);
+    ASSERT_TRUE(d.ok()) << d.error();
+    EXPECT_FALSE(d->header.crs.has_value()) << c.warning;
+    EXPECT_TRUE(d->header.extra_fields.empty());
+    ASSERT_EQ(d->header.warnings.size(), 1u) << c.warning;
+    EXPECT_NE(d->header.warnings[0].find(c.warning), std::string::npos) << d->header.warnings[0];
+    EXPECT_EQ(d->frame.cloud->size(), 1u);
+  }
+  // The dataset passes the warning on, naming the file.
+  pipeline::Context ctx;
+  auto ds = open_dataset(dir + "/bad.las");
+  ASSERT_TRUE(ds.ok()) << ds.error();
+  ASSERT_TRUE((*ds)->read("cloud", 0, ctx).ok());
+  const auto seen = ctx.warnings();
+  ASSERT_FALSE(seen.empty());
+  EXPECT_NE(seen[0].message.find(dir + "/bad.las: extra-bytes field 'big'"), std::string::npos)
+      << seen[0].message;
+  // A VLR longer than the space before the points is cut off with a warning.
+  std::string cut = las_file({{"LASF_Projection", 2112, "", "GEOGCS[]"}}, 0, {std::string(20, 0)});
+  cut[227 + 20] = 100;  // record length 100 > the 8 bytes there
+  auto c = read_las(test::write_bytes(dir + "/cut.las", cut));
+  ASSERT_TRUE(c.ok()) << c.error();
+  ASSERT_EQ(c->header.warnings.size(), 1u);
+  EXPECT_NE(c->header.warnings[0].find("runs into the point data"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -62,6 +62,42 @@ Cursor Cursor::bytes(bool wide) {
   return c;
 }
 
+void Builder::u16(std::uint16_t v) { u8(v & 0xFF), u8(static_cast<std::uint8_t>(v >> 8)); }
+void Builder::u32(std::uint32_t v) { u16(v & 0xFFFF), u16(static_cast<std::uint16_t>(v >> 16)); }
+void Builder::u64(std::uint64_t v) {
+  u32(v & 0xFFFFFFFFu), u32(static_cast<std::uint32_t>(v >> 32));
+}
+void Builder::str(const std::string& v) { u32(static_cast<std::uint32_t>(v.size())), s_ += v; }
+void Builder::bytes(const std::string& v) { str(v); }
+void Builder::record(std::uint8_t op, const Builder& content) {
+  u8(op);
+  u64(content.size());
+  s_ += content.s_;
+}
+
+std::uint32_t crc32(const char* data, std::size_t size, std::uint32_t crc) {
+  return static_cast<std::uint32_t>(::crc32_z(crc, reinterpret_cast<const Bytef*>(data), size));
+}
+
+Expected<std::string> compress(const std::string& compression, const std::string& in) {
+  if (compression.empty()) return in;
+  std::string out;
+  if (compression == "zstd") {
+    out.resize(ZSTD_compressBound(in.size()));
+    const std::size_t n = ZSTD_compress(out.data(), out.size(), in.data(), in.size(), 3);
+    if (ZSTD_isError(n)) return Error{std::string("zstd: ") + ZSTD_getErrorName(n)};
+    out.resize(n);
+  } else if (compression == "lz4") {
+    out.resize(LZ4F_compressFrameBound(in.size(), nullptr));
+    const std::size_t n = LZ4F_compressFrame(out.data(), out.size(), in.data(), in.size(), nullptr);
+    if (LZ4F_isError(n)) return Error{std::string("lz4: ") + LZ4F_getErrorName(n)};
+    out.resize(n);
+  } else {
+    return Error{"unsupported chunk compression '" + compression + "' (zstd, lz4 or none)"};
+  }
+  return out;
+}
+
 Expected<std::string> decompress(const std::string& compression, const char* data, std::size_t size,
                                  std::uint64_t uncompressed_size, std::uint32_t crc) {
   // Chunks are written in memory by recorders; a larger size is a corrupt field.

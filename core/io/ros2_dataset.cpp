@@ -74,6 +74,41 @@ Expected<std::string> Ros2Dataset::raw(const std::string& stream, std::size_t in
   return fetch(*t, t->entries[index]);
 }
 
+Expected<std::shared_ptr<const TransformTree>> Ros2Dataset::transform_tree(pipeline::Context& ctx) {
+  std::lock_guard<std::mutex> tree_lock(tree_mutex_);
+  if (tree_) return tree_;
+  auto tree = std::make_shared<TransformTree>();
+  std::size_t total = 0, done = 0, rejected = 0;
+  for (const auto& t : topics_) total += t.info.type == "TF" ? t.entries.size() : 0;
+  for (const auto& t : topics_) {
+    if (t.info.type != "TF") continue;
+    if (t.encoding != "cdr") {
+      return Error{path() + ": topic '" + t.info.name + "' is encoded as '" + t.encoding +
+                   "', not CDR"};
+    }
+    const bool is_static = is_static_tf_topic(t.info.name);
+    for (std::size_t i = 0; i < t.entries.size(); ++i) {
+      if (ctx.cancelled()) return Error{path() + ": cancelled while reading transforms"};
+      const std::string where = path() + ": " + t.info.name + " #" + std::to_string(i);
+      auto bytes = [&] {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return fetch(t, t.entries[i]);
+      }();
+      auto tfs = bytes.ok() ? ros2::decode_tf(reinterpret_cast<const std::uint8_t*>(bytes->data()),
+                                              bytes->size(), where)
+                            : Error{where + ": " + bytes.error()};
+      if (!tfs.ok()) ctx.warn("skipped " + tfs.error());
+      for (const auto& ts : tfs.ok() ? *tfs : std::vector<StampedTransform>{}) {
+        if (!tree->add(ts, is_static).ok()) ++rejected;
+      }
+      ctx.progress(static_cast<double>(++done) / static_cast<double>(total), "transforms");
+    }
+  }
+  if (rejected) ctx.warn(path() + ": rejected " + std::to_string(rejected) + " transforms");
+  tree_ = tree;
+  return tree_;
+}
+
 Expected<pipeline::Product> Ros2Dataset::read(const std::string& stream, std::size_t index,
                                               pipeline::Context& ctx) {
   auto bytes = raw(stream, index);
@@ -82,6 +117,11 @@ Expected<pipeline::Product> Ros2Dataset::read(const std::string& stream, std::si
   const std::string where = path() + ": " + stream + " #" + std::to_string(index);
   if (!t->info.readable) {
     return Error{where + ": no decoder for " + t->ros_type + " (" + t->encoding + ")"};
+  }
+  if (t->info.type == "TF") {
+    auto tree = transform_tree(ctx);
+    if (!tree.ok()) return Error{tree.error()};
+    return pipeline::Product::make(**tree, content_key_);
   }
   pipeline::Hasher h;
   h.add(content_key_).add(stream).add(static_cast<std::uint64_t>(index));

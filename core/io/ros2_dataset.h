@@ -1,6 +1,6 @@
 // ROS 2 recordings as Datasets: rosbag2's sqlite3 storage (a folder with metadata.yaml and
 // .db3 files) and MCAP files. Both list the same streams as the ROS 1 reader (topic name,
-// agrimap type "LaserScan", "PointCloud2", "Odometry", "Imu", "NavSatFix"; other topics
+// agrimap type "LaserScan", "PointCloud2", "Odometry", "Imu", "NavSatFix", "TF"; other topics
 // listed with their ROS 2 type and readable = false) and decode CDR messages into the same
 // products. Opening reads the message index only (sqlite: ids and stamps; MCAP: the summary
 // and message indexes, or a linear scan of the records when the summary is missing); read()
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/dataset.h"
+#include "model/transform_tree.h"
 
 namespace agrimap::io {
 
@@ -24,8 +25,13 @@ class Ros2Dataset : public Dataset {
  public:
   std::vector<StreamInfo> streams() const override;
   double stamp(const std::string& stream, std::size_t index) const override;
+  // A TF stream (tf2_msgs/msg/TFMessage) returns the whole TransformTree, as the ROS 1 reader.
   Expected<pipeline::Product> read(const std::string& stream, std::size_t index,
                                    pipeline::Context& ctx) override;
+  // Every TFMessage topic merged, "/tf_static" (or any topic ending in _static) as static
+  // edges; the same tree the ROS 1 reader builds. A full pass with progress and
+  // cancellation; cached. Corrupt messages are skipped with a warning.
+  Expected<std::shared_ptr<const TransformTree>> transform_tree(pipeline::Context& ctx);
   // The serialized message (CDR with its 4-byte encapsulation header), for pass-through.
   Expected<std::string> raw(const std::string& stream, std::size_t index);
   // The ROS 2 type of a topic, e.g. "sensor_msgs/msg/LaserScan"; "" when absent.
@@ -56,7 +62,9 @@ class Ros2Dataset : public Dataset {
 
  private:
   const Topic* find(const std::string& name) const;
-  std::mutex mutex_;  // fetch() touches file handles and caches
+  std::mutex mutex_;       // fetch() touches file handles and caches
+  std::mutex tree_mutex_;  // one transform_tree() pass at a time
+  std::shared_ptr<const TransformTree> tree_;
 };
 
 // rosbag2 sqlite3 storage. `path` is the bag folder, its metadata.yaml, or one .db3 file.

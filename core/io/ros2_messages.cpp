@@ -104,6 +104,13 @@ void read(CdrReader& r, sensor_msgs::NavSatFix* m) {
   r.read(&m->position_covariance_type);
 }
 
+void read(CdrReader& r, geometry_msgs::TransformStamped* m) {
+  read_header(r, &m->header);
+  r.read(&m->child_frame_id);
+  read_vector3(r, &m->transform.translation);
+  read_quaternion(r, &m->transform.rotation);
+}
+
 }  // namespace
 
 std::string ros1_type_name(const std::string& ros2_type) {
@@ -114,7 +121,23 @@ std::string ros1_type_name(const std::string& ros2_type) {
 bool can_decode(const std::string& t) {
   return t == "sensor_msgs/msg/LaserScan" || t == "sensor_msgs/msg/PointCloud2" ||
          t == "nav_msgs/msg/Odometry" || t == "sensor_msgs/msg/Imu" ||
-         t == "sensor_msgs/msg/NavSatFix";
+         t == "sensor_msgs/msg/NavSatFix" || t == "tf2_msgs/msg/TFMessage";
+}
+
+Expected<std::vector<StampedTransform>> decode_tf(const std::uint8_t* data, std::size_t size,
+                                                  const std::string& where) {
+  CdrReader r(data, size);
+  std::uint32_t n = 0;
+  // A TransformStamped is at least 8 (stamp) + 4 + 4 (two strings) + 56 (7 doubles) bytes.
+  r.read_length(&n, 72);
+  std::vector<StampedTransform> out;
+  for (std::uint32_t i = 0; i < n && r.ok(); ++i) {
+    geometry_msgs::TransformStamped m;
+    read(r, &m);
+    if (r.ok()) out.push_back(ros1::from_ros(m));
+  }
+  if (!r.ok()) return Error{where + ": corrupt tf2_msgs/msg/TFMessage (" + r.error() + ")"};
+  return out;
 }
 
 Expected<pipeline::Product> decode(const std::string& type, const std::uint8_t* data,

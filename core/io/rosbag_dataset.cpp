@@ -37,6 +37,10 @@ std::string stream_type_for_ros_type(const std::string& ros_type) {
   return it == kTypes.end() ? ros_type : it->second;
 }
 
+bool is_static_tf_topic(const std::string& topic) {
+  return topic.size() >= 7 && topic.compare(topic.size() - 7, 7, "_static") == 0;
+}
+
 RosBagDataset::RosBagDataset(std::string path)
     : Dataset(std::move(path)), impl_(std::make_unique<Impl>()) {}
 RosBagDataset::~RosBagDataset() = default;
@@ -107,8 +111,7 @@ Expected<std::shared_ptr<const TransformTree>> RosBagDataset::transform_tree(
   for (const auto& t : impl_->topics) total += t.info.type == "TF" ? t.messages.size() : 0;
   for (const auto& t : impl_->topics) {
     if (t.info.type != "TF") continue;
-    const bool is_static =
-        t.info.name.size() >= 7 && t.info.name.compare(t.info.name.size() - 7, 7, "_static") == 0;
+    const bool is_static = is_static_tf_topic(t.info.name);
     for (const auto& m : t.messages) {
       if (ctx.cancelled()) return Error{path() + ": cancelled while reading transforms"};
       std::lock_guard<std::mutex> lock(mutex_);

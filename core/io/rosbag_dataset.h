@@ -46,5 +46,7 @@ class RosBagDataset : public Dataset {
 // Maps a ROS type to agrimap's stream type ("sensor_msgs/LaserScan" -> "LaserScan"); an
 // unknown type maps to itself.
 std::string stream_type_for_ros_type(const std::string& ros_type);
+// True for "/tf_static" and any topic ending in "_static": its transforms are static edges.
+bool is_static_tf_topic(const std::string& topic);
 
 }  // namespace agrimap::io
