@@ -89,3 +89,12 @@ if(AGRIMAP_BUILD_TESTS)
     message(STATUS "node not found: the MCAP JavaScript cross-check test is not registered")
   endif()
 endif()
+
+# Read throughput vs a plain sequential read, and the 1 GB bag open time (scripts/bench-io.sh).
+if(AGRIMAP_BUILD_BENCHMARKS)
+  add_executable(io_bench bench/io_bench.cpp)
+  target_include_directories(io_bench SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS})
+  target_link_libraries(io_bench PRIVATE agrimap_io ${rosbag_storage_LIBRARIES} PkgConfig::ROS1)
+  set_target_properties(io_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+  agrimap_set_warnings(io_bench)
+endif()
