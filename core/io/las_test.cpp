@@ -320,5 +320,20 @@ TEST(Las, UnusableCrsRecordsAndOversizedExtraBytesAreWarnings) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Las, AFileWithoutPointsIsAnEmptyCloudWithAWarning) {
+  const std::string dir = test::temp_dir("las_empty");
+  const auto path = test::write_bytes(dir + "/empty.las", las_file({}, 0, {}));
+  auto ds = open_dataset(path);
+  ASSERT_TRUE(ds.ok()) << ds.error();
+  pipeline::Context ctx;
+  auto p = (*ds)->read("cloud", 0, ctx);
+  ASSERT_TRUE(p.ok()) << p.error();
+  EXPECT_TRUE(p->get<PointCloudFrame>()->cloud->empty());
+  const auto w = ctx.warnings();
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].message, path + ": the cloud is empty");
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace agrimap::io

@@ -280,5 +280,105 @@ TEST(Ros2Tf, Db3TfAndTfStaticFillTheSameTreeAsRos1) {
   std::filesystem::remove_all(dir);
 }
 
+// Every message of every readable stream: a product or an error naming the file.
+std::size_t read_everything(Dataset& ds) {
+  pipeline::Context ctx;
+  std::size_t errors = 0;
+  for (const auto& s : ds.streams()) {
+    for (std::size_t i = 0; i < s.count && s.readable; ++i) {
+      auto p = ds.read(s.name, i, ctx);
+      if (!p.ok()) {
+        ++errors;
+        EXPECT_NE(p.error().find(ds.path()), std::string::npos) << p.error();
+      }
+    }
+  }
+  return errors;
+}
+
+TEST(BadInput, TruncatedAndBitFlippedMcapWeWroteNeverCrash) {
+  const std::string dir = test::temp_dir("mcap_bad");
+  McapWriteOptions options;
+  options.chunk_size = 8 * 1024;
+  ASSERT_TRUE(write_mcap(dir + "/good.mcap", sample_content(), options).ok());
+  const std::string bytes = test::read_bytes(dir + "/good.mcap");
+  for (double frac : {0.0, 0.01, 0.5, 0.99}) {
+    const auto path = test::write_bytes(
+        dir + "/cut.mcap", bytes.substr(0, static_cast<std::size_t>(frac * bytes.size())));
+    auto ds = open_dataset(path);
+    ASSERT_FALSE(ds.ok()) << frac;
+    EXPECT_NE(ds.error().find(path), std::string::npos) << ds.error();
+  }
+  // One flipped byte inside the first chunk's compressed records: the chunk's CRC (or zstd)
+  // catches it and every message of that chunk is an error naming the file.
+  std::string flipped = bytes;
+  flipped[bytes.size() / 8] ^= 0x10;
+  const auto path = test::write_bytes(dir + "/flip.mcap", flipped);
+  auto ds = open_dataset(path);
+  if (ds.ok()) {
+    EXPECT_GT(read_everything(**ds), 0u);
+  } else {
+    EXPECT_NE(ds.error().find(path), std::string::npos) << ds.error();
+  }
+  std::uint32_t seed = 99;
+  for (int trial = 0; trial < 30; ++trial) {
+    std::string f = bytes;
+    for (int k = 0; k < 4; ++k) {
+      seed = seed * 1664525u + 1013904223u;
+      f[seed % f.size()] ^= static_cast<char>(1u << (seed >> 29));
+    }
+    auto d = open_dataset(test::write_bytes(dir + "/fuzz.mcap", f));
+    if (d.ok()) read_everything(**d);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(BadInput, WrongMessageTypeOnATopicIsAnErrorNamingIt) {
+  // /scan declares sensor_msgs/msg/LaserScan but holds an Odometry message.
+  const auto c = sample_content();
+  auto odom = ros2::encode(c.odometry.at("/odom")[0]);
+  auto scan = ros2::encode(c.scans.at("/scan")[0]);
+  const std::string dir = test::temp_dir("db3_wrong");
+  const auto path = make_db3(
+      dir + "/wrong.db3", {{"/scan", scan.type, 1, odom.cdr}, {"/scan", scan.type, 2, scan.cdr}});
+  auto ds = open_dataset(path);
+  ASSERT_TRUE(ds.ok()) << ds.error();
+  pipeline::Context ctx;
+  auto bad = (*ds)->read("/scan", 0, ctx);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().find(path + ": /scan #0: corrupt sensor_msgs/msg/LaserScan"),
+            std::string::npos)
+      << bad.error();
+  auto good = (*ds)->read("/scan", 1, ctx);  // the next message still reads
+  ASSERT_TRUE(good.ok()) << good.error();
+  EXPECT_EQ(good->get<LaserScan>()->ranges.size(), 300u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(BadInput, EmptyCloudsAndScansReadAsEmptyProducts) {
+  Ros1BagContent c;
+  PointCloudFrame empty;
+  empty.stamp = 5.0;
+  empty.frame_id = "velodyne";
+  empty.cloud = std::make_shared<Cloud>();
+  c.clouds["/points"] = {empty};
+  LaserScan no_beams;
+  no_beams.stamp = 5.0;
+  no_beams.frame_id = "laser";
+  c.scans["/scan"] = {no_beams};
+  const std::string dir = test::temp_dir("mcap_empty_cloud");
+  ASSERT_TRUE(write_mcap(dir + "/e.mcap", c).ok());
+  auto ds = open_dataset(dir + "/e.mcap");
+  ASSERT_TRUE(ds.ok()) << ds.error();
+  pipeline::Context ctx;
+  auto cloud = (*ds)->read("/points", 0, ctx);
+  ASSERT_TRUE(cloud.ok()) << cloud.error();
+  EXPECT_TRUE(cloud->get<PointCloudFrame>()->cloud->empty());
+  auto scan = (*ds)->read("/scan", 0, ctx);
+  ASSERT_TRUE(scan.ok()) << scan.error();
+  EXPECT_TRUE(scan->get<LaserScan>()->ranges.empty());
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace agrimap::io

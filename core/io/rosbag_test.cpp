@@ -203,5 +203,41 @@ TEST(RosBag, TruncatedAndBitFlippedBagsNeverCrash) {
   std::filesystem::remove_all(dir);
 }
 
+// The bz2 and lz4 bags: cut anywhere, or with flipped bytes inside compressed chunks, they give
+// an error naming the file, per-message errors, or values; never a crash.
+TEST(RosBag, TruncatedAndBitFlippedCompressedBagsNeverCrash) {
+  AGRIMAP_REQUIRE_SHARED_DATA();
+  const std::string dir = test::temp_dir("rosbag_compressed");
+  for (const char* name : {"robot_localization_test1.bag", "embag_test.bag"}) {
+    SCOPED_TRACE(name);
+    const std::string bytes = test::read_bytes(shared_data(std::string("bags/") + name));
+    for (double fraction : {0.001, 0.3, 0.7, 0.999}) {
+      const auto path = test::write_bytes(
+          dir + "/cut.bag", bytes.substr(0, static_cast<std::size_t>(fraction * bytes.size())));
+      auto ds = open_dataset(path);
+      ASSERT_FALSE(ds.ok()) << fraction;
+      EXPECT_NE(ds.error().find(path), std::string::npos) << ds.error();
+    }
+    std::string flipped = bytes;
+    for (std::size_t at = 20000; at < bytes.size() * 9 / 10; at += 104729) flipped[at] ^= 0x21;
+    const auto path = test::write_bytes(dir + "/flipped.bag", flipped);
+    auto ds = open_dataset(path);
+    if (!ds.ok()) {
+      EXPECT_NE(ds.error().find(path), std::string::npos) << ds.error();
+      continue;
+    }
+    pipeline::Context ctx;
+    for (const auto& s : (*ds)->streams()) {
+      for (std::size_t i = 0; i < s.count && s.readable; i += 7) {
+        auto p = (*ds)->read(s.name, i, ctx);
+        if (!p.ok()) {
+          EXPECT_NE(p.error().find(path), std::string::npos) << p.error();
+        }
+      }
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace agrimap::io

@@ -1,5 +1,5 @@
 // libFuzzer harness: the CDR reader and the ROS 2 message decoders. The first input byte
-// picks the message type, the rest is the serialized message.
+// picks the message type (or TFMessage), the rest is the serialized message.
 #include <cstddef>
 #include <cstdint>
 
@@ -10,7 +10,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                  "nav_msgs/msg/Odometry", "sensor_msgs/msg/Imu",
                                  "sensor_msgs/msg/NavSatFix"};
   if (size < 1) return 0;
+  if (data[0] % 6 == 5) {  // tf2_msgs/msg/TFMessage
+    (void)agrimap::io::ros2::decode_tf(data + 1, size - 1, "fuzz");
+    return 0;
+  }
   agrimap::pipeline::Context ctx;
-  (void)agrimap::io::ros2::decode(kTypes[data[0] % 5], data + 1, size - 1, 0, "fuzz", ctx);
+  (void)agrimap::io::ros2::decode(kTypes[data[0] % 6], data + 1, size - 1, 0, "fuzz", ctx);
   return 0;
 }
