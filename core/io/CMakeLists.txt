@@ -63,3 +63,7 @@ if(AGRIMAP_FUZZ)
                     DEPENDS fuzz_cdr fuzz_mcap fuzz_las fuzz_carmen
                     COMMENT "Running each parser fuzzer for ${AGRIMAP_FUZZ_SECONDS} s" VERBATIM)
 endif()
+
+# LAS 1.4 writer (agrisim's UAV scene), round-trip tested against las_reader.
+target_sources(agrimap_io PRIVATE las_writer.cpp)
+agrimap_add_test(io_las_writer_test SOURCES las_writer_test.cpp LIBS agrimap_io)

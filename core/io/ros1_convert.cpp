@@ -130,12 +130,15 @@ Expected<PointCloudFrame> from_ros(const sensor_msgs::PointCloud2& msg, std::siz
   const auto ring = find({"ring", "laser_id"});
   const auto time = find({"time", "t", "timestamp"});
   const auto time_sec = find({"time_sec"}), time_nsec = find({"time_nsec"});
+  const auto label = find({"label"}), instance = find({"plant_id", "instance"});
   const bool time_is_ns = time && time->datatype != sensor_msgs::PointField::FLOAT32 &&
                           time->datatype != sensor_msgs::PointField::FLOAT64;
   auto cloud = std::make_shared<Cloud>();
   cloud->reserve(n);
   std::vector<double> times;
   times.reserve(n);
+  if (label) frame.labels.reserve(n);
+  if (instance) frame.instances.reserve(n);
   std::size_t bad = 0;
   const FieldReader fx = fields["x"], fy = fields["y"], fz = fields["z"];
   for (std::uint32_t row = 0; row < msg.height; ++row) {
@@ -157,6 +160,8 @@ Expected<PointCloudFrame> from_ros(const sensor_msgs::PointCloud2& msg, std::siz
       if (time_sec) t = time_sec->read(p) + (time_nsec ? time_nsec->read(p) * 1e-9 : 0.0);
       times.push_back(t);
       cloud->push_back(q);
+      if (label) frame.labels.push_back(static_cast<std::uint8_t>(label->read(p)));
+      if (instance) frame.instances.push_back(static_cast<std::uint32_t>(instance->read(p)));
     }
   }
   if (!times.empty()) {  // time since the earliest point, in double before narrowing
@@ -270,6 +275,16 @@ sensor_msgs::PointCloud2 to_ros(const PointCloudFrame& frame) {
   add("time", 18, PF::FLOAT32);
   msg.point_step = 22;
   const std::size_t n = frame.cloud ? frame.cloud->size() : 0;
+  // Ground-truth labels only when there is one per point (the writer checks the sizes).
+  const bool labels = !frame.labels.empty() && frame.labels.size() == n;
+  const bool instances = !frame.instances.empty() && frame.instances.size() == n;
+  const std::uint32_t label_at = msg.point_step;
+  if (labels) add("label", msg.point_step++, PF::UINT8);
+  const std::uint32_t instance_at = msg.point_step;
+  if (instances) {
+    add("plant_id", instance_at, PF::UINT32);
+    msg.point_step += 4;
+  }
   msg.height = 1;
   msg.width = static_cast<std::uint32_t>(n);
   msg.row_step = msg.point_step * msg.width;
@@ -285,6 +300,8 @@ sensor_msgs::PointCloud2 to_ros(const PointCloudFrame& frame) {
     std::memcpy(d + 12, &p.intensity, 4);
     std::memcpy(d + 16, &p.ring, 2);
     std::memcpy(d + 18, &p.time, 4);
+    if (labels) d[label_at] = frame.labels[i];
+    if (instances) std::memcpy(d + instance_at, &frame.instances[i], 4);
   }
   return msg;
 }

@@ -24,7 +24,8 @@ namespace agrimap::io::ros1 {
 LaserScan from_ros(const sensor_msgs::LaserScan& msg, std::size_t* nonfinite);
 // Any field layout with x y z (float32/float64/ints); intensity (or reflectance), ring (or
 // laser_id), time / t [ns when integer] / time_sec + time_nsec become the point's fields, time
-// relative to the earliest point. Non-finite points are dropped and counted in `dropped`.
+// relative to the earliest point; `label` and `plant_id` (or `instance`) fill the frame's
+// labels and instances. Non-finite points are dropped and counted in `dropped`.
 Expected<PointCloudFrame> from_ros(const sensor_msgs::PointCloud2& msg, std::size_t* dropped);
 Odometry from_ros(const nav_msgs::Odometry& msg);
 Imu from_ros(const sensor_msgs::Imu& msg);
@@ -32,7 +33,8 @@ GnssFix from_ros(const sensor_msgs::NavSatFix& msg);
 StampedTransform from_ros(const geometry_msgs::TransformStamped& msg);
 
 sensor_msgs::LaserScan to_ros(const LaserScan& scan);
-// Fields x y z intensity ring time (float32, uint16 ring) in the order of PointXYZIRT.
+// Fields x y z intensity ring time (float32, uint16 ring) in the order of PointXYZIRT, then
+// `label` (uint8) and `plant_id` (uint32) when the frame has one of them per point.
 sensor_msgs::PointCloud2 to_ros(const PointCloudFrame& frame);
 nav_msgs::Odometry to_ros(const Odometry& odometry);
 geometry_msgs::TransformStamped to_ros(const StampedTransform& transform);

@@ -29,6 +29,13 @@ Status write_ros1_bag(const std::string& path, const Ros1BagContent& content,
   for (const auto& [topic, clouds] : content.clouds) {
     for (const auto& c : clouds) {
       if (!c.cloud) return Error{path + ": a cloud on '" + topic + "' has no points array"};
+      const std::size_t n = c.cloud->size();
+      if ((!c.labels.empty() && c.labels.size() != n) ||
+          (!c.instances.empty() && c.instances.size() != n)) {
+        return Error{path + ": a cloud on '" + topic + "' has " + std::to_string(n) +
+                     " points but " + std::to_string(c.labels.size()) + " labels and " +
+                     std::to_string(c.instances.size()) + " plant ids"};
+      }
       pending.push_back({c.stamp, [&topic = topic, &c](rosbag::Bag& b) {
                            b.write(topic, ros1::to_ros_time(c.stamp), ros1::to_ros(c));
                          }});

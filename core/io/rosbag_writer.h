@@ -25,7 +25,9 @@ struct Ros1BagContent {
   std::vector<StampedTransform> tf_static;  // /tf_static, one TFMessage holding all
 };
 
-// Errors name the file. Clouds are written with fields x y z intensity ring time.
+// Errors name the file. Clouds are written with fields x y z intensity ring time, plus
+// `label` (uint8) and `plant_id` (uint32) when the frame carries per-point ground truth; a
+// label array whose size differs from the cloud's is an error.
 Status write_ros1_bag(const std::string& path, const Ros1BagContent& content,
                       BagCompression compression = BagCompression::kNone);
 

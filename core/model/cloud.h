@@ -1,6 +1,7 @@
 // One sensor point cloud with its stamp and frame.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,10 @@ struct PointCloudFrame {
   std::string frame_id;                // frame the points are expressed in
   std::shared_ptr<const Cloud> cloud;  // never null for a valid frame
   std::vector<std::string> fields;     // fields the source really had (x y z intensity ...)
+  // Optional per-point ground truth, one entry per point of `cloud` or empty when absent:
+  // semantic class (PointCloud2 field `label`) and object / plant id (field `plant_id`).
+  std::vector<std::uint8_t> labels;
+  std::vector<std::uint32_t> instances;
   bool has_field(const std::string& name) const;
 };
 

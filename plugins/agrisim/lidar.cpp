@@ -33,15 +33,25 @@ float intensity_of(Cls cls, float cos_incidence) {
 
 }  // namespace
 
+Eigen::Matrix3f tilt_rotation(double tilt_deg) {
+  const double deg = 3.14159265358979323846 / 180.0;
+  return Eigen::AngleAxisf(static_cast<float>(-tilt_deg * deg), Eigen::Vector3f::UnitY()).matrix();
+}
+
 agrimap::Cloud sweep(const Scene& scene, const LidarConfig& c, const SensorPoseFn& pose, double t0,
                      std::mt19937_64& rng, SweepStats* stats,
+                     std::vector<std::pair<Cls, std::uint32_t>>* labels) {
+  return sweep(std::vector<const Scene*>{&scene}, c, pose, t0, rng, stats, labels);
+}
+
+agrimap::Cloud sweep(const std::vector<const Scene*>& scenes, const LidarConfig& c,
+                     const SensorPoseFn& pose, double t0, std::mt19937_64& rng, SweepStats* stats,
                      std::vector<std::pair<Cls, std::uint32_t>>* labels) {
   const double deg = 3.14159265358979323846 / 180.0;
   std::normal_distribution<float> noise(0.f, static_cast<float>(c.range_noise));
   std::vector<Eigen::Vector3f> dirs(static_cast<std::size_t>(c.rings));
   std::vector<float> cos_el(dirs.size()), sin_el(dirs.size());
-  const Eigen::Matrix3f tilt =
-      Eigen::AngleAxisf(static_cast<float>(-c.tilt * deg), Eigen::Vector3f::UnitY()).matrix();
+  const Eigen::Matrix3f tilt = tilt_rotation(c.tilt);
   for (int r = 0; r < c.rings; ++r) {
     const double e = c.rings > 1
                          ? c.elevation_min + (c.elevation_max - c.elevation_min) * r / (c.rings - 1)
@@ -59,11 +69,10 @@ agrimap::Cloud sweep(const Scene& scene, const LidarConfig& c, const SensorPoseF
     const double az = 2.0 * 3.14159265358979323846 * a / c.azimuth_steps;
     const float ca = static_cast<float>(std::cos(az)), sa = static_cast<float>(std::sin(az));
     for (int r = 0; r < c.rings; ++r) {
-      const Eigen::Vector3f d_sensor =
-          tilt * Eigen::Vector3f(cos_el[r] * ca, cos_el[r] * sa, sin_el[r]);
-      const Eigen::Vector3f d_map = T.linear() * d_sensor;
+      const Eigen::Vector3f d_sensor(cos_el[r] * ca, cos_el[r] * sa, sin_el[r]);
+      const Eigen::Vector3f d_map = T.linear() * (tilt * d_sensor);
       if (stats) ++stats->rays;
-      auto hit = scene.cast(T.translation(), d_map, 0.f, rmax * 1.05f);
+      auto hit = cast_nearest(scenes, T.translation(), d_map, 0.f, rmax * 1.05f);
       if (!hit) continue;
       const float range = hit->t + noise(rng);
       if (range < rmin || range > rmax) continue;

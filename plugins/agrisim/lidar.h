@@ -25,8 +25,14 @@ struct LidarConfig {
   double range_min = 0.2;        // [m]
   double range_max = 100.0;      // [m]
   double range_noise = 0.02;     // [m] standard deviation
-  double tilt = 0.0;             // [deg] pitch of the sensor about its y axis (down < 0)
+  // [deg] pitch of the sensor about the y axis of the pose it is given (down < 0). Points are
+  // in the tilted sensor's own frame, so the mount -> sensor transform carries this pitch
+  // (see tilt_rotation).
+  double tilt = 0.0;
 };
+
+// Rotation of the tilted sensor in its mount frame.
+Eigen::Matrix3f tilt_rotation(double tilt_deg);
 
 struct SweepStats {
   std::size_t rays = 0, returns = 0, leaf_returns = 0;
@@ -39,6 +45,11 @@ using SensorPoseFn = std::function<Eigen::Isometry3f(double t)>;
 // `labels` when it is not null, in point order.
 agrimap::Cloud sweep(const Scene& scene, const LidarConfig& config, const SensorPoseFn& pose,
                      double t0, std::mt19937_64& rng, SweepStats* stats = nullptr,
+                     std::vector<std::pair<Cls, std::uint32_t>>* labels = nullptr);
+// The same over several scenes (nearest hit wins), e.g. static terrain plus moving leaves.
+agrimap::Cloud sweep(const std::vector<const Scene*>& scenes, const LidarConfig& config,
+                     const SensorPoseFn& pose, double t0, std::mt19937_64& rng,
+                     SweepStats* stats = nullptr,
                      std::vector<std::pair<Cls, std::uint32_t>>* labels = nullptr);
 
 }  // namespace agrisim

@@ -1,7 +1,9 @@
 // Registration shell of agrisim.
 #include "greenhouse_pipeline.h"
+#include "maize_pipeline.h"
 #include "orchard_pipeline.h"
 #include "pipeline/plugin_api.h"
+#include "uav_pipeline.h"
 
 namespace {
 
@@ -11,12 +13,16 @@ class AgrisimPlugin : public agrimap::pipeline::Plugin {
     return {"agrisim", "0.1.0", "agrisim scene simulator",
             "Greenhouse scene after: Design and experiments with a SLAM system for "
             "low-density canopy environments in greenhouses based on an improved "
-            "Cartographer framework",
+            "Cartographer framework; orchard after the phase-correlation orchard SLAM paper; "
+            "maize after the semantic LOAM maize-field paper; UAV survey after: Cooperative "
+            "lane mapping for autonomous mobile robots in horticulture by aerial "
+            "photogrammetry",
             "Ray-cast agricultural scenes (Embree) written as real recordings with ground "
             "truth."};
   }
   std::vector<std::shared_ptr<const agrimap::pipeline::PipelineDef>> pipelines() const override {
-    return {agrisim::make_greenhouse_pipeline(), agrisim::make_orchard_pipeline()};
+    return {agrisim::make_greenhouse_pipeline(), agrisim::make_orchard_pipeline(),
+            agrisim::make_maize_pipeline(), agrisim::make_uav_pipeline()};
   }
 };
 

@@ -79,6 +79,14 @@ void Scene::add_box(const Vec3& lo, const Vec3& hi, Cls cls, std::uint32_t id) {
   }
 }
 
+void Scene::add_mesh(const std::vector<Vec3>& vertices, const std::vector<unsigned>& triangles,
+                     Cls cls, std::uint32_t id) {
+  const unsigned base = static_cast<unsigned>(impl_->tri_xyz.size() / 3);
+  for (const Vec3& v : vertices) impl_->tri_xyz.insert(impl_->tri_xyz.end(), {v.x(), v.y(), v.z()});
+  for (unsigned i : triangles) impl_->tri_index.push_back(base + i);
+  impl_->tri_tags.insert(impl_->tri_tags.end(), triangles.size() / 3, Impl::Tag{cls, id});
+}
+
 void Scene::commit() {
   Impl& m = *impl_;
   if (m.scene) rtcReleaseScene(m.scene);
@@ -108,6 +116,15 @@ void Scene::commit() {
   rtcCommitScene(m.scene);
 }
 
+void Scene::clear() {
+  Impl& m = *impl_;
+  for (auto* v : {&m.disc_xyzr, &m.disc_normals, &m.cyl_xyzr, &m.tri_xyz}) v->clear();
+  m.tri_index.clear();
+  m.disc_tags.clear(), m.cyl_tags.clear(), m.tri_tags.clear();
+  m.disc_geom = m.cyl_geom = m.tri_geom = RTC_INVALID_GEOMETRY_ID;
+  commit();
+}
+
 std::optional<Hit> Scene::cast(const Vec3& o, const Vec3& d, float t_min, float t_max) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
@@ -133,5 +150,17 @@ std::optional<Hit> Scene::cast(const Vec3& o, const Vec3& d, float t_min, float 
 
 std::size_t Scene::disc_count() const { return impl_->disc_tags.size(); }
 std::size_t Scene::cylinder_count() const { return impl_->cyl_tags.size(); }
+std::size_t Scene::triangle_count() const { return impl_->tri_tags.size(); }
+
+std::optional<Hit> cast_nearest(const std::vector<const Scene*>& scenes, const Vec3& o,
+                                const Vec3& d, float t_min, float t_max) {
+  std::optional<Hit> best;
+  for (const Scene* s : scenes) {
+    // Each later scene only needs to beat the nearest hit so far.
+    auto h = s->cast(o, d, t_min, best ? best->t : t_max);
+    if (h) best = h;
+  }
+  return best;
+}
 
 }  // namespace agrisim

@@ -8,13 +8,25 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace agrisim {
 
 using Vec3 = Eigen::Vector3f;
 
 // Classes of scene objects; also the per-point labels of the simulated clouds.
-enum class Cls : std::uint8_t { kNone = 0, kGround, kWall, kRod, kStem, kLeaf, kTrunk, kPole };
+enum class Cls : std::uint8_t {
+  kNone = 0,
+  kGround,
+  kWall,
+  kRod,
+  kStem,  // plant stem or maize stalk
+  kLeaf,
+  kTrunk,
+  kPole,
+  kGrass,  // inter-row grass
+  kShrub,  // vegetation that is not the crop
+};
 
 struct Hit {
   float t;  // [m] along the unit ray direction
@@ -36,18 +48,29 @@ class Scene {
   // Vertical cylinder of `radius` [m] from z0 to z1 at (x, y) [m].
   void add_cylinder(float x, float y, float radius, float z0, float z1, Cls cls, std::uint32_t id);
   void add_box(const Vec3& lo, const Vec3& hi, Cls cls, std::uint32_t id);
+  // A triangle mesh (terrain): `triangles` index `vertices`, three per triangle.
+  void add_mesh(const std::vector<Vec3>& vertices, const std::vector<unsigned>& triangles, Cls cls,
+                std::uint32_t id);
   // Builds the acceleration structure; call once after adding, before casting.
   void commit();
+  // Removes every primitive (keeps the Embree device), to refill and commit again.
+  void clear();
 
   // Nearest hit of the ray o + t d for t in (t_min, t_max); `d` must be unit length.
   std::optional<Hit> cast(const Vec3& o, const Vec3& d, float t_min, float t_max) const;
 
   std::size_t disc_count() const;
   std::size_t cylinder_count() const;
+  std::size_t triangle_count() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Nearest hit over several scenes, e.g. static terrain and stalks plus the leaves that move
+// from frame to frame (rebuilt per frame without rebuilding the rest).
+std::optional<Hit> cast_nearest(const std::vector<const Scene*>& scenes, const Vec3& o,
+                                const Vec3& d, float t_min, float t_max);
 
 }  // namespace agrisim
