@@ -34,7 +34,7 @@ StageShape stage_shape(GrowthStage stage);
 
 struct MaizeConfig {
   GrowthStage stage = GrowthStage::kDay48;
-  int rows = 6;
+  int rows = 10;
   double row_length = 20.0;     // [m]
   double row_spacing = 0.6;     // [m]
   double plant_spacing = 0.25;  // [m] along the row
@@ -45,7 +45,7 @@ struct MaizeConfig {
   double bumps_per_100m2 = 4.0;
   double bump_height = 0.08;  // [m] mean amplitude (bumps and hollows)
   double bump_radius = 0.8;   // [m] Gaussian sigma
-  double headland = 3.0;      // [m] bare ground beyond the row ends and the outer rows
+  double headland = 8.0;      // [m] bare ground beyond the row ends and the outer rows
   double wind = 0.05;         // [m] leaf-tip sway amplitude
   double mesh_step = 0.1;     // [m] terrain triangle size
   std::uint64_t seed = 1;

@@ -10,7 +10,7 @@ using agrimap::pipeline::ParamTable;
 struct Config : RobotSimParams {
   std::string growth_days;
   int rows, passes, azimuth_steps;
-  double row_length, row_spacing, plant_spacing, slope_along, slope_across, bumps, bump_height,
+  double row_length, headland, row_spacing, plant_spacing, slope_along, slope_across, bumps, bump_height,
       wind, tilt, sensor_height, range_noise, speed, duration, gnss_rate, gnss_noise;
 };
 
@@ -28,9 +28,12 @@ std::shared_ptr<const ParamTable<Config>> table() {
                {},
                {"simulate"}},
               &Config::growth_days, "48", {"20", "48", "60", "95"});
-  t->add_int(spec("rows", "Maize rows", 2, 60, "", "Number of rows."), &Config::rows, 6);
+  t->add_int(spec("rows", "Maize rows", 2, 60, "", "Number of rows."), &Config::rows, 10);
   t->add_double(spec("row_length", "Row length", 1, 500, "m", "Along the rows."),
                 &Config::row_length, 20.0);
+  t->add_double(spec("headland", "Headland", 0.5, 100, "m",
+                     "Bare ground beyond the row ends and the outer rows."),
+                &Config::headland, 8.0);
   t->add_double(spec("row_spacing", "Row spacing", 0.3, 2, "m", "Row centre to row centre."),
                 &Config::row_spacing, 0.6);
   t->add_double(spec("plant_spacing", "Plant spacing", 0.05, 2, "m", "Along the row."),
@@ -76,6 +79,7 @@ std::string simulate(const Config& c, agrimap::pipeline::StepIO& io,
   r.field.stage = *stage;
   r.field.rows = c.rows;
   r.field.row_length = c.row_length;
+  r.field.headland = c.headland;
   r.field.row_spacing = c.row_spacing;
   r.field.plant_spacing = c.plant_spacing;
   r.field.slope_along = c.slope_along;
