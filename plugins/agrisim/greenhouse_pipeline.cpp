@@ -77,9 +77,7 @@ GreenhouseRunConfig to_run_config(const Config& c) {
   r.sensor_height = c.sensor_height;
   r.speed = c.speed;
   r.duration = c.duration;
-  r.odometry.left_scale_error = c.odom_left_error;
-  r.odometry.right_scale_error = c.odom_right_error;
-  r.odometry.slip_noise = c.odom_slip;
+  r.odometry = odometry_model(c);
   r.seed = static_cast<std::uint64_t>(c.seed);
   return r;
 }

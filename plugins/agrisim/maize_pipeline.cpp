@@ -10,8 +10,8 @@ using agrimap::pipeline::ParamTable;
 struct Config : RobotSimParams {
   std::string growth_days;
   int rows, passes, azimuth_steps;
-  double row_length, headland, row_spacing, plant_spacing, slope_along, slope_across, bumps, bump_height,
-      wind, tilt, sensor_height, range_noise, speed, duration, gnss_rate, gnss_noise;
+  double row_length, headland, row_spacing, plant_spacing, slope_along, slope_across, bumps,
+      bump_height, wind, tilt, sensor_height, range_noise, speed, duration, gnss_rate, gnss_noise;
 };
 
 std::shared_ptr<const ParamTable<Config>> table() {
@@ -97,9 +97,7 @@ std::string simulate(const Config& c, agrimap::pipeline::StepIO& io,
   r.duration = c.duration;
   r.gnss_rate = c.gnss_rate;
   r.gnss_noise = c.gnss_noise;
-  r.odometry.left_scale_error = c.odom_left_error;
-  r.odometry.right_scale_error = c.odom_right_error;
-  r.odometry.slip_noise = c.odom_slip;
+  r.odometry = odometry_model(c);
   r.seed = static_cast<std::uint64_t>(c.seed);
   auto run = simulate_maize(r, ctx);
   if (!run.ok()) return run.error();

@@ -73,10 +73,7 @@ std::string simulate(const Config& c, agrimap::pipeline::StepIO& io,
   oc.seed = static_cast<std::uint64_t>(c.seed);
   const Orchard o = build_orchard(oc);
   const Path path = Path::boustrophedon({o.lane_y}, -1.0, c.row_length + 1.0);
-  OdometryModel om;
-  om.left_scale_error = c.odom_left_error;
-  om.right_scale_error = c.odom_right_error;
-  om.slip_noise = c.odom_slip;
+  const OdometryModel om = odometry_model(c);
   std::vector<TruthSample> truth;
   std::vector<OdomSample> odom;
   simulate_motion(path, c.speed, om, oc.seed + 1, &truth, &odom);

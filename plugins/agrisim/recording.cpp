@@ -74,6 +74,14 @@ agrimap::pipeline::ParamSpec sim_param(const char* key, const char* label, doubl
   return {key, label, {}, {}, lo, hi, unit, help, {}, {"simulate"}};
 }
 
+OdometryModel odometry_model(const RobotSimParams& p) {
+  OdometryModel m;
+  m.left_scale_error = p.odom_left_error;
+  m.right_scale_error = p.odom_right_error;
+  m.slip_noise = p.odom_slip;
+  return m;
+}
+
 agrimap::io::BagCompression parse_compression(const std::string& name) {
   if (name == "bz2") return agrimap::io::BagCompression::kBz2;
   if (name == "lz4") return agrimap::io::BagCompression::kLz4;

@@ -61,6 +61,9 @@ void add_robot_params(agrimap::pipeline::ParamTable<Config>& t, double left, dou
              &Config::compression, "lz4", {"none", "lz4", "bz2"});
 }
 
+// The wheel-odometry model with the run's wheel errors (other figures as OdometryModel's).
+OdometryModel odometry_model(const RobotSimParams& params);
+
 // "none", "lz4" or "bz2" (the choices of every agrisim `compression` parameter).
 agrimap::io::BagCompression parse_compression(const std::string& name);
 
