@@ -101,3 +101,7 @@ if(AGRIMAP_BUILD_BENCHMARKS)
   set_target_properties(io_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
   agrimap_set_warnings(io_bench)
 endif()
+
+# LAS 1.4 writer (agrisim's UAV scene), round-trip tested against las_reader.
+target_sources(agrimap_io PRIVATE las_writer.cpp)
+agrimap_add_test(io_las_writer_test SOURCES las_writer_test.cpp LIBS agrimap_io)
