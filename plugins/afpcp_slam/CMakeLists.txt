@@ -8,6 +8,21 @@ agrimap_add_plugin(afpcp_slam
   LIBS Ceres::ceres
   TESTS cloud_stages_test.cpp deskew_test.cpp matcher_test.cpp pipelines_test.cpp pose_graph_test.cpp
         greenhouse_e2e_test.cpp)
-if(TARGET afpcp_slam_greenhouse_e2e_test)
-  target_link_libraries(afpcp_slam_greenhouse_e2e_test PRIVATE agrimap_agrisim)
+foreach(t afpcp_slam_greenhouse_e2e_test afpcp_slam_deskew_test)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE agrimap_agrisim)
+  endif()
+endforeach()
+
+if(AGRIMAP_BUILD_BENCHMARKS)
+  find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+  add_executable(afpcp_bench bench/afpcp_bench.cpp bench/bench_runs.cpp bench/bench_scenes.cpp
+                 bench/bench_real.cpp)
+  target_include_directories(afpcp_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(afpcp_bench PRIVATE agrimap_afpcp_slam agrimap_agrisim agrimap_eval
+                        agrimap_io opencv_core opencv_imgcodecs)
+  set_target_properties(afpcp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                        ${PROJECT_BINARY_DIR}/bench)
+  agrimap_set_warnings(afpcp_bench)
 endif()

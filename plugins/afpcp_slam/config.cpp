@@ -168,6 +168,19 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
   t->add_double(spec("map_resolution", "Map resolution", 0.01, 1.0, "m",
                      "Cell size of the final occupancy grid.", map),
                 &Config::map_resolution, 0.05);
+  // The submaps' 0.55 / 0.49 suit matching, but a cell needs ~34 misses to fall below Nav2's
+  // free threshold (0.196) at 0.49, more than the motion filter gives an aisle: the exported
+  // map would be grey. The final map therefore has its own, stronger update model.
+  t->add_double(spec("map_hit_probability", "Map hit probability", 0.5, 0.99, "",
+                     "Occupancy a hit gives an unknown cell of the final map (one hit makes it "
+                     "occupied under Nav2's 0.65).",
+                     map),
+                &Config::map_hit_probability, 0.7);
+  t->add_double(spec("map_miss_probability", "Map miss probability", 0.01, 0.5, "",
+                     "Occupancy a miss gives an unknown cell of the final map (four misses make "
+                     "it free under Nav2's 0.196).",
+                     map),
+                &Config::map_miss_probability, 0.4);
 
   t->check([](const Config& c) {
     std::vector<Issue> out;
@@ -179,6 +192,10 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
     }
     if (c.miss_probability >= c.hit_probability) {
       out.push_back({"miss_probability", "miss_probability must be below hit_probability"});
+    }
+    if (c.map_miss_probability >= c.map_hit_probability) {
+      out.push_back(
+          {"map_miss_probability", "map_miss_probability must be below map_hit_probability"});
     }
     return out;
   });

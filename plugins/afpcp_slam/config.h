@@ -60,7 +60,9 @@ struct Config {
   double loop_huber_scale;               // Huber loss scale of loop-closure residuals
   int optimization_iterations;           // Ceres iterations of the sparse pose adjustment
   // map.
-  double map_resolution;  // [m/cell] of the final OccupancyGrid
+  double map_resolution;        // [m/cell] of the final OccupancyGrid
+  double map_hit_probability;   // hit update of the final map
+  double map_miss_probability;  // miss update of the final map
 };
 
 // The table with the defaults of `variant`.

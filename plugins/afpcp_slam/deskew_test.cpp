@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
+#include "cloud_stages.h"
 #include "geometry2d.h"
+#include "lidar.h"
+#include "scene.h"
 
 namespace agrimap::afpcp {
 namespace {
@@ -72,6 +77,81 @@ TEST(Deskew, RemovesAKnownDistortionOfAWallWithinFiveMillimetres) {
   EXPECT_TRUE(r.warning.empty());
   EXPECT_LT(max_error(r.cloud, s.truth), 0.005);
   EXPECT_FLOAT_EQ(r.cloud.points[10].z, 1.0f);
+}
+
+// The case that failed on agrisim: a whole 16-ring sweep of the simulator's spinning LiDAR,
+// every firing at the sensor pose of its own time, through the ROI (sensor frame -> base
+// frame) and deskew with 50 Hz odometry of the true motion. After deskew every point must lie
+// on a wall of the box room seen from the sweep-start pose.
+struct RoomSweep {
+  Cloud base;          // ROI output: base frame at firing time, time since the sweep start
+  OdometryTrack odom;  // T_odom_base of the true motion
+  Pose2 start;         // true pose at the sweep start (odom = map frame)
+  double t0 = 50.0;    // [s] sweep start
+};
+
+RoomSweep room_sweep(double v, double w) {
+  agrisim::Scene scene;
+  const float h = 2.5f;
+  scene.add_box({-6.1f, -4.1f, 0}, {6.1f, -4.0f, h}, agrisim::Cls::kWall, 1);
+  scene.add_box({-6.1f, 4.0f, 0}, {6.1f, 4.1f, h}, agrisim::Cls::kWall, 2);
+  scene.add_box({-6.1f, -4.1f, 0}, {-6.0f, 4.1f, h}, agrisim::Cls::kWall, 3);
+  scene.add_box({6.0f, -4.1f, 0}, {6.1f, 4.1f, h}, agrisim::Cls::kWall, 4);
+  scene.commit();
+  RoomSweep r;
+  const Pose2 origin{-1.0, 0.5, 0.3};
+  auto truth = [&](double t) { return compose(origin, Pose2{v * t, 0.0, w * t}); };
+  std::vector<Odometry> msgs;
+  for (int k = -5; k <= 15; ++k) {
+    const double t = 0.02 * k;
+    const Pose2 p = truth(t);
+    Odometry o;
+    o.stamp = r.t0 + t;
+    o.position = {p.x, p.y, 0.0};
+    o.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()));
+    msgs.push_back(o);
+  }
+  r.odom = OdometryTrack(msgs);
+  r.start = truth(0.0);
+  agrisim::LidarConfig lidar;
+  lidar.range_noise = 0.0;
+  const agrisim::SensorPoseFn pose = [&](double t) {
+    const Pose2 p = truth(t);
+    Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
+    T.linear() = Eigen::AngleAxisf(static_cast<float>(p.yaw), Eigen::Vector3f::UnitZ()).matrix();
+    T.translation() = Eigen::Vector3f(static_cast<float>(p.x), static_cast<float>(p.y), 0.75f);
+    return T;
+  };
+  std::mt19937_64 rng(1);
+  const Cloud sensor = agrisim::sweep(scene, lidar, pose, 0.0, rng);
+  RoiOptions roi{0.75, true, 0.5, 1.5, 0.2, 15.0, false};
+  r.base = apply_roi(sensor, roi).cloud;
+  return r;
+}
+
+// Largest distance of a point (base frame at the sweep start) to the room's walls [m].
+double worst_wall_distance(const Cloud& c, const Pose2& start) {
+  double worst = 0.0;
+  for (const auto& p : c.points) {
+    const Eigen::Vector2d w = transform(start, Eigen::Vector2d(p.x, p.y));
+    const double d = std::min({std::abs(w.x() - 6.0), std::abs(w.x() + 6.0), std::abs(w.y() - 4.0),
+                               std::abs(w.y() + 4.0)});
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+
+TEST(Deskew, PutsASimulatedSixteenRingSweepBackOnTheWalls) {
+  for (const auto& [v, w] : {std::pair{0.6, 0.0}, std::pair{0.6, 0.5}, std::pair{0.2, -0.3}}) {
+    const RoomSweep s = room_sweep(v, w);
+    ASSERT_GT(s.base.size(), 1000u);
+    const double before = worst_wall_distance(s.base, s.start);
+    const DeskewResult r = deskew_cloud(s.base, s.t0, 0.1, s.odom);
+    EXPECT_TRUE(r.covered);
+    EXPECT_TRUE(r.warning.empty()) << r.warning;
+    EXPECT_GT(before, 0.5 * v * 0.1) << "v " << v << " w " << w << ": the distortion is real";
+    EXPECT_LT(worst_wall_distance(r.cloud, s.start), 0.003) << "v " << v << " w " << w;
+  }
 }
 
 TEST(Deskew, WarnsWhenOdometryDoesNotCoverTheSweep) {

@@ -133,8 +133,8 @@ std::string run_map(const Config& c, StepIO& io, Context& ctx) {
   const auto& state = io.require<LocalSlamStatePtr>("local_state");
   const auto& graph = io.require<PoseGraphResult>("pose_graph");
   const auto& trajectory = io.require<Trajectory>("trajectory");
-  OccupancyGrid map =
-      assemble_map(*state, graph, c.map_resolution, c.hit_probability, c.miss_probability, ctx);
+  OccupancyGrid map = assemble_map(*state, graph, c.map_resolution, c.map_hit_probability,
+                                   c.map_miss_probability, ctx);
   ctx.info(std::to_string(state->frames.size()) + " frames, " +
            std::to_string(graph.loop_closures) + " loop closures, optimiser " +
            (graph.converged ? "converged" : "did not converge") + ", path " +

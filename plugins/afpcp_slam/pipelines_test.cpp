@@ -119,6 +119,30 @@ TEST(Pipelines, ScanPipelineTracksADriftingOdometryInARoom) {
   ASSERT_NE(map, nullptr);
   EXPECT_TRUE(map->valid());
   EXPECT_GT(map->width(), 150);
+  // Nav2's trinary reading (map_server: occupied > 0.65, free < 0.196): the room's inside
+  // comes out free, its walls occupied. Sampled on a 0.25 m lattice 0.3 m inside the walls,
+  // away from the pillars and the diagonal wall; the map frame is the first scan's base frame.
+  std::size_t free = 0, inside = 0;
+  for (double x = -3.7; x <= 5.7; x += 0.25) {
+    for (double y = -2.7; y <= 3.7; y += 0.25) {
+      bool near_pillar = false;
+      for (const Eigen::Vector2d& c :
+           {Eigen::Vector2d(1.5, 1.5), Eigen::Vector2d(3, -1.2), Eigen::Vector2d(-2, 2.2)}) {
+        near_pillar |= (Eigen::Vector2d(x, y) - c).cwiseAbs().maxCoeff() < 0.5;
+      }
+      // The diagonal wall piece from (-3.5, -1) to (-1.5, -2.5) and the space behind it.
+      const bool near_diagonal = x < -1.2 && y < -0.7;
+      if (near_pillar || near_diagonal) continue;
+      const Pose2 p = compose(inverse(origin), Pose2{x, y, 0.0});
+      const int v = map->value_at({p.x, p.y});
+      ++inside;
+      free += v >= 0 && v < 19.6 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(static_cast<double>(free) / static_cast<double>(inside), 0.9)
+      << free << " of " << inside << " cells inside the room are free";
+  const Pose2 wall = compose(inverse(origin), Pose2{6.0 + 0.02, 0.5, 0.0});
+  EXPECT_GT(map->value_at({wall.x, wall.y}), 65) << "the east wall is occupied";
 }
 
 }  // namespace

@@ -34,9 +34,11 @@ void ProbabilityGrid::grow_to(const Eigen::Vector2d& lo, const Eigen::Vector2d& 
     new_lo = new_lo.cwiseMin(origin_);
     new_hi = new_hi.cwiseMax(origin_ + resolution_ * Eigen::Vector2d(width_, height_));
   }
-  // Keep cells aligned with the old lattice.
-  const Eigen::Vector2d shift = ((origin_ - new_lo) / resolution_).array().ceil();
-  const Eigen::Vector2d o = origin_ - shift * resolution_;
+  // Cell corners on the frame's lattice k * resolution: every grid in a frame (the submaps, the
+  // final map) quantises space the same way, so the half-cell bias of a wall's hit cells
+  // does not depend on where the first scan happened to reach.
+  const Eigen::Vector2d o = (new_lo / resolution_).array().floor() * resolution_;
+  const Eigen::Vector2d shift = ((origin_ - o) / resolution_).array().round();
   const int w = static_cast<int>(std::ceil((new_hi.x() - o.x()) / resolution_));
   const int h = static_cast<int>(std::ceil((new_hi.y() - o.y()) / resolution_));
   std::vector<float> cells(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0.0f);

@@ -1,0 +1,125 @@
+// Parts (c) real 2D laser data and (d) speed of the AF-PCP benchmark.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "bench_runs.h"
+#include "bench_scenes.h"
+#include "eval/trajectory.h"
+#include "pipelines.h"
+
+namespace agrimap::afpcp::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+void log(const std::string& s) { std::cerr << "afpcp_bench: " << s << std::endl; }
+
+// Scan-only settings for logs whose keyframes are ~0.7-1 m and ~20 deg apart: no odometry,
+// a wide real-time correlative window (see the README's notes on the 2D data).
+const pipeline::ParamValues kScanOnly{{"use_odometry", false}};
+
+struct RealRun {
+  const char* name;
+  const char* file;  // under the data folder
+  pipeline::ParamValues params;
+  const char* reference;  // stream of reference poses, or nullptr
+  const char* note;
+};
+
+}  // namespace
+
+std::string real_data_section(const BenchOptions& o) {
+  const RealRun runs[] = {
+      {"intel", "laser2d/carmen/intel-corrected.log.gz", kScanOnly, "reference_pose",
+       "CARMEN, scan-only"},
+      {"freiburg_campus", "laser2d/carmen/freiburg-campus-corrected.log.gz", kScanOnly,
+       "reference_pose", "CARMEN, scan-only"},
+      {"breezyslam_exp1", "laser2d/breezyslam/exp1.dat", {}, nullptr, "wheel odometry"},
+      {"ccny", "bags/ccny_laser_scan_matcher_demo.bag", kScanOnly, nullptr, "ROS 1 bag, scan-only"},
+  };
+  std::ostringstream md;
+  md << "## (c) Real 2D laser data\n\n"
+     << "`cartographer2d_scan` (the same local and global SLAM, no cloud stages). The CARMEN "
+        "logs' corrected poses are the reference: they sit in the `reference_pose` stream, "
+        "which the pipeline does not read (its inputs are `scan` and the optional `odom`, and "
+        "these logs have no odometry). APE after SE(2) alignment [m].\n\n"
+     << "| data | input | scans | nodes | wall [s] | data [s] | APE RMSE | APE mean | APE max "
+        "| map |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  for (const auto& r : runs) {
+    const std::string path = o.data + "/" + r.file;
+    if (!fs::exists(path)) {
+      md << "| " << r.name << " | " << path << " missing | | | | | | | | |\n";
+      continue;
+    }
+    log(std::string("running cartographer2d_scan on ") + r.name);
+    auto run = run_pipeline(make_scan_pipeline(), path, r.params);
+    if (!run.ok()) {
+      md << "| " << r.name << " | failed: " << run.error() << " | | | | | | | | |\n";
+      continue;
+    }
+    std::string ape = " | | ";
+    if (r.reference) {
+      auto ref = read_poses(path, r.reference);
+      eval::ApeOptions ao;
+      ao.alignment = eval::Alignment::kSE2;
+      ao.association.max_diff = 0.02;
+      auto e = ref.ok() ? eval::compute_ape(*ref, run->trajectory, ao)
+                        : Expected<eval::ApeResult>(Error{ref.error()});
+      ape = e.ok() ? fmt("%.3f", e->translation.rmse) + " | " + fmt("%.3f", e->translation.mean) +
+                         " | " + fmt("%.3f", e->translation.max)
+                   : "failed: " + e.error() + " | | ";
+    }
+    const std::string img = o.img + "/" + r.name + ".png";
+    if (auto st = write_map_png(run->map, img, &run->trajectory); !st.ok()) log(st.error());
+    md << "| " << r.name << " | " << r.note << " | " << run->frames << " | "
+       << run->trajectory.size() << " | " << fmt("%.1f", run->wall) << " | "
+       << fmt("%.1f", run->data_time) << " | " << ape << " | ![" << r.name << "](" << o.img_link
+       << "/" << r.name << ".png) |\n";
+  }
+  md << "\n";
+  return md.str();
+}
+
+std::string timing_section(const BenchOptions& o) {
+  std::ostringstream md;
+  md << "## (d) Speed\n\n";
+  const std::string dir = o.work + "/speed_0.2";
+  const std::string bag = dir + "/greenhouse.bag";
+  if (!fs::exists(bag)) return md.str() + "No 0.2 m/s recording (run part (b) first).\n\n";
+  auto truth = read_tum(dir + "/ground_truth.tum");
+  const double data_time = truth.ok() && truth->size() > 1
+                               ? truth->poses.back().stamp - truth->poses.front().stamp
+                               : 0.0;
+  md << "`agrimap-cli run --pipeline ID --input greenhouse.bag --out DIR` as a child process "
+        "pinned to CPU 0 (sched_setaffinity), the 0.2 m/s recording ("
+     << fmt("%.1f", data_time)
+     << " s of data): wall time from start to exit (bag reading, every step, the exports), "
+        "peak resident memory from getrusage (ru_maxrss). Real-time factor = data time / "
+        "wall time; aim ≥ 10×.\n\n"
+     << "| pipeline | wall [s] | real-time factor | peak RSS [MB] |\n|---|---:|---:|---:|\n";
+  for (const char* id : {"afpcp", "cartographer2d"}) {
+    log(std::string("timing agrimap-cli run --pipeline ") + id);
+    auto r = run_child_on_one_core({o.cli, "run", "--pipeline", id, "--input", bag, "--out",
+                                    o.work + "/cli_" + id, "--quiet"});
+    if (!r.ok() || r->exit_code != 0) {
+      md << "| " << id << " | failed (" << (r.ok() ? std::to_string(r->exit_code) : r.error())
+         << ") | | |\n";
+      continue;
+    }
+    md << "| " << id << " | " << fmt("%.2f", r->wall) << " | " << fmt("%.1f×", data_time / r->wall)
+       << " | " << fmt("%.0f", r->max_rss_mb) << " |\n";
+  }
+  md << "\n";
+  return md.str();
+}
+
+}  // namespace agrimap::afpcp::bench
