@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds agrimap and opens the workbench on the bundled demo
-# project. Without a display it says so and runs the same demo headless into
-# ./agrimap-demo-out/ (products and report.json).
+# project: a simulated greenhouse run (agrisim, generated at build time) mapped by AF-PCP
+# SLAM. Without a display it says so and runs the same demo headless into ./agrimap-demo-out/:
+# trajectory.tum / trajectory.csv, map.pgm + map.yaml (Nav2 map_server), map.tif (GeoTIFF)
+# and report.json.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="$(pwd)/agrimap-demo-out"
@@ -13,5 +15,5 @@ if [ -n "${DISPLAY:-}" ] && xdpyinfo >/dev/null 2>&1; then
 fi
 echo "demo: no display found (DISPLAY is '${DISPLAY:-}'): running the demo headless"
 "$root/build/bin/agrimap-cli" run "$project" --out "$out"
-echo "demo: products and report.json are in $out:"
+echo "demo: trajectory, map and report.json are in $out:"
 ls -l "$out"
