@@ -17,8 +17,17 @@ out=docs/benchmarks
 mkdir -p "$out/img"
 body="$work/body.md"
 start=$(date +%s)
-build/bench/afpcp_bench --work "$work" --img "$out/img" --img-link img --cli build/bin/agrimap-cli \
-  --data "$data" "$@" >"$body"
+# Two driver processes (the machine's two cores): the greenhouse parts, and the real 2D data.
+# Part (d) times agrimap-cli pinned to CPU 0 while the other process may run: its CPU-time
+# real-time factor is the figure that does not depend on the machine's load.
+run() { build/bench/afpcp_bench --work "$work" --img "$out/img" --img-link img \
+  --cli build/bin/agrimap-cli --data "$data" "$@"; }
+run --parts c "$@" >"$work/c.md" &
+real_pid=$!
+run --parts abd "$@" >"$work/abd.md"
+wait "$real_pid"
+{ sed -n '/^## (a)/,/^## (d)/p' "$work/abd.md" | sed '$d'; cat "$work/c.md";
+  sed -n '/^## (d)/,$p' "$work/abd.md"; } >"$body"
 elapsed=$(( $(date +%s) - start ))
 {
   echo "# AF-PCP SLAM benchmark"

@@ -94,6 +94,12 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
   t->add_bool(flag("online_correlative", "Real-time correlative matching",
                    "Search a window around the prediction before the Ceres refinement.", local),
               &Config::online_correlative, true);
+  t->add_bool(flag("csm_branch_and_bound", "Branch-and-bound window search",
+                   "Search the correlative window exactly by branch and bound on precomputed "
+                   "max grids (for wide windows, e.g. scan-only logs); the match, not the "
+                   "prediction, then anchors the Ceres translation term.",
+                   local),
+              &Config::csm_branch_and_bound, false);
   t->add_double(spec("csm_linear_window", "CSM linear window", 0.0, 5.0, "m",
                      "Half size of the correlative search in x and y.", local),
                 &Config::csm_linear_window, 0.1);

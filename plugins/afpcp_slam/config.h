@@ -36,6 +36,7 @@ struct Config {
   double missing_data_ray_length;   // [m] free ray for beams without a return
   bool use_odometry;                // odometry motion as the prediction (else constant pose)
   bool online_correlative;          // real-time correlative matching before Ceres
+  bool csm_branch_and_bound;        // search the correlative window by branch and bound
   double csm_linear_window;         // [m] +- search in x and y
   double csm_angular_window;        // [deg] +- search in yaw
   double csm_translation_cost;      // score penalty per m of offset from the prediction

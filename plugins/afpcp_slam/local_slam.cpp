@@ -1,8 +1,10 @@
 #include "local_slam.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
+#include "fast_correlative_matcher.h"
 #include "geometry2d.h"
 
 namespace agrimap::afpcp {
@@ -82,6 +84,11 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
   if (odom_now && next->last_odometry) {
     predicted = compose(last, compose(inverse(*next->last_odometry), *odom_now));
     up.odometry_used = true;
+  } else if (!odom_now && next->frames.size() >= 2) {
+    // No odometry: constant velocity, the last frame-to-frame motion once more (what
+    // Cartographer's pose extrapolator does without odometry or IMU).
+    const Pose2& before = next->frames[next->frames.size() - 2].local_pose;
+    predicted = compose(last, compose(inverse(before), last));
   }
   if (odom_now) next->last_odometry = odom_now;
 
@@ -89,9 +96,22 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
   if (!next->active.empty() && !pts->empty()) {
     const Submap& target = *next->submaps[static_cast<std::size_t>(next->active.front())];
     Pose2 initial = predicted;
-    if (o.online_correlative)
+    Pose2 ceres_target = predicted;
+    if (o.online_correlative && o.correlative_branch_and_bound) {
+      // Wide windows (scan-only logs with keyframes ~1 m apart): the exact branch-and-bound
+      // search of the loop closer instead of the exhaustive one, and its result, not the poor
+      // prediction, is what the Ceres translation term holds on to.
+      const int cells = static_cast<int>(std::ceil(o.correlative.linear_window / o.resolution));
+      const int depth =
+          std::clamp(1 + static_cast<int>(std::ceil(std::log2(std::max(1, cells)))), 1, 8);
+      const PrecomputedGrids grids(target.grid, depth);
+      const MatchResult r = match_branch_and_bound(
+          grids, *pts, predicted, {o.correlative.linear_window, o.correlative.angular_window, 0.0});
+      if (r.converged) initial = ceres_target = r.pose;
+    } else if (o.online_correlative) {
       initial = match_correlative(target.grid, *pts, predicted, o.correlative).pose;
-    up.match = match_ceres(target.grid, *pts, predicted, initial, o.ceres);
+    }
+    up.match = match_ceres(target.grid, *pts, ceres_target, initial, o.ceres);
     up.pose = up.match.pose;
     up.matched = true;
     next->last_score = up.match.score;

@@ -67,6 +67,7 @@ struct LocalSlamOptions {
   int scans_per_submap = 35;
   bool use_odometry = true;
   bool online_correlative = true;
+  bool correlative_branch_and_bound = false;  // search the window by branch and bound
   CorrelativeOptions correlative;
   CeresMatchOptions ceres;
   double motion_filter_distance = 0.2;  // [m]

@@ -81,5 +81,26 @@ TEST(ScanMatchers, BranchAndBoundFindsALoopClosureOffsetExactly) {
   EXPECT_FALSE(none.converged);
 }
 
+// Scan-only local SLAM with keyframes 0.6 m and 15 deg apart (the CARMEN logs' spacing): the
+// default 0.1 m window cannot reach the second pose; the branch-and-bound window search can.
+TEST(ScanMatchers, LocalSlamWithoutOdometryFindsAKeyframeSixtyCentimetresAway) {
+  const Pose2 second{0.6, -0.3, 15 * kDeg};
+  auto run = [&](bool branch_and_bound) {
+    LocalSlamOptions o;
+    o.use_odometry = false;
+    o.correlative_branch_and_bound = branch_and_bound;
+    if (branch_and_bound) o.correlative = {1.0, 25 * kDeg, 0.0, 0.0};
+    const OdometryTrack none;
+    auto a = add_scan(nullptr, testing::scan_of_room({}, 0.0), none, o);
+    auto b = add_scan(a.state, testing::scan_of_room(second, 1.0), none, o);
+    return b.pose;
+  };
+  const Pose2 found = run(true);
+  EXPECT_NEAR(found.x, second.x, 0.02);
+  EXPECT_NEAR(found.y, second.y, 0.02);
+  EXPECT_NEAR(found.yaw, second.yaw, 0.5 * kDeg);
+  EXPECT_GT(distance(run(false), second), 0.2) << "the default window really falls short";
+}
+
 }  // namespace
 }  // namespace agrimap::afpcp

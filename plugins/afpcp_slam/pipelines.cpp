@@ -246,6 +246,7 @@ LocalSlamOptions local_options(const Config& c) {
   o.scans_per_submap = c.scans_per_submap;
   o.use_odometry = c.use_odometry;
   o.online_correlative = c.online_correlative;
+  o.correlative_branch_and_bound = c.csm_branch_and_bound;
   o.correlative = {c.csm_linear_window, c.csm_angular_window * kDegree, c.csm_translation_cost,
                    c.csm_rotation_cost};
   o.ceres = {c.ceres_occupied_weight, c.ceres_translation_weight, c.ceres_rotation_weight,

@@ -23,9 +23,12 @@ std::string fmt(const char* f, double v) {
 
 void log(const std::string& s) { std::cerr << "afpcp_bench: " << s << std::endl; }
 
-// Scan-only settings for logs whose keyframes are ~0.7-1 m and ~20 deg apart: no odometry,
-// a wide real-time correlative window (see the README's notes on the 2D data).
-const pipeline::ParamValues kScanOnly{{"use_odometry", false}};
+// Scan-only settings for logs whose keyframes are ~0.7-1 m and ~20 deg apart: no odometry
+// (constant-velocity prediction), a wide real-time window searched by branch and bound.
+const pipeline::ParamValues kScanOnly{{"use_odometry", false},
+                                      {"csm_branch_and_bound", true},
+                                      {"csm_linear_window", 0.5},
+                                      {"csm_angular_window", 25.0}};
 
 struct RealRun {
   const char* name;
@@ -40,11 +43,15 @@ struct RealRun {
 std::string real_data_section(const BenchOptions& o) {
   const RealRun runs[] = {
       {"intel", "laser2d/carmen/intel-corrected.log.gz", kScanOnly, "reference_pose",
-       "CARMEN, scan-only"},
+       "CARMEN, scan-only, B&B window 0.5 m / 25°"},
       {"freiburg_campus", "laser2d/carmen/freiburg-campus-corrected.log.gz", kScanOnly,
-       "reference_pose", "CARMEN, scan-only"},
+       "reference_pose", "CARMEN, scan-only, B&B window 0.5 m / 25°"},
       {"breezyslam_exp1", "laser2d/breezyslam/exp1.dat", {}, nullptr, "wheel odometry"},
-      {"ccny", "bags/ccny_laser_scan_matcher_demo.bag", kScanOnly, nullptr, "ROS 1 bag, scan-only"},
+      {"ccny",
+       "bags/ccny_laser_scan_matcher_demo.bag",
+       {{"use_odometry", false}},
+       nullptr,
+       "ROS 1 bag, scan-only (10 Hz, default window)"},
   };
   std::ostringstream md;
   md << "## (c) Real 2D laser data\n\n"
@@ -92,7 +99,7 @@ std::string real_data_section(const BenchOptions& o) {
 std::string timing_section(const BenchOptions& o) {
   std::ostringstream md;
   md << "## (d) Speed\n\n";
-  const std::string dir = o.work + "/speed_0.2";
+  const std::string dir = o.work + "/lad_5.301";
   const std::string bag = dir + "/greenhouse.bag";
   if (!fs::exists(bag)) return md.str() + "No 0.2 m/s recording (run part (b) first).\n\n";
   auto truth = read_tum(dir + "/ground_truth.tum");
@@ -104,8 +111,10 @@ std::string timing_section(const BenchOptions& o) {
      << fmt("%.1f", data_time)
      << " s of data): wall time from start to exit (bag reading, every step, the exports), "
         "peak resident memory from getrusage (ru_maxrss). Real-time factor = data time / "
-        "wall time; aim ≥ 10×.\n\n"
-     << "| pipeline | wall [s] | real-time factor | peak RSS [MB] |\n|---|---:|---:|---:|\n";
+        "wall time; CPU time is user + system time of the child (getrusage), which is what one "
+        "core spends when the machine is shared. Aim ≥ 10×.\n\n"
+     << "| pipeline | wall [s] | real-time factor (wall) | CPU [s] | real-time factor (CPU) | "
+        "peak RSS [MB] |\n|---|---:|---:|---:|---:|---:|\n";
   for (const char* id : {"afpcp", "cartographer2d"}) {
     log(std::string("timing agrimap-cli run --pipeline ") + id);
     auto r = run_child_on_one_core({o.cli, "run", "--pipeline", id, "--input", bag, "--out",

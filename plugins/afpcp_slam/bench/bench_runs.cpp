@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -112,12 +113,20 @@ TrinaryCounts trinary_counts(const OccupancyGrid& g) {
 
 Status write_map_png(const OccupancyGrid& g, const std::string& path, const Trajectory* traj) {
   if (!g.valid() || g.width() == 0) return Error{path + ": the map is empty"};
-  cv::Mat img(g.height(), g.width(), CV_8UC3);
+  // Whole pixels per cell so that small maps are still readable (about 600 px across).
+  const int k = std::max(1, 600 / std::max(g.width(), g.height()));
+  cv::Mat img(k * g.height(), k * g.width(), CV_8UC3);
+  auto paint = [&](int cx, int cy, const cv::Vec3b& c) {
+    for (int dy = 0; dy < k; ++dy) {
+      for (int dx = 0; dx < k; ++dx)
+        img.at<cv::Vec3b>(k * (g.height() - 1 - cy) + dy, k * cx + dx) = c;
+    }
+  };
   for (int y = 0; y < g.height(); ++y) {
     for (int x = 0; x < g.width(); ++x) {
       const int v = g.at(x, y);
-      const int c = v < 0 ? 205 : v > 65 ? 0 : v < 19.6 ? 254 : 205;
-      img.at<cv::Vec3b>(g.height() - 1 - y, x) = cv::Vec3b(c, c, c);
+      const auto c = static_cast<std::uint8_t>(v < 0 ? 205 : v > 65 ? 0 : v < 19.6 ? 254 : 205);
+      paint(x, y, cv::Vec3b(c, c, c));
     }
   }
   if (traj) {
@@ -126,7 +135,7 @@ Status write_map_png(const OccupancyGrid& g, const std::string& path, const Traj
       const int cx = static_cast<int>(std::floor((p.position().x() - o.x) / g.resolution()));
       const int cy = static_cast<int>(std::floor((p.position().y() - o.y) / g.resolution()));
       if (cx >= 0 && cy >= 0 && cx < g.width() && cy < g.height()) {
-        img.at<cv::Vec3b>(g.height() - 1 - cy, cx) = cv::Vec3b(40, 40, 220);  // BGR red
+        paint(cx, cy, cv::Vec3b(40, 40, 220));  // BGR red
       }
     }
   }
@@ -161,6 +170,8 @@ Expected<ChildRun> run_child_on_one_core(const std::vector<std::string>& argv) {
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.max_rss_mb = static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux: kilobytes
+  r.cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+          1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
   if (r.exit_code == 127) return Error{argv[0] + ": cannot execute"};
   return r;
 }

@@ -53,6 +53,7 @@ TrinaryCounts trinary_counts(const OccupancyGrid& grid);
 struct ChildRun {
   int exit_code = -1;
   double wall = 0.0;        // [s]
+  double cpu = 0.0;         // [s] user + system
   double max_rss_mb = 0.0;  // [MB]
 };
 Expected<ChildRun> run_child_on_one_core(const std::vector<std::string>& argv);

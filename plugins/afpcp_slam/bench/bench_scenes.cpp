@@ -21,6 +21,9 @@ namespace fs = std::filesystem;
 constexpr double kRowLength = 3.985;   // [m]
 constexpr double kRowHalfWidth = 0.2;  // [m]
 constexpr double kRowMargin = 0.1;     // [m] polygon margin around the canopy
+// [m] of the boustrophedon: the first aisle (outside row 1), the turn and the second aisle
+// (between row 1 and the middle row), so the middle row is seen from beside and through row 1.
+constexpr double kTwoPasses = 12.3;
 
 std::string fmt(const char* f, double v) {
   char b[64];
@@ -109,10 +112,11 @@ std::string png(const BenchOptions& o, const std::string& name, const RunOutput&
 
 std::string lad_section(const BenchOptions& o) {
   const double lads[] = {5.301, 4.830, 4.358, 3.887, 3.416, 2.945};
-  const double speed = 0.2, duration = o.quick ? 30.0 : 0.0;  // 0: the whole boustrophedon
+  const double speed = 0.2, duration = (o.quick ? 0.5 : 1.0) * kTwoPasses / speed;
   std::ostringstream md;
   md << "## (a) Crop-row map metrics over six LADs\n\n"
-     << "agrisim greenhouse, whole boustrophedon path (" << speed << " m/s), default odometry "
+     << "agrisim greenhouse, the first two aisles of the boustrophedon (" << kTwoPasses << " m at "
+     << speed << " m/s), default odometry "
      << "and range noise, one run per LAD and method. Middle row, occupied = Nav2's 0.65 "
      << "threshold, row length = first to last occupied 5 cm bin along the row (truth "
      << kRowLength << " m), gap = longest run of empty bins between occupied ones (truth 0.08 "
@@ -165,7 +169,9 @@ std::string lad_section(const BenchOptions& o) {
 std::string speed_section(const BenchOptions& o) {
   std::ostringstream md;
   md << "## (b) Localisation at 0.2 / 0.4 / 0.6 m/s\n\n"
-     << "agrisim greenhouse, LAD 5.301, the whole path, simulator default odometry (wheel radius "
+     << "agrisim greenhouse, LAD 5.301, the first " << kTwoPasses
+     << " m of the path (as in "
+        "(a)), simulator default odometry (wheel radius "
         "errors +0.4 % / −0.2 %, 3 % slip noise). \"Per-timestamp error\" is what the paper "
         "calls RPE (Sec. 3.2: the absolute difference of true and estimated pose at each "
         "timestamp): translation error after aligning the first poses. RPE 1 m is evo's "
