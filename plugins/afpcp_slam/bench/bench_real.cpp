@@ -99,7 +99,7 @@ std::string real_data_section(const BenchOptions& o) {
 std::string timing_section(const BenchOptions& o) {
   std::ostringstream md;
   md << "## (d) Speed\n\n";
-  const std::string dir = o.work + "/lad_5.301";
+  const std::string dir = o.work + "/speed_0.2";
   const std::string bag = dir + "/greenhouse.bag";
   if (!fs::exists(bag)) return md.str() + "No 0.2 m/s recording (run part (b) first).\n\n";
   auto truth = read_tum(dir + "/ground_truth.tum");

@@ -112,7 +112,8 @@ std::string png(const BenchOptions& o, const std::string& name, const RunOutput&
 
 std::string lad_section(const BenchOptions& o) {
   const double lads[] = {5.301, 4.830, 4.358, 3.887, 3.416, 2.945};
-  const double speed = 0.2, duration = (o.quick ? 0.5 : 1.0) * kTwoPasses / speed;
+  // 0.4 m/s keeps the six scenes within the script's time budget on one core.
+  const double speed = 0.4, duration = (o.quick ? 0.5 : 1.0) * kTwoPasses / speed;
   std::ostringstream md;
   md << "## (a) Crop-row map metrics over six LADs\n\n"
      << "agrisim greenhouse, the first two aisles of the boustrophedon (" << kTwoPasses << " m at "
@@ -183,8 +184,11 @@ std::string speed_section(const BenchOptions& o) {
   std::ostringstream cmp;
   for (int k = 0; k < 3; ++k) {
     const double v = speeds[k];
+    // 0.4 m/s at LAD 5.301 is part (a)'s first scene: the same recording.
+    const double duration = (o.quick ? 0.5 : 1.0) * kTwoPasses / v;
     const std::string dir =
-        scene(o, "speed_" + fmt("%.1f", v), {{"speed", v}, {"duration", o.quick ? 20.0 : 0.0}});
+        k == 1 ? scene(o, "lad_5.301", {{"lad", 5.301}, {"speed", v}, {"duration", duration}})
+               : scene(o, "speed_" + fmt("%.1f", v), {{"speed", v}, {"duration", duration}});
     const std::string bag = dir + "/greenhouse.bag";
     const Trajectory truth = truth_of(dir);
     const RunOutput a = run_or_throw(make_afpcp_pipeline(), bag);
@@ -206,7 +210,6 @@ std::string speed_section(const BenchOptions& o) {
         << fmt("%.3f", paper_afpcp[k]) << " | " << fmt("%.4f", so.mean) << " | "
         << fmt("%.3f", paper_odom[k]) << " | " << fmt("%.1f%%", 100.0 * (1.0 - sa.mean / so.mean))
         << " | 79.9% (mean) |\n";
-    if (k == 0) png(o, "speed_0.2_afpcp", a);
   }
   md << "\nAgainst the paper (Table 2), mean per-timestamp error [m]:\n\n"
      << "| speed | AF-PCP | paper AF-PCP | odometry | paper odometry | AF-PCP reduction | "
