@@ -59,7 +59,7 @@ std::string real_data_section(const BenchOptions& o) {
         "logs' corrected poses are the reference: they sit in the `reference_pose` stream, "
         "which the pipeline does not read (its inputs are `scan` and the optional `odom`, and "
         "these logs have no odometry). APE after SE(2) alignment [m].\n\n"
-     << "| data | input | scans | nodes | wall [s] | data [s] | APE RMSE | APE mean | APE max "
+     << "| data | input | scans | poses | wall [s] | data [s] | APE RMSE | APE mean | APE max "
         "| map |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& r : runs) {
     const std::string path = o.data + "/" + r.file;
@@ -101,7 +101,13 @@ std::string timing_section(const BenchOptions& o) {
   md << "## (d) Speed\n\n";
   const std::string dir = o.work + "/speed_0.2";
   const std::string bag = dir + "/greenhouse.bag";
-  if (!fs::exists(bag)) return md.str() + "No 0.2 m/s recording (run part (b) first).\n\n";
+  if (!fs::exists(bag)) {  // part (b) was not run: the same recording as its 0.2 m/s scene
+    log("simulating speed_0.2");
+    const double duration = (o.quick ? 0.5 : 1.0) * 12.3 / 0.2;
+    if (auto st = simulate_greenhouse(dir, {{"speed", 0.2}, {"duration", duration}}); !st.ok()) {
+      return md.str() + "Simulation failed: " + st.error() + "\n\n";
+    }
+  }
   auto truth = read_tum(dir + "/ground_truth.tum");
   const double data_time = truth.ok() && truth->size() > 1
                                ? truth->poses.back().stamp - truth->poses.front().stamp
@@ -125,7 +131,8 @@ std::string timing_section(const BenchOptions& o) {
       continue;
     }
     md << "| " << id << " | " << fmt("%.2f", r->wall) << " | " << fmt("%.1f×", data_time / r->wall)
-       << " | " << fmt("%.0f", r->max_rss_mb) << " |\n";
+       << " | " << fmt("%.2f", r->cpu) << " | " << fmt("%.1f×", data_time / r->cpu) << " | "
+       << fmt("%.0f", r->max_rss_mb) << " |\n";
   }
   md << "\n";
   return md.str();
