@@ -146,9 +146,12 @@ TEST(Cli, RunsTheDemoProject) {
   const Result r = run("run " + project + " -q --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const json rep = json::parse(slurp(out / "report.json"));
-  EXPECT_EQ(rep["parameters"]["voxel_size"], 0.03);
-  EXPECT_EQ(rep["parameters"]["roi"]["max_z"], 1.5);
-  EXPECT_GT(fs::file_size(out / "filtered.pcd"), 10000u);
+  // The demo is an agrisim greenhouse recording mapped by AF-PCP (resources/demo).
+  EXPECT_EQ(rep["parameters"]["deskew"], true);
+  EXPECT_EQ(rep["parameters"]["min_height"], 0.5);
+  for (const char* f : {"trajectory.tum", "map.pgm", "map.yaml", "map.tif"}) {
+    EXPECT_GT(fs::file_size(out / f), 100u) << f;
+  }
 }
 
 TEST(Cli, EvalTrajGivesTheKnownOffsetAndAlignsItAway) {
