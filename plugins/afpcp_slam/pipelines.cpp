@@ -133,8 +133,8 @@ std::string run_map(const Config& c, StepIO& io, Context& ctx) {
   const auto& state = io.require<LocalSlamStatePtr>("local_state");
   const auto& graph = io.require<PoseGraphResult>("pose_graph");
   const auto& trajectory = io.require<Trajectory>("trajectory");
-  OccupancyGrid map =
-      assemble_map(*state, graph, c.map_resolution, c.hit_probability, c.miss_probability, ctx);
+  OccupancyGrid map = assemble_map(*state, graph, c.map_resolution, c.map_hit_probability,
+                                   c.map_miss_probability, ctx);
   ctx.info(std::to_string(state->frames.size()) + " frames, " +
            std::to_string(graph.loop_closures) + " loop closures, optimiser " +
            (graph.converged ? "converged" : "did not converge") + ", path " +
@@ -246,6 +246,7 @@ LocalSlamOptions local_options(const Config& c) {
   o.scans_per_submap = c.scans_per_submap;
   o.use_odometry = c.use_odometry;
   o.online_correlative = c.online_correlative;
+  o.correlative_branch_and_bound = c.csm_branch_and_bound;
   o.correlative = {c.csm_linear_window, c.csm_angular_window * kDegree, c.csm_translation_cost,
                    c.csm_rotation_cost};
   o.ceres = {c.ceres_occupied_weight, c.ceres_translation_weight, c.ceres_rotation_weight,
