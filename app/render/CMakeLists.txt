@@ -5,6 +5,7 @@ add_library(agrimap_render STATIC
   cloud_layer.cpp
   line_layers.cpp
   point_budget.cpp
+  roi_widget.cpp
   vtk_event_bridge.cpp
   vtk_view.cpp
   vtk_view_gl.cpp)
@@ -13,11 +14,11 @@ target_include_directories(agrimap_render PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(agrimap_render
   PUBLIC agrimap_model Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
-          VTK::RenderingUI VTK::InteractionStyle)
+          VTK::RenderingUI VTK::InteractionStyle VTK::InteractionWidgets)
 agrimap_set_warnings(agrimap_render)
 # Registers the OpenGL2 object-factory overrides (vtkRenderer -> vtkOpenGLRenderer, ...) in
 # this library's translation units; without it vtkRenderer::New() returns nullptr.
 vtk_module_autoinit(TARGETS agrimap_render
-  MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::InteractionWidgets)
 
 agrimap_add_test(render_point_budget_test SOURCES point_budget_test.cpp LIBS agrimap_render)

@@ -28,11 +28,37 @@ Rgb8 lookup(const std::array<Rgb8, N>& stops, float t) {
           mix(stops[i].b, stops[i + 1].b)};
 }
 
-float value_of(const PointXYZIRT& p, bool intensity) { return intensity ? p.intensity : p.z; }
+// Time uses a cool-to-warm ramp: early scans blue, late ones red.
+constexpr std::array<Rgb8, 5> kTimeStops{
+    {{59, 76, 192}, {124, 159, 249}, {221, 221, 221}, {244, 154, 123}, {180, 4, 38}}};
+// Tableau-10-like qualitative palette, bright enough on the dark background.
+constexpr std::array<Rgb8, 10> kCategories{{{31, 119, 180},
+                                            {255, 127, 14},
+                                            {44, 160, 44},
+                                            {214, 39, 40},
+                                            {148, 103, 189},
+                                            {140, 86, 75},
+                                            {227, 119, 194},
+                                            {188, 189, 34},
+                                            {23, 190, 207},
+                                            {230, 230, 230}}};
+
+float value_of(const PointXYZIRT& p, ColorMode mode) {
+  switch (mode) {
+    case ColorMode::kIntensity:
+      return p.intensity;
+    case ColorMode::kScanTime:
+      return p.time;
+    default:
+      return p.z;
+  }
+}
 
 }  // namespace
 
-ValueRange robust_range(const Cloud& cloud, bool intensity) {
+Rgb8 category_colour(std::size_t k) { return kCategories[k % kCategories.size()]; }
+
+ValueRange robust_range(const Cloud& cloud, ColorMode mode) {
   // A strided sample of at most ~64k values is plenty for percentiles and keeps this linear.
   const std::size_t n = cloud.size();
   if (n == 0) return {};
@@ -40,7 +66,7 @@ ValueRange robust_range(const Cloud& cloud, bool intensity) {
   std::vector<float> v;
   v.reserve(n / stride + 1);
   for (std::size_t i = 0; i < n; i += stride) {
-    const float x = value_of(cloud[i], intensity);
+    const float x = value_of(cloud[i], mode);
     if (std::isfinite(x)) v.push_back(x);
   }
   if (v.empty()) return {};
@@ -56,20 +82,25 @@ std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std
                                        ColorMode mode, Rgb8 solid) {
   std::vector<std::uint8_t> rgb(order.size() * 3);
   ValueRange range;
-  bool intensity = mode == ColorMode::kIntensity;
-  if (mode != ColorMode::kSolid) {
-    range = robust_range(cloud, intensity);
-    if (intensity && !(range.hi > range.lo)) {
-      intensity = false;
-      range = robust_range(cloud, false);
+  const bool ramp = mode != ColorMode::kSolid && mode != ColorMode::kSubmap;
+  if (ramp) {
+    range = robust_range(cloud, mode);
+    if (mode != ColorMode::kHeight && !(range.hi > range.lo)) {
+      mode = ColorMode::kHeight;
+      range = robust_range(cloud, mode);
     }
   }
   const float span = range.hi > range.lo ? range.hi - range.lo : 1.f;
   for (std::size_t k = 0; k < order.size(); ++k) {
     Rgb8 c = solid;
-    if (mode != ColorMode::kSolid) {
-      const float t = (value_of(cloud[order[k]], intensity) - range.lo) / span;
-      c = intensity ? lookup(kIntensityStops, t) : lookup(kHeightStops, t);
+    const PointXYZIRT& p = cloud[order[k]];
+    if (mode == ColorMode::kSubmap) {
+      c = category_colour(p.ring);
+    } else if (ramp) {
+      const float t = (value_of(p, mode) - range.lo) / span;
+      c = mode == ColorMode::kIntensity  ? lookup(kIntensityStops, t)
+          : mode == ColorMode::kScanTime ? lookup(kTimeStops, t)
+                                         : lookup(kHeightStops, t);
     }
     rgb[3 * k] = c.r;
     rgb[3 * k + 1] = c.g;

@@ -130,7 +130,10 @@ bool CloudLayer::set_color_mode(ColorMode mode) {
   mode_ = mode;
   const std::vector<std::uint8_t> colors = cloud_colors(*cloud_, order_, mode, solid_);
   std::copy(colors.begin(), colors.end(), rgb_->GetPointer(0));
-  rgb_->Modified();  // the subset's array views the same bytes; both mappers re-upload
+  // The polydata hold views of these bytes, not rgb_ itself: mark each view modified so
+  // that both mappers upload the new colours.
+  rgb_->Modified();
+  if (full_) full_->GetPointData()->GetScalars()->Modified();
   if (subset_data_) subset_data_->GetPointData()->GetScalars()->Modified();
   return true;
 }

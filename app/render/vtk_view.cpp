@@ -17,6 +17,7 @@
 #include "render/cloud_layer.h"
 #include "render/line_layers.h"
 #include "render/point_budget.h"
+#include "render/roi_widget.h"
 #include "render/vtk_view_impl.h"
 
 namespace agrimap::render {
@@ -46,6 +47,7 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<I
   d_->window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   d_->renderer = vtkSmartPointer<vtkRenderer>::New();
   d_->renderer->SetBackground(background_.redF(), background_.greenF(), background_.blueF());
+  d_->renderer->SetBackgroundAlpha(1.0);  // opaque: Qt composes the widget with alpha
   d_->window->AddRenderer(d_->renderer);
   d_->interactor = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
   d_->interactor->SetRenderWindow(d_->window);
@@ -56,6 +58,13 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<I
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   d_->interactor->SetInteractorStyle(style);
   d_->bridge = std::make_unique<VtkEventBridge>(d_->interactor);
+  roi_widget_ = std::make_unique<RoiWidget>(d_->interactor, d_->renderer,
+                                            [this](const Roi& roi) { emit roi_edited(roi); });
+  static const bool registered = [] {
+    qRegisterMetaType<agrimap::Roi>();
+    return true;
+  }();
+  (void)registered;
 
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
@@ -65,11 +74,14 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<I
   connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
     if (!frame_pending_) return;
     frame_pending_ = false;
-    emit frame_rendered(static_cast<double>(frame_clock_.nsecsElapsed()) * 1e-6);
+    const double ms = static_cast<double>(frame_clock_.nsecsElapsed()) * 1e-6;
+    adapt_budget(ms);
+    emit frame_rendered(ms);
   });
 }
 
 VtkView::~VtkView() {
+  roi_widget_.reset();
   for (auto& [id, layer] : d_->layers) drop(std::move(layer));
   release_graphics();
   // ~QOpenGLWidget destroys the context after this object's members are gone.
@@ -161,8 +173,7 @@ bool VtkView::has_layer(const std::string& id) const { return d_->layers.count(i
 
 std::vector<std::string> VtkView::layer_ids() const { return d_->order; }
 
-void VtkView::reset_camera() {
-  double all[6] = {1, -1, 1, -1, 1, -1};  // empty: min > max
+bool VtkView::scene_bounds(double all[6]) const {
   bool any = false;
   for (const auto& [id, layer] : d_->layers) {
     double b[6];
@@ -173,7 +184,12 @@ void VtkView::reset_camera() {
     }
     any = true;
   }
-  if (!any) return;
+  return any;
+}
+
+void VtkView::reset_camera() {
+  double all[6];
+  if (!scene_bounds(all)) return;
   const double c[3] = {(all[0] + all[1]) / 2, (all[2] + all[3]) / 2, (all[4] + all[5]) / 2};
   // Oblique view from the south (-y), 40 deg above the horizon, z up: the usual way to
   // look at a field or a street scan.
@@ -190,10 +206,72 @@ void VtkView::reset_camera() {
   update();
 }
 
+void VtkView::orbit_camera(double degrees) {
+  begin_interaction();
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  cam->Azimuth(degrees);
+  cam->OrthogonalizeViewUp();
+  settle_timer_.start();
+  update();
+}
+
+void VtkView::show_roi_widget(const agrimap::Roi& roi, const double limits[6]) {
+  roi_widget_->show(roi, limits);
+  update();
+}
+
+void VtkView::hide_roi_widget() {
+  roi_widget_->hide();
+  update();
+}
+
+bool VtkView::roi_widget_visible() const { return roi_widget_->visible(); }
+
+std::optional<QPointF> VtkView::roi_face_on_screen(int face) const {
+  const auto c = roi_widget_->face_centre(face);
+  if (!c) return std::nullopt;
+  vtkRenderer* r = d_->renderer;
+  r->SetWorldPoint((*c)[0], (*c)[1], (*c)[2], 1.0);
+  r->WorldToDisplay();
+  double display[3];
+  r->GetDisplayPoint(display);
+  const double dpr = devicePixelRatioF();
+  return QPointF(display[0] / dpr, height() - display[1] / dpr);
+}
+
 void VtkView::set_point_budget(std::size_t points) {
   budget_ = points;
+  adapted_ = 0;
+  points_per_ms_ = 0;
   apply_budget();
   update();
+}
+
+void VtkView::set_adaptive_budget(bool on) {
+  adaptive_ = on;
+  adapted_ = 0;
+  points_per_ms_ = 0;
+  apply_budget();
+  update();
+}
+
+std::size_t VtkView::budget_in_use() const {
+  return adaptive_ && adapted_ > 0 ? std::min(adapted_, budget_) : budget_;
+}
+
+void VtkView::adapt_budget(double frame_ms) {
+  if (!adaptive_ || !frame_interactive_ || drawn_points_ == 0 || frame_ms <= 0) return;
+  const double rate = static_cast<double>(drawn_points_) / frame_ms;
+  // Smoothed, so that one slow frame (another process took the CPU) does not halve it.
+  points_per_ms_ = points_per_ms_ > 0 ? 0.6 * points_per_ms_ + 0.4 * rate : rate;
+  const auto want = static_cast<std::size_t>(points_per_ms_ * frame_target_ms());
+  const std::size_t next = std::clamp(want, std::min(kMinBudget, budget_), budget_);
+  const std::size_t now = budget_in_use();
+  // Re-cut the subsets only on a real change: each cut uploads a new vertex buffer.
+  if (next * 5 < now * 4 || next * 4 > now * 5) {
+    adapted_ = next;
+    apply_budget();
+  }
 }
 
 std::size_t VtkView::total_points() const {
@@ -210,7 +288,7 @@ void VtkView::apply_budget() {
     clouds.push_back(layer.get());
     counts.push_back(layer->point_count());
   }
-  const auto shares = allocate_budget(counts, budget_);
+  const auto shares = allocate_budget(counts, budget_in_use());
   for (std::size_t i = 0; i < clouds.size(); ++i) clouds[i]->set_budget(shares[i]);
 }
 

@@ -29,6 +29,7 @@ namespace agrimap::render {
 void set_default_surface_format();
 
 class Layer;
+class RoiWidget;
 
 class VtkView : public QOpenGLWidget {
   Q_OBJECT
@@ -56,10 +57,32 @@ class VtkView : public QOpenGLWidget {
   std::vector<std::string> layer_ids() const;  // in the order they were first added
   // Frames all visible cloud and polyline layers, looking down at them obliquely, z up.
   void reset_camera();
+  // Bounds [m] of the visible layers reset_camera() frames: xmin xmax ymin ymax zmin zmax;
+  // false when there is none.
+  bool scene_bounds(double out[6]) const;
+  // Turns the camera about the focal point by `degrees` as a mouse drag would: the point
+  // budget applies until settle_ms() after the last call (benchmarks, tests).
+  void orbit_camera(double degrees);
+
+  // The ROI as a box whose faces can be dragged; shown clipped to `limits` [m] (xmin xmax
+  // ymin ymax zmin zmax). After each drag roi_edited() gives the ROI with the moved faces.
+  void show_roi_widget(const agrimap::Roi& roi, const double limits[6]);
+  void hide_roi_widget();
+  bool roi_widget_visible() const;
+  // Where face `face` (0 -x, 1 +x, 2 -y, 3 +y, 4 -z, 5 +z) of the ROI box is [widget px].
+  std::optional<QPointF> roi_face_on_screen(int face) const;
 
   // Most points all cloud layers together draw while the camera moves (default 300k).
   void set_point_budget(std::size_t points);
   std::size_t point_budget() const { return budget_; }
+  // Adaptive budget (on by default): from the points drawn per millisecond in the last
+  // interactive frames, the budget in use shrinks so that a frame takes about
+  // frame_target_ms(), never below kMinBudget points nor above point_budget(). Software GL
+  // on a loaded machine draws 10x fewer points per second than on an idle one.
+  void set_adaptive_budget(bool on);
+  static constexpr double frame_target_ms() { return 70.0; }  // [ms]: ~14 frames/s
+  static constexpr std::size_t kMinBudget = 20000;
+  std::size_t budget_in_use() const;
   // Points drawn in the last rendered frame, all layers together.
   std::size_t drawn_points() const { return drawn_points_; }
   // Points of all visible cloud layers, i.e. what a full frame draws.
@@ -77,6 +100,8 @@ class VtkView : public QOpenGLWidget {
   void frame_rendered(double ms);
   // A layer was added, removed or changed visibility.
   void layers_changed();
+  // The user dragged a face of the ROI box.
+  void roi_edited(agrimap::Roi roi);
 
  protected:
   void initializeGL() override;
@@ -98,7 +123,13 @@ class VtkView : public QOpenGLWidget {
   void drop(std::unique_ptr<Layer> layer);  // detaches and frees it under our context
 
   std::unique_ptr<Impl> d_;
+  std::unique_ptr<RoiWidget> roi_widget_;
+  void adapt_budget(double frame_ms);
   std::size_t budget_ = 300000;
+  bool adaptive_ = true;
+  std::size_t adapted_ = 0;         // budget the frame rate allows (0: not measured yet)
+  double points_per_ms_ = 0;        // smoothed throughput of interactive frames
+  bool frame_interactive_ = false;  // the frame being timed drew a budgeted subset
   std::size_t drawn_points_ = 0;
   bool interacting_ = false;
   bool buttons_down_ = false;
@@ -110,3 +141,5 @@ class VtkView : public QOpenGLWidget {
 };
 
 }  // namespace agrimap::render
+
+Q_DECLARE_METATYPE(agrimap::Roi)

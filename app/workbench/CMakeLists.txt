@@ -2,6 +2,8 @@
 add_library(agrimap_workbench STATIC
   command_line.cpp
   dataset_dock.cpp
+  frame_history.cpp
+  inspector_dock.cpp
   layers_dock.cpp
   log_dock.cpp
   main_window.cpp
@@ -9,10 +11,13 @@ add_library(agrimap_workbench STATIC
   param_panel.cpp
   pipeline_dock.cpp
   product_layers.cpp
+  run_compare.cpp
   roi_editor.cpp
   session_worker.cpp
   startup_script.cpp
-  step_list.cpp)
+  step_list.cpp
+  timeline.cpp
+  view_controller.cpp)
 set_target_properties(agrimap_workbench PROPERTIES AUTOMOC ON)
 target_include_directories(agrimap_workbench PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(agrimap_workbench PUBLIC agrimap_render agrimap_core Qt6::Widgets)

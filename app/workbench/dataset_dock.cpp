@@ -6,6 +6,8 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include "workbench/timeline.h"
+
 namespace agrimap::workbench {
 
 DatasetDock::DatasetDock(QWidget* parent) : QDockWidget(tr("Dataset"), parent) {
@@ -24,6 +26,8 @@ DatasetDock::DatasetDock(QWidget* parent) : QDockWidget(tr("Dataset"), parent) {
   streams_->header()->setStretchLastSection(false);
   layout->addWidget(file_);
   layout->addWidget(streams_, 1);
+  timeline_ = new Timeline;
+  layout->addWidget(timeline_);
   setWidget(body);
 }
 

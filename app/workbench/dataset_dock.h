@@ -1,4 +1,5 @@
-// The Dataset dock: the opened file and its streams (name, type, message count, time span).
+// The Dataset dock: the opened file, its streams (name, type, message count, time span) and
+// the timeline over the frames.
 #pragma once
 
 #include <QDockWidget>
@@ -11,6 +12,8 @@ class QTreeWidget;
 
 namespace agrimap::workbench {
 
+class Timeline;
+
 class DatasetDock : public QDockWidget {
   Q_OBJECT
 
@@ -18,10 +21,12 @@ class DatasetDock : public QDockWidget {
   explicit DatasetDock(QWidget* parent = nullptr);
   void set_dataset(const io::Dataset* dataset);  // nullptr: nothing open
   int stream_rows() const;                       // (tests)
+  Timeline* timeline() const { return timeline_; }
 
  private:
   QLabel* file_;
   QTreeWidget* streams_;
+  Timeline* timeline_;
 };
 
 }  // namespace agrimap::workbench

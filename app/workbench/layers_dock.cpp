@@ -1,5 +1,6 @@
 #include "workbench/layers_dock.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QListWidget>
@@ -22,13 +23,24 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
   colour_ = new QComboBox;
   colour_->addItem(tr("Height"), static_cast<int>(ColorMode::kHeight));
   colour_->addItem(tr("Intensity"), static_cast<int>(ColorMode::kIntensity));
+  colour_->addItem(tr("Scan time"), static_cast<int>(ColorMode::kScanTime));
+  colour_->addItem(tr("Submap"), static_cast<int>(ColorMode::kSubmap));
   colour_->addItem(tr("Solid"), static_cast<int>(ColorMode::kSolid));
+  colour_->setItemData(2, tr("Per-point time; in the map cloud, the time of the point's scan"),
+                       Qt::ToolTipRole);
+  colour_->setItemData(3, tr("In the map cloud, the submap of the point's scan; else the ring"),
+                       Qt::ToolTipRole);
   colour_->setEnabled(false);
   auto* form = new QFormLayout;
   form->addRow(tr("Colour by"), colour_);
+  roi_edit_ = new QCheckBox(tr("Drag the ROI box faces"));
+  roi_edit_->setObjectName("roi_editing");
+  roi_edit_->setToolTip(
+      tr("Show handles on the ROI box; dragging a face changes the ROI parameter and re-runs"));
   auto* reset = new QPushButton(tr("Reset camera"));
   layout->addWidget(list_, 1);
   layout->addLayout(form);
+  layout->addWidget(roi_edit_);
   layout->addWidget(reset);
   setWidget(body);
 
@@ -44,6 +56,7 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
                                  static_cast<ColorMode>(colour_->currentData().toInt()));
     }
   });
+  connect(roi_edit_, &QCheckBox::toggled, this, &LayersDock::roi_editing_toggled);
   connect(reset, &QPushButton::clicked, &view_, &render::VtkView::reset_camera);
   refresh();
 }

@@ -1,9 +1,11 @@
 // The Layers dock: the view's layers as a checkable list (visibility), colouring of the
-// selected cloud layer and a camera reset.
+// selected cloud layer (height, intensity, scan time, submap, solid), the ROI box's drag
+// mode and a camera reset.
 #pragma once
 
 #include <QDockWidget>
 
+class QCheckBox;
 class QComboBox;
 class QListWidget;
 
@@ -18,7 +20,12 @@ class LayersDock : public QDockWidget {
 
  public:
   LayersDock(render::VtkView& view, QWidget* parent = nullptr);
-  QListWidget* list() const { return list_; }  // (tests)
+  QListWidget* list() const { return list_; }        // (tests)
+  QComboBox* colour_box() const { return colour_; }  // (tests)
+  QCheckBox* roi_editing_box() const { return roi_edit_; }
+
+ signals:
+  void roi_editing_toggled(bool on);
 
  private:
   void refresh();  // from the view's layers
@@ -27,6 +34,7 @@ class LayersDock : public QDockWidget {
   render::VtkView& view_;
   QListWidget* list_;
   QComboBox* colour_;
+  QCheckBox* roi_edit_;
 };
 
 }  // namespace agrimap::workbench

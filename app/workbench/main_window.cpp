@@ -15,11 +15,13 @@
 #include "model/cloud.h"
 #include "render/vtk_view.h"
 #include "workbench/dataset_dock.h"
+#include "workbench/inspector_dock.h"
 #include "workbench/layers_dock.h"
 #include "workbench/log_dock.h"
 #include "workbench/pipeline_dock.h"
 #include "workbench/product_layers.h"
 #include "workbench/session_worker.h"
+#include "workbench/view_controller.h"
 
 namespace agrimap::workbench {
 
@@ -38,9 +40,15 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
   addDockWidget(Qt::LeftDockWidgetArea, pipeline_dock_);
   addDockWidget(Qt::RightDockWidgetArea, layers_dock_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
+  inspector_dock_ = new InspectorDock(this);
+  addDockWidget(Qt::RightDockWidgetArea, inspector_dock_);
+  viewing_ = new ViewController({*view_, *worker_, registry, *pipeline_dock_,
+                                 *dataset_dock_->timeline(), *inspector_dock_, *layers_dock_},
+                                this);
   // [px] initial sizes: the left column holds the parameter panel, so it gets the width.
-  resizeDocks({dataset_dock_, layers_dock_}, {400, 200}, Qt::Horizontal);
-  resizeDocks({dataset_dock_, pipeline_dock_, log_dock_}, {150, 600, 110}, Qt::Vertical);
+  resizeDocks({dataset_dock_, layers_dock_}, {400, 380}, Qt::Horizontal);
+  resizeDocks({layers_dock_, inspector_dock_}, {260, 640}, Qt::Vertical);
+  resizeDocks({dataset_dock_, pipeline_dock_, log_dock_}, {210, 560, 100}, Qt::Vertical);
   build_menus();
 
   connect(worker_.get(), &SessionWorker::progress, this,
@@ -87,7 +95,8 @@ void MainWindow::build_menus() {
   view->addSeparator();
   for (QDockWidget* d :
        {static_cast<QDockWidget*>(dataset_dock_), static_cast<QDockWidget*>(pipeline_dock_),
-        static_cast<QDockWidget*>(layers_dock_), static_cast<QDockWidget*>(log_dock_)}) {
+        static_cast<QDockWidget*>(layers_dock_), static_cast<QDockWidget*>(log_dock_),
+        static_cast<QDockWidget*>(inspector_dock_)}) {
     view->addAction(d->toggleViewAction());
   }
 }
@@ -113,6 +122,7 @@ Status MainWindow::open_file(const QString& path) {
   for (const auto& id : view_->layer_ids()) view_->remove_layer(id);
   dataset_dock_->set_dataset(dataset_.get());
   show_first_cloud();
+  viewing_->set_dataset(dataset_);
   pipeline_dock_->set_dataset(dataset_);
   setWindowTitle(tr("%1 — agrimap workbench").arg(QFileInfo(path).fileName()));
   log(pipeline::LogLevel::kInfo,

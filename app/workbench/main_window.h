@@ -18,6 +18,8 @@ class VtkView;
 namespace agrimap::workbench {
 
 class DatasetDock;
+class InspectorDock;
+class ViewController;
 class LayersDock;
 class LogDock;
 class PipelineDock;
@@ -45,6 +47,8 @@ class MainWindow : public QMainWindow {
   DatasetDock* dataset_dock() const { return dataset_dock_; }
   LayersDock* layers_dock() const { return layers_dock_; }
   LogDock* log_dock() const { return log_dock_; }
+  InspectorDock* inspector_dock() const { return inspector_dock_; }
+  ViewController* viewing() const { return viewing_; }
   SessionWorker* worker() const { return worker_.get(); }
   const pipeline::PluginRegistry& registry() const { return registry_; }
 
@@ -67,6 +71,9 @@ class MainWindow : public QMainWindow {
   PipelineDock* pipeline_dock_;
   LayersDock* layers_dock_;
   LogDock* log_dock_;
+  // Viewing (timeline, map layers, ROI box, inspector): see view_controller.h.
+  InspectorDock* inspector_dock_;
+  ViewController* viewing_;
   bool error_dialogs_ = true;
 };
 

@@ -43,11 +43,14 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
   run_ = new QPushButton(tr("Run"));
   pause_ = new QPushButton(tr("Pause"));
   reset_ = new QPushButton(tr("Reset"));
+  run_to_ = new QPushButton(tr("Run to cursor"));
+  run_to_->setObjectName("run_to_cursor");
+  run_to_->setToolTip(tr("Run the frames up to the timeline cursor"));
   step_->setToolTip(tr("Run one frame, or one batch step after the frames"));
   run_->setToolTip(tr("Run to the end in the background"));
   pause_->setToolTip(tr("Stop after the current frame"));
   reset_->setToolTip(tr("Back to the first frame; cached results are kept"));
-  for (auto* b : {step_, run_, pause_, reset_}) buttons->addWidget(b);
+  for (auto* b : {step_, run_, run_to_, pause_, reset_}) buttons->addWidget(b);
   progress_ = new QProgressBar;
   progress_->setRange(0, 1000);
   status_ = new QLabel;
@@ -75,6 +78,9 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
   connect(step_, &QPushButton::clicked, &worker_, &SessionWorker::step);
   connect(run_, &QPushButton::clicked, this, &PipelineDock::run);
   connect(pause_, &QPushButton::clicked, &worker_, &SessionWorker::pause);
+  connect(run_to_, &QPushButton::clicked, this, [this] {
+    if (cursor_) worker_.run_to(*cursor_);
+  });
   connect(reset_, &QPushButton::clicked, &worker_, &SessionWorker::reset);
   connect(&worker_, &SessionWorker::opened, this, &PipelineDock::on_opened);
   connect(&worker_, &SessionWorker::param_checked, this, &PipelineDock::on_param_checked);
@@ -113,6 +119,18 @@ std::vector<pipeline::Issue> PipelineDock::apply_overrides(
 
 void PipelineDock::run() { worker_.run(); }
 
+void PipelineDock::edit_param(const std::string& key, const pipeline::ParamValue& value) {
+  pipeline::ParamValues shown = values_;
+  shown[key] = value;
+  panel_->set_values(shown);
+  on_edited(key, value);
+}
+
+void PipelineDock::set_cursor(std::optional<double> stamp) {
+  cursor_ = stamp;
+  update_buttons();
+}
+
 void PipelineDock::on_pipeline_chosen() {
   def_ = registry_.find_pipeline(choice_->currentData().toString().toStdString());
   values_ = def_ ? def_->defaults() : pipeline::ParamValues{};
@@ -125,7 +143,8 @@ void PipelineDock::on_pipeline_chosen() {
 void PipelineDock::open_session() {
   ready_ = false;
   progress_->setValue(0);
-  if (def_ && dataset_) {
+  // Pipelines without inputs (simulators) run on one empty frame and need no file.
+  if (def_ && (dataset_ || def_->inputs.empty())) {
     status_->setText(tr("Preparing the session…"));
     worker_.open(def_, dataset_, values_);
   } else {
@@ -190,6 +209,7 @@ void PipelineDock::update_buttons() {
   step_->setEnabled(ready_ && !busy);
   run_->setEnabled(ready_ && !busy);
   reset_->setEnabled(ready_ && !busy);
+  run_to_->setEnabled(ready_ && !busy && cursor_.has_value());
   pause_->setEnabled(busy);
 }
 

@@ -5,6 +5,7 @@
 
 #include <QDockWidget>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,11 @@ class PipelineDock : public QDockWidget {
   const pipeline::ParamValues& values() const { return values_; }
   ParamPanel* panel() const { return panel_; }
   void run();  // the Run button
+  // An edit from outside the panel (the ROI box in the 3D view): shown in the panel and
+  // applied as if typed there (validated, then the affected steps re-run).
+  void edit_param(const std::string& key, const pipeline::ParamValue& value);
+  // The timeline cursor [s] that "Run to cursor" runs to (nullopt: no timeline).
+  void set_cursor(std::optional<double> stamp);
   bool session_ready() const { return ready_; }
 
  private:
@@ -61,7 +67,8 @@ class PipelineDock : public QDockWidget {
   QComboBox* choice_;
   QLabel* description_;
   ParamPanel* panel_;
-  QPushButton *step_, *run_, *pause_, *reset_;
+  QPushButton *step_, *run_, *pause_, *reset_, *run_to_;
+  std::optional<double> cursor_;  // [s]
   QProgressBar* progress_;
   QLabel* status_;
   StepList* steps_;

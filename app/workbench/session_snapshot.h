@@ -32,6 +32,14 @@ struct SessionResult {
   std::string error;  // names the step and frame for kFailed
 };
 
+// One finished frame: its index, stamp and products (inputs and per-frame step outputs),
+// shared with the session's cache.
+struct FrameRecord {
+  std::size_t index = 0;
+  double stamp = 0.0;  // [s]
+  pipeline::ProductMap products;
+};
+
 // A parameter edit and what validation said about it (empty: applied).
 struct ParamResult {
   std::string key;
@@ -44,3 +52,4 @@ struct ParamResult {
 Q_DECLARE_METATYPE(agrimap::workbench::SessionSnapshot)
 Q_DECLARE_METATYPE(agrimap::workbench::SessionResult)
 Q_DECLARE_METATYPE(agrimap::workbench::ParamResult)
+Q_DECLARE_METATYPE(agrimap::workbench::FrameRecord)

@@ -16,6 +16,7 @@ SessionWorker::SessionWorker(QObject* parent) : QObject(parent), context_(new QO
     qRegisterMetaType<SessionSnapshot>();
     qRegisterMetaType<SessionResult>();
     qRegisterMetaType<ParamResult>();
+    qRegisterMetaType<FrameRecord>();
     return true;
   }();
   (void)registered;
@@ -55,7 +56,15 @@ void SessionWorker::open(std::shared_ptr<const pipeline::PipelineDef> def,
   queue([this, def = std::move(def), dataset = std::move(dataset), values = std::move(values)] {
     std::shared_ptr<pipeline::Session> next;
     QString error;
-    auto source = io::make_frame_source(dataset, *def);
+    Expected<std::shared_ptr<pipeline::FrameSource>> source = Error{""};
+    if (def->inputs.empty()) {
+      source = std::shared_ptr<pipeline::FrameSource>(std::make_shared<pipeline::MemoryFrameSource>(
+          std::vector<pipeline::MemoryFrameSource::Frame>{{0.0, {}}}));
+    } else if (!dataset) {
+      source = Error{tr("pipeline '%1' needs an input file").arg(q(def->id)).toStdString()};
+    } else {
+      source = io::make_frame_source(dataset, *def);
+    }
     if (!source.ok()) {
       error = q(source.error());
     } else {
@@ -66,6 +75,7 @@ void SessionWorker::open(std::shared_ptr<const pipeline::PipelineDef> def,
       next->context().set_progress_callback([this](double fraction, const std::string& what) {
         fraction_ = fraction;
         what_ = what;
+        report_frame();
         if (since_report_.elapsed() < kReportEveryMs) return;
         since_report_.restart();
         emit progress(snapshot());
@@ -78,6 +88,7 @@ void SessionWorker::open(std::shared_ptr<const pipeline::PipelineDef> def,
       std::lock_guard<std::mutex> lock(mutex_);
       session_ = next;
     }
+    reported_frames_ = 0;
     emit opened(error);
     if (session_) emit stopped(snapshot(), {});
   });
@@ -133,14 +144,33 @@ pipeline::RunOutcome SessionWorker::run_from_start(
   // Session::step() clears a pause request left over from a moment when nothing ran (the
   // UI cannot know exactly when a run ends); run() and rerun() would stop at once on it.
   pipeline::RunOutcome o = session_->step();
+  report_frame();  // run() reports the frames after this one through its progress
   if (o.state != pipeline::RunState::kIdle) return o;
   return ((*session_).*fn)();
+}
+
+void SessionWorker::run_to(double stamp) {
+  queue([this, stamp] {
+    if (!session_) return finish({pipeline::RunState::kFailed, tr("no session").toStdString()});
+    since_report_.restart();
+    pipeline::RunOutcome o{pipeline::RunState::kIdle, {}};
+    // Session::run_to only goes forward: behind the cursor, start again from the first
+    // frame (mostly cache hits).
+    if (session_->frames_done() > 0 &&
+        session_->source().stamp(session_->frames_done() - 1) > stamp) {
+      session_->reset();
+      reported_frames_ = 0;
+    }
+    o = session_->run_to(stamp);
+    finish(o);
+  });
 }
 
 void SessionWorker::reset() {
   queue([this] {
     if (!session_) return;
     session_->reset();
+    reported_frames_ = 0;
     finish({pipeline::RunState::kIdle, {}});
   });
 }
@@ -181,7 +211,29 @@ SessionSnapshot SessionWorker::snapshot() const {
   return s;
 }
 
+void SessionWorker::report_frame() {
+  if (!session_) return;
+  const std::size_t done = session_->frames_done();
+  if (done < reported_frames_) reported_frames_ = 0;  // a re-run went back to the start
+  if (done == reported_frames_ || done == 0) return;
+  reported_frames_ = done;
+  FrameRecord r;
+  r.index = done - 1;
+  r.stamp = session_->source().stamp(r.index);
+  // Only what a frame made: batch products (trajectory, map) come with the snapshots.
+  for (const auto& [name, p] : session_->products()) {
+    bool batch = false;
+    for (const auto& st : session_->pipeline().steps) {
+      if (st.kind != pipeline::StepKind::kBatch) continue;
+      for (const auto& out : st.outputs) batch = batch || out == name;
+    }
+    if (!batch) r.products.emplace(name, p);
+  }
+  emit frame_done(r);
+}
+
 void SessionWorker::finish(pipeline::RunOutcome outcome) {
+  report_frame();
   emit stopped(snapshot(), SessionResult{outcome.state, outcome.error});
 }
 

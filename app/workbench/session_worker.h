@@ -24,7 +24,9 @@ class SessionWorker : public QObject {
   explicit SessionWorker(QObject* parent = nullptr);
   ~SessionWorker() override;
 
-  // Replaces the session: `pipeline` on `dataset`, with `values` over the defaults.
+  // Replaces the session: `pipeline` on `dataset`, with `values` over the defaults. A
+  // pipeline without inputs (a simulator) needs no dataset: like `agrimap-cli run`, one empty
+  // frame drives its batch steps.
   void open(std::shared_ptr<const pipeline::PipelineDef> pipeline,
             std::shared_ptr<io::Dataset> dataset, pipeline::ParamValues values);
   void close();  // drops the session (e.g. before a new file opens)
@@ -35,6 +37,7 @@ class SessionWorker : public QObject {
   void set_params(const pipeline::ParamValues& values);
   void step();
   void run();
+  void run_to(double stamp);  // [s] frames with stamp <= `stamp`, then stops
   void reset();
   void pause();   // any thread: stops after the current frame
   void cancel();  // any thread: stops within the current frame
@@ -50,6 +53,8 @@ class SessionWorker : public QObject {
   void param_checked(agrimap::workbench::ParamResult result);
   void log(int level, QString source, QString message);  // level: pipeline::LogLevel
   void busy_changed(bool busy);
+  // After every frame the session finished (step, run, re-run): that frame's products.
+  void frame_done(agrimap::workbench::FrameRecord record);
 
  private:
   template <class Fn>
@@ -57,6 +62,7 @@ class SessionWorker : public QObject {
   void apply_params(const std::string& key, const pipeline::ParamValues& values);
   SessionSnapshot snapshot() const;
   void finish(pipeline::RunOutcome outcome);
+  void report_frame();  // emits frame_done when the session finished a new frame
   // One step, then `fn` (run or rerun) for the rest.
   pipeline::RunOutcome run_from_start(pipeline::RunOutcome (pipeline::Session::*fn)());
 
@@ -67,7 +73,8 @@ class SessionWorker : public QObject {
   QElapsedTimer since_report_;  // [ms] throttles progress reports
   double fraction_ = 0.0;
   std::string what_;
-  int pending_ = 0;  // commands queued and not finished (UI thread only)
+  std::size_t reported_frames_ = 0;  // frames_done() at the last frame_done
+  int pending_ = 0;                  // commands queued and not finished (UI thread only)
 };
 
 }  // namespace agrimap::workbench

@@ -7,6 +7,7 @@ add_executable(gui_workbench_test
   gui_test_util.cpp
   view_test.cpp
   workbench_test.cpp
+  viewing_test.cpp
   test_pipeline.cpp)
 set_target_properties(gui_workbench_test PROPERTIES
   AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
@@ -14,8 +15,11 @@ target_link_libraries(gui_workbench_test PRIVATE agrimap_workbench Qt6::Test)
 target_compile_definitions(gui_workbench_test PRIVATE
   AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
-  AGRIMAP_GUI_BINARY="$<TARGET_FILE:agrimap>")
-add_dependencies(gui_workbench_test agrimap)
+  AGRIMAP_GUI_BINARY="$<TARGET_FILE:agrimap>"
+  AGRIMAP_PLUGIN_DIR="${AGRIMAP_PLUGIN_OUTPUT_DIR}"
+  AGRIMAP_DEMO_CLOUD="${PROJECT_BINARY_DIR}/share/agrimap/demo/demo_greenhouse.pcd")
+add_dependencies(gui_workbench_test agrimap agrimap_plugin_afpcp_slam agrimap_plugin_agrisim
+  agrimap_plugin_cloud_preprocess)
 agrimap_set_warnings(gui_workbench_test)
 
 if(AGRIMAP_XVFB_RUN)
@@ -36,3 +40,12 @@ $<TARGET_FILE:agrimap> --project ${PROJECT_BINARY_DIR}/share/agrimap/demo/demo.a
 --run --screenshot '${demo_png}' && test -s '${demo_png}'")
   set_tests_properties(gui_demo_project PROPERTIES LABELS gui TIMEOUT 300)
 endif()
+
+# Frames/s of the 3D view with 5 M points while the camera moves (docs/benchmarks/gui.md).
+add_executable(gui_render_bench render_bench.cpp gui_test_util.cpp)
+set_target_properties(gui_render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_link_libraries(gui_render_bench PRIVATE agrimap_render agrimap_io Qt6::Test)
+target_compile_definitions(gui_render_bench PRIVATE
+  AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+agrimap_set_warnings(gui_render_bench)

@@ -8,5 +8,6 @@ namespace agrimap::gui_test {
 
 std::unique_ptr<QObject> make_view_test();       // view_test.cpp: VtkView alone
 std::unique_ptr<QObject> make_workbench_test();  // workbench_test.cpp: the main window, CLI
+std::unique_ptr<QObject> make_viewing_test();    // viewing_test.cpp: timeline, layers, inspector
 
 }  // namespace agrimap::gui_test

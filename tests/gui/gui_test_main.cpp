@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<QObject>> tests;
   tests.push_back(agrimap::gui_test::make_view_test());
   tests.push_back(agrimap::gui_test::make_workbench_test());
+  tests.push_back(agrimap::gui_test::make_viewing_test());
   for (auto& t : tests) failed += QTest::qExec(t.get(), argc, argv);
   return failed == 0 ? 0 : 1;
 }

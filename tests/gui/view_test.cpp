@@ -50,6 +50,8 @@ class ViewTest : public QObject {
     QCOMPARE(cloud_->size(), std::size_t{167198});
     view_ = std::make_unique<VtkView>();
     view_->resize(1200, 760);
+    // Fixed budgets here; adaptive_budget_keeps_frames_near_the_target tests the adaptation.
+    view_->set_adaptive_budget(false);
     view_->show();
     QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
   }
@@ -108,6 +110,40 @@ class ViewTest : public QObject {
     QCOMPARE(view_->drawn_points(), cloud_->size());
     qInfo("167k points, median frame: full %.1f ms, interactive (%zu-point budget) %.1f ms",
           median(full_ms), kBudget, median(moving_ms));
+  }
+
+  void adaptive_budget_keeps_frames_near_the_target() {
+    // A budget of the whole cloud: on software GL a frame of 167k points takes far longer
+    // than the 70 ms target, so the adaptive budget must cut it; where the GL is fast
+    // enough, it must leave it alone.
+    view_->set_adaptive_budget(true);
+    view_->set_point_budget(cloud_->size() - 1);
+    view_->set_cloud_layer("input", cloud_, ColorMode::kHeight);
+    QVERIFY(wait_full_frame(*view_));
+    std::vector<double> ms;
+    std::vector<std::size_t> drawn;
+    for (int i = 0; i < 16; ++i) {
+      QSignalSpy frames(view_.get(), &VtkView::frame_rendered);
+      view_->orbit_camera(2.0);
+      QVERIFY(frames.wait(30000));
+      ms.push_back(frames.takeFirst().at(0).toDouble());
+      drawn.push_back(view_->drawn_points());
+    }
+    const double first = median({ms[0], ms[1], ms[2]});
+    const double last = median(std::vector<double>(ms.end() - 5, ms.end()));
+    qInfo("adaptive budget: first frames %.0f ms with %zu points, last %.0f ms with %zu points",
+          first, drawn[0], last, drawn.back());
+    QVERIFY(view_->budget_in_use() >= VtkView::kMinBudget);
+    if (first > 2 * VtkView::frame_target_ms()) {
+      QVERIFY(view_->budget_in_use() < view_->point_budget());
+      QVERIFY(drawn.back() < drawn[0]);
+      QVERIFY2(last < first, "the smaller budget did not make frames faster");
+    } else if (first < VtkView::frame_target_ms() / 2) {
+      QCOMPARE(view_->budget_in_use(), view_->point_budget());
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(!view_->interacting(), VtkView::settle_ms() * 10);
+    QVERIFY(wait_full_frame(*view_));
+    QCOMPARE(view_->drawn_points(), cloud_->size());
   }
 
   void budget_is_shared_between_layers() {
