@@ -68,6 +68,9 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<I
 
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
+  // paintGL overwrites every pixel (the blit), so Qt need not clear the framebuffer first:
+  // one full-frame pass less per frame on software GL.
+  setUpdateBehavior(QOpenGLWidget::PartialUpdate);
   settle_timer_.setSingleShot(true);
   settle_timer_.setInterval(settle_ms());
   connect(&settle_timer_, &QTimer::timeout, this, &VtkView::end_interaction);

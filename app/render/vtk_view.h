@@ -80,8 +80,8 @@ class VtkView : public QOpenGLWidget {
   // frame_target_ms(), never below kMinBudget points nor above point_budget(). Software GL
   // on a loaded machine draws 10x fewer points per second than on an idle one.
   void set_adaptive_budget(bool on);
-  static constexpr double frame_target_ms() { return 70.0; }  // [ms]: ~14 frames/s
-  static constexpr std::size_t kMinBudget = 20000;
+  static constexpr double frame_target_ms() { return 50.0; }  // [ms] of drawing per frame
+  static constexpr std::size_t kMinBudget = 10000;
   std::size_t budget_in_use() const;
   // Points drawn in the last rendered frame, all layers together.
   std::size_t drawn_points() const { return drawn_points_; }

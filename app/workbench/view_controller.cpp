@@ -16,7 +16,7 @@ namespace agrimap::workbench {
 namespace {
 
 constexpr int kRefreshEveryMs = 1000;  // [ms] map rebuilds during a run
-const QColor kGhost(255, 140, 30);     // the scan at the cursor over the map
+const QColor kGhost(255, 70, 230);     // the scan at the cursor over the map (magenta)
 
 QColor qcolour(render::Rgb8 c) { return QColor(c.r, c.g, c.b); }
 
@@ -203,7 +203,7 @@ void ViewController::show_cursor_frame() {
   const Eigen::Isometry3d T = f->pose.value_or(Eigen::Isometry3d::Identity());
   const double yaw = std::atan2(T.rotation()(1, 0), T.rotation()(0, 0)) * 180.0 / M_PI;
   p_.inspector.set_ghost_text(tr("Frame %1 at %2 s: matched at x %3 m, y %4 m, yaw %5°; "
-                                 "%6 points in orange over the map.")
+                                 "%6 points in magenta over the map.")
                                   .arg(f->index)
                                   .arg(f->stamp, 0, 'f', 2)
                                   .arg(T.translation().x(), 0, 'f', 2)

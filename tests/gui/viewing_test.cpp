@@ -253,16 +253,20 @@ class ViewingTest : public QObject {
     const auto key = window_->viewing()->roi_key();
     QVERIFY(key);
     // A box inside the demo cloud, so that every face can be seen and grabbed.
-    QVERIFY(dock.apply_overrides({"roi=0,-1.5,0.05,4,1.5,1.2,0.2,15"}).empty());
+    QVERIFY(dock.apply_overrides({"roi=1,-1,0.05,3,1,1.2,0.2,15"}).empty());
     while (window_->worker()->busy()) QTest::qWait(20);
     const Roi before = std::get<Roi>(dock.values().at(*key));
     window_->layers_dock()->roi_editing_box()->setChecked(true);
     QVERIFY(view.roi_widget_visible());
+    view.set_layer_visible("input", true);  // the whole cloud: the box sits well inside it
     view.reset_camera();
     QVERIFY(wait_full_frame(view));
     const auto face = view.roi_face_on_screen(1);  // +x
     const auto centre_lo = view.roi_face_on_screen(0);
     QVERIFY(face && centre_lo);
+    qInfo("ROI box: -x face at (%.0f, %.0f) px, +x face at (%.0f, %.0f) px", centre_lo->x(),
+          centre_lo->y(), face->x(), face->y());
+    QVERIFY(view.rect().contains(face->toPoint()) && view.rect().contains(centre_lo->toPoint()));
     shot("view-roi-box.png");
     // Drag the +x face a quarter of the way towards the -x face.
     const QPoint from = face->toPoint();
