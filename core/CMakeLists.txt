@@ -3,8 +3,9 @@ add_subdirectory(model)
 add_subdirectory(pipeline)
 add_subdirectory(io)
 add_subdirectory(eval)
+add_subdirectory(edit)
 
 # The aggregate that plugins and apps link.
 add_library(agrimap_core INTERFACE)
 target_link_libraries(agrimap_core INTERFACE agrimap_model agrimap_pipeline agrimap_io
-                      agrimap_eval)
+                      agrimap_eval agrimap_edit)

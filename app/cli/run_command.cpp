@@ -4,6 +4,8 @@
 
 #include "cancel.h"
 #include "commands.h"
+#include "edit/apply_edits.h"
+#include "edit/edit_json.h"
 #include "io/atomic_file.h"
 #include "io/dataset.h"
 #include "io/export.h"
@@ -63,6 +65,7 @@ int run_command(const RunOptions& opt) {
   pipeline::ParamValues values;
   std::string input;
   std::vector<std::string> exports;
+  std::vector<edit::Edit> edits;  // the project's, applied to the products before export
   std::string stream_error;
   auto streams = parse_streams(opt.streams, stream_error);
   if (!stream_error.empty()) return print_error(stream_error), 2;
@@ -81,6 +84,9 @@ int run_command(const RunOptions& opt) {
     values = project->parameters;
     input = project->resolve(0);
     exports = project->exports;
+    auto project_edits = edit::project_edits(*project);
+    if (!project_edits.ok()) return print_error(project_edits.error()), 2;
+    edits = std::move(*project_edits);
     for (const auto& [k, v] : project->streams) streams.emplace(k, v);
   } else {
     if (opt.pipeline.empty()) {
@@ -145,10 +151,14 @@ int run_command(const RunOptions& opt) {
   for (const auto& in : inputs) provenance.input_hashes[in.path] = in.hash;
   std::vector<ReportProduct> written;
   int rc = 0;
+  pipeline::ProductMap products = session.products();
+  for (const auto& o : edit::apply_edits(products, edits)) {
+    if (!o.applied) std::cerr << "agrimap-cli: warning: " << edit::outcome_message(o) << "\n";
+  }
   if (outcome.state == pipeline::RunState::kDone) {
     for (const auto& name : exports) {
-      auto it = session.products().find(name);
-      if (it == session.products().end()) {
+      auto it = products.find(name);
+      if (it == products.end()) {
         print_error("pipeline '" + def->id + "' made no product '" + name + "'");
         rc = 1;
         continue;

@@ -4,9 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
+#include "model/atomic_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/param_json.h"
 
@@ -133,7 +135,14 @@ Expected<Project> parse_project(
   }
   if (j.contains("edits")) {
     if (!j["edits"].is_array()) return Error{where + "'edits' must be a list"};
-    for (const auto& e : j["edits"]) p.edits.push_back(e.dump());
+    // Each edit's own fields are checked by core/edit (edit::project_edits), which knows them.
+    for (std::size_t i = 0; i < j["edits"].size(); ++i) {
+      const json& e = j["edits"][i];
+      if (!e.is_object() || !e.contains("kind") || !e["kind"].is_string()) {
+        return Error{where + "edits[" + std::to_string(i) + "] must be an object with a 'kind'"};
+      }
+      p.edits.push_back(e.dump());
+    }
   }
   if (j.contains("exports")) {
     auto e = string_list(j["exports"], where + "'exports'");
@@ -160,6 +169,24 @@ std::string project_to_text(const Project& p) {
             {"edits", edits},
             {"exports", p.exports}};
   return j.dump(2) + "\n";
+}
+
+Status save_project(const Project& project, const std::string& path) {
+  return write_file_atomically(path, project_to_text(project));
+}
+
+std::string project_input_path(const std::string& input, const std::string& project_file) {
+  const fs::path in = fs::absolute(input).lexically_normal();
+  const fs::path dir = fs::absolute(project_file).parent_path().lexically_normal();
+  const fs::path rel = in.lexically_relative(dir);
+  // Only the root in common ("../../../data"): the absolute path says more.
+  if (rel.empty() || std::distance(dir.begin(), dir.end()) <= 1) return in.string();
+  const fs::path first = *rel.begin();
+  if (first == ".." && std::distance(in.begin(), in.end()) > 1 &&
+      *std::next(in.begin()) != *std::next(dir.begin())) {
+    return in.string();
+  }
+  return rel.string();
 }
 
 std::vector<std::string> check_inputs(const Project& p) {

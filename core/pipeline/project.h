@@ -45,6 +45,12 @@ Expected<Project> parse_project(
     const std::function<std::shared_ptr<const PipelineDef>(const std::string&)>& lookup);
 std::string project_to_text(const Project& project);
 
+// Writes `project` to `path` atomically (the folder must exist); errors name the file.
+Status save_project(const Project& project, const std::string& path);
+// How a project saved at `project_file` names the input at `input`: relative to the project's
+// folder (so that the two can move together), or absolute when they share no folder.
+std::string project_input_path(const std::string& input, const std::string& project_file);
+
 // Inputs that are missing or whose content hash changed, one message each, by name.
 std::vector<std::string> check_inputs(const Project& project);
 

@@ -92,5 +92,46 @@ TEST(Project, ReportsMovedAndChangedInputsByName) {
   fs::remove_all(dir);
 }
 
+TEST(Project, EditsMustBeObjectsWithAKind) {
+  const std::string head = R"({"agrimap_project": 1, "pipeline": {"id": "p"}, )";
+  EXPECT_EQ(err(head + R"("edits": {}})"), "x.json: 'edits' must be a list");
+  EXPECT_EQ(err(head + R"("edits": [{"kind": "line"}, 3]})"),
+            "x.json: edits[1] must be an object with a 'kind'");
+  auto p =
+      parse_project(head + R"("edits": [{"kind": "line", "product": "map"}]})", "x.json", lookup);
+  ASSERT_TRUE(p.ok()) << p.error();
+  ASSERT_EQ(p->edits.size(), 1u);
+  EXPECT_EQ(p->edits[0], R"({"kind":"line","product":"map"})");
+}
+
+TEST(Project, SavesAtomicallyAndReadsBack) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("agrimap_save_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  Project p;
+  p.pipeline_id = "p";
+  p.inputs = {{"in.pcd", ""}};
+  p.edits = {R"({"kind":"line","product":"map"})"};
+  const std::string path = (dir / "s.json").string();
+  ASSERT_TRUE(save_project(p, path).ok());
+  auto back = load_project(path, lookup);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back->edits, p.edits);
+  EXPECT_EQ(back->file, path);
+  EXPECT_EQ(project_to_text(*back), project_to_text(p));
+  const auto bad = save_project(p, (dir / "no_such_dir" / "s.json").string());
+  EXPECT_FALSE(bad.ok());
+  fs::remove_all(dir);
+}
+
+TEST(Project, InputPathsAreRelativeToTheProject) {
+  EXPECT_EQ(project_input_path("/data/field/a.bag", "/data/field/p.json"), "a.bag");
+  EXPECT_EQ(project_input_path("/data/field/bags/a.bag", "/data/field/p.json"), "bags/a.bag");
+  EXPECT_EQ(project_input_path("/data/bags/a.bag", "/data/projects/p.json"), "../bags/a.bag");
+  // Nothing in common but the root: absolute.
+  EXPECT_EQ(project_input_path("/mnt/usb/a.bag", "/home/me/p.json"), "/mnt/usb/a.bag");
+  EXPECT_EQ(project_input_path("/a.bag", "/p.json"), "/a.bag");
+}
+
 }  // namespace
 }  // namespace agrimap::pipeline

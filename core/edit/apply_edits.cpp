@@ -1,0 +1,67 @@
+#include "edit/apply_edits.h"
+
+#include "edit/edit_json.h"
+#include "pipeline/hash.h"
+
+namespace agrimap::edit {
+
+std::string outcome_message(const EditOutcome& o) {
+  const std::string head = "edit " + std::to_string(o.index + 1) + " (" + o.what + "): ";
+  if (!o.applied) return head + "does not apply: " + o.problem;
+  return head + std::to_string(o.changed) + " cells changed";
+}
+
+EditOutcome apply_to_grids(std::size_t index, const Edit& edit,
+                           const pipeline::ProductMap& products,
+                           std::map<std::string, OccupancyGrid>& grids,
+                           std::vector<CellChange>* changes) {
+  EditOutcome o;
+  o.index = index;
+  o.what = describe(edit);
+  auto grid = grids.find(edit.product);
+  if (grid == grids.end()) {
+    auto p = products.find(edit.product);
+    if (p == products.end()) {
+      o.problem = "the run made no product '" + edit.product + "'";
+      return o;
+    }
+    const auto* g = p->second.get<OccupancyGrid>();
+    if (!g) {
+      o.problem = "product '" + edit.product + "' is a " + p->second.type_name() +
+                  ", not an occupancy grid";
+      return o;
+    }
+    grid = grids.emplace(edit.product, *g).first;
+  }
+  ApplyResult r = apply_edit(edit.op, grid->second);
+  o.covered = r.covered;
+  o.changed = r.changes.size();
+  if (r.covered == 0) {
+    o.problem = "it lies outside the grid '" + edit.product + "'";
+    return o;
+  }
+  o.applied = true;
+  if (changes) *changes = std::move(r.changes);
+  return o;
+}
+
+std::vector<EditOutcome> apply_edits(pipeline::ProductMap& products,
+                                     const std::vector<Edit>& edits) {
+  std::vector<EditOutcome> outcomes;
+  std::map<std::string, OccupancyGrid> grids;
+  std::map<std::string, std::vector<std::string>> applied;  // product -> edit texts
+  for (std::size_t i = 0; i < edits.size(); ++i) {
+    outcomes.push_back(apply_to_grids(i, edits[i], products, grids));
+    if (outcomes.back().applied) applied[edits[i].product].push_back(edit_to_text(edits[i]));
+  }
+  for (auto& [name, grid] : grids) {
+    if (!applied.count(name)) continue;
+    pipeline::Hasher h;
+    h.add(products.at(name).key()).add("edits");
+    for (const auto& text : applied[name]) h.add(text);
+    products[name] = pipeline::Product::make(std::move(grid), h.digest());
+  }
+  return outcomes;
+}
+
+}  // namespace agrimap::edit

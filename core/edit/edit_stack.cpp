@@ -1,0 +1,70 @@
+#include "edit/edit_stack.h"
+
+#include <utility>
+
+namespace agrimap::edit {
+
+EditOutcome EditStack::apply(std::size_t i) {
+  Entry& e = entries_[i];
+  e.changes.clear();
+  return apply_to_grids(i, e.edit, base_, grids_, &e.changes);
+}
+
+std::vector<EditOutcome> EditStack::rebase(const pipeline::ProductMap& products) {
+  base_ = products;
+  grids_.clear();
+  std::vector<EditOutcome> out;
+  for (std::size_t i = 0; i < done_; ++i) out.push_back(apply(i));
+  // Redo entries recorded changes against the old grids: recompute them when redone.
+  for (std::size_t i = done_; i < entries_.size(); ++i) entries_[i].changes.clear();
+  return out;
+}
+
+std::vector<EditOutcome> EditStack::reset(const std::vector<Edit>& edits) {
+  entries_.clear();
+  for (const auto& e : edits) entries_.push_back({e, {}});
+  done_ = entries_.size();
+  return rebase(pipeline::ProductMap(base_));
+}
+
+Expected<EditOutcome> EditStack::push(Edit edit) {
+  entries_.resize(done_);
+  entries_.push_back({std::move(edit), {}});
+  EditOutcome o = apply(done_);
+  if (!o.applied) {
+    entries_.pop_back();
+    return Error{outcome_message(o)};
+  }
+  ++done_;
+  return o;
+}
+
+bool EditStack::undo() {
+  if (!can_undo()) return false;
+  --done_;
+  Entry& e = entries_[done_];
+  if (auto g = grids_.find(e.edit.product); g != grids_.end()) {
+    revert_changes(e.changes, g->second);
+  }
+  return true;
+}
+
+bool EditStack::redo() {
+  if (!can_redo()) return false;
+  (void)apply(done_);  // one that no longer applies is redone as a no-op, like on rebase
+  ++done_;
+  return true;
+}
+
+std::vector<Edit> EditStack::edits() const {
+  std::vector<Edit> out;
+  for (std::size_t i = 0; i < done_; ++i) out.push_back(entries_[i].edit);
+  return out;
+}
+
+const OccupancyGrid* EditStack::grid(const std::string& product) const {
+  auto g = grids_.find(product);
+  return g == grids_.end() ? nullptr : &g->second;
+}
+
+}  // namespace agrimap::edit
