@@ -10,3 +10,8 @@ set_tests_properties(linkage PROPERTIES LABELS cli)
 if(AGRIMAP_BUILD_GUI)
   add_subdirectory(gui)
 endif()
+
+# `agrimap-cli run` with a project's map edits (core/edit).
+agrimap_add_test(cli_edit_run_test SOURCES cli/edit_run_test.cpp LIBS agrimap_edit agrimap_io
+                 LABELS cli)
+add_dependencies(cli_edit_run_test agrimap-cli agrimap_plugin_afpcp_slam)

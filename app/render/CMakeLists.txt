@@ -4,6 +4,7 @@ add_library(agrimap_render STATIC
   cloud_colors.cpp
   cloud_layer.cpp
   line_layers.cpp
+  map_view.cpp
   point_budget.cpp
   vtk_event_bridge.cpp
   vtk_view.cpp

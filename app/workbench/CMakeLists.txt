@@ -2,16 +2,24 @@
 add_library(agrimap_workbench STATIC
   command_line.cpp
   dataset_dock.cpp
+  edit_command.cpp
+  export_dialog.cpp
+  gap_tools.cpp
   layers_dock.cpp
   log_dock.cpp
   main_window.cpp
+  main_window_edit.cpp
+  map_editor.cpp
   param_editors.cpp
   param_panel.cpp
   pipeline_dock.cpp
   product_layers.cpp
+  project_controller.cpp
   roi_editor.cpp
   session_worker.cpp
+  settings_dialog.cpp
   startup_script.cpp
+  status_panel.cpp
   step_list.cpp)
 set_target_properties(agrimap_workbench PROPERTIES AUTOMOC ON)
 target_include_directories(agrimap_workbench PUBLIC ${PROJECT_SOURCE_DIR}/app)

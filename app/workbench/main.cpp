@@ -9,6 +9,7 @@
 #include "render/vtk_view.h"
 #include "workbench/command_line.h"
 #include "workbench/main_window.h"
+#include "workbench/settings_dialog.h"
 #include "workbench/startup_script.h"
 
 namespace {
@@ -32,12 +33,13 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("agrimap");
   QApplication::setApplicationVersion(AGRIMAP_VERSION);
+  QApplication::setOrganizationName("agrimap");  // QSettings: recent projects, language
   auto cl = agrimap::workbench::parse_command_line(QApplication::arguments());
   if (!cl.ok()) {
     std::fprintf(stderr, "agrimap: error: %s\n", cl.error().c_str());
     return 2;
   }
-  install_translations(app, cl->lang);
+  install_translations(app, cl->lang.isEmpty() ? agrimap::workbench::saved_language() : cl->lang);
 
   agrimap::pipeline::PluginRegistry registry;  // outlives the window: it owns the pipelines
   registry.load_directory(agrimap::pipeline::default_plugin_dir());

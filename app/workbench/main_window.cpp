@@ -11,15 +11,20 @@
 #include <QMimeData>
 #include <QPainter>
 #include <QStatusBar>
+#include <QTabWidget>
 
 #include "model/cloud.h"
+#include "render/map_view.h"
 #include "render/vtk_view.h"
 #include "workbench/dataset_dock.h"
 #include "workbench/layers_dock.h"
 #include "workbench/log_dock.h"
+#include "workbench/map_editor.h"
 #include "workbench/pipeline_dock.h"
 #include "workbench/product_layers.h"
+#include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
+#include "workbench/status_panel.h"
 
 namespace agrimap::workbench {
 
@@ -28,7 +33,12 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
   setWindowTitle(tr("agrimap workbench"));
   setAcceptDrops(true);
   view_ = new render::VtkView;
-  setCentralWidget(view_);
+  map_editor_ = new MapEditor;
+  tabs_ = new QTabWidget;
+  tabs_->setObjectName("views");
+  tabs_->addTab(view_, tr("3D"));
+  tabs_->addTab(map_editor_, tr("Map"));
+  setCentralWidget(tabs_);
   products_ = std::make_unique<ProductLayers>(*view_);
   dataset_dock_ = new DatasetDock(this);
   pipeline_dock_ = new PipelineDock(registry, *worker_, this);
@@ -42,9 +52,27 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
   resizeDocks({dataset_dock_, layers_dock_}, {400, 200}, Qt::Horizontal);
   resizeDocks({dataset_dock_, pipeline_dock_, log_dock_}, {150, 600, 110}, Qt::Vertical);
   build_menus();
+  projects_ = new ProjectController(*this, *map_editor_);
+  status_ = new StatusPanel(statusBar());
+  build_edit_menus();
 
   connect(worker_.get(), &SessionWorker::progress, this,
           [this](const SessionSnapshot& s) { products_->show(s.products, s.shown); });
+  connect(worker_.get(), &SessionWorker::progress, this, [this](const SessionSnapshot& s) {
+    last_ = s;
+    map_editor_->show_products(s.products, s.shown);
+    status_->show_snapshot(s);
+  });
+  connect(worker_.get(), &SessionWorker::stopped, this, [this](const SessionSnapshot& s) {
+    last_ = s;
+    map_editor_->show_products(s.products, s.shown);
+    status_->show_snapshot(s);
+  });
+  connect(map_editor_, &MapEditor::log, log_dock_, &LogDock::append);
+  connect(map_editor_->view(), &render::MapView::cursor_moved, status_, &StatusPanel::show_cursor);
+  connect(map_editor_->view(), &render::MapView::cursor_left, status_, &StatusPanel::clear_cursor);
+  connect(projects_, &ProjectController::changed, this, &MainWindow::update_title);
+  connect(worker_.get(), &SessionWorker::param_checked, this, &MainWindow::update_title);
   connect(worker_.get(), &SessionWorker::stopped, this,
           [this](const SessionSnapshot& s, const SessionResult& r) {
             products_->show(s.products, s.shown);
@@ -109,12 +137,16 @@ Status MainWindow::open_file(const QString& path) {
     return Error{opened.error()};
   }
   dataset_ = *opened;
+  dataset_path_ = QFileInfo(path).absoluteFilePath();
+  last_ = SessionSnapshot{};
+  map_editor_->show_products({}, {});
+  status_->clear();
   products_->clear();
   for (const auto& id : view_->layer_ids()) view_->remove_layer(id);
   dataset_dock_->set_dataset(dataset_.get());
   show_first_cloud();
   pipeline_dock_->set_dataset(dataset_);
-  setWindowTitle(tr("%1 — agrimap workbench").arg(QFileInfo(path).fileName()));
+  update_title();
   log(pipeline::LogLevel::kInfo,
       tr("opened %1 (%2 streams)").arg(path).arg(dataset_->streams().size()));
   return {};
@@ -145,10 +177,12 @@ void MainWindow::show_first_cloud() {
 
 QImage MainWindow::screenshot() {
   QPixmap shot = grab();
-  const QImage gl = view_->grabFramebuffer();
-  QPainter painter(&shot);
-  painter.drawImage(QRect(view_->mapTo(this, QPoint(0, 0)), view_->size()), gl);
-  painter.end();
+  if (view_->isVisible()) {  // the Map tab is painted by grab() alone
+    const QImage gl = view_->grabFramebuffer();
+    QPainter painter(&shot);
+    painter.drawImage(QRect(view_->mapTo(this, QPoint(0, 0)), view_->size()), gl);
+    painter.end();
+  }
   return shot.toImage();
 }
 

@@ -10,17 +10,23 @@
 #include "model/expected.h"
 #include "pipeline/context.h"
 #include "pipeline/registry.h"
+#include "workbench/session_snapshot.h"
 
 namespace agrimap::render {
 class VtkView;
 }
+
+class QTabWidget;
 
 namespace agrimap::workbench {
 
 class DatasetDock;
 class LayersDock;
 class LogDock;
+class MapEditor;
 class PipelineDock;
+class ProjectController;
+class StatusPanel;
 class ProductLayers;
 class SessionWorker;
 
@@ -36,6 +42,12 @@ class MainWindow : public QMainWindow {
   // when error dialogs are on, shown in a message box.
   Status open_file(const QString& path);
   void set_error_dialogs(bool on) { error_dialogs_ = on; }
+  bool error_dialogs() const { return error_dialogs_; }
+  // Closes the recording and its session (File > New project).
+  void close_file();
+  QString dataset_path() const { return dataset_path_; }  // "" when none is open
+  // Opens the export dialog on the current products (edits applied).
+  void show_export_dialog();
   // The whole window with the 3D view's framebuffer painted in (QWidget::grab alone may
   // leave an OpenGL child blank).
   QImage screenshot();
@@ -46,17 +58,24 @@ class MainWindow : public QMainWindow {
   LayersDock* layers_dock() const { return layers_dock_; }
   LogDock* log_dock() const { return log_dock_; }
   SessionWorker* worker() const { return worker_.get(); }
+  MapEditor* map_editor() const { return map_editor_; }
+  ProjectController* projects() const { return projects_; }
+  StatusPanel* status_panel() const { return status_; }
+  QTabWidget* views() const { return tabs_; }
   const pipeline::PluginRegistry& registry() const { return registry_; }
 
  protected:
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
+  void closeEvent(QCloseEvent* e) override;
 
  private:
   void build_menus();
   void choose_file();
   void show_first_cloud();
   void log(pipeline::LogLevel level, const QString& message);
+  void build_edit_menus();  // project, export, settings, edit and run menus (edit tools)
+  void update_title();
 
   const pipeline::PluginRegistry& registry_;
   std::unique_ptr<SessionWorker> worker_;
@@ -68,6 +87,12 @@ class MainWindow : public QMainWindow {
   LayersDock* layers_dock_;
   LogDock* log_dock_;
   bool error_dialogs_ = true;
+  QString dataset_path_;
+  QTabWidget* tabs_;
+  MapEditor* map_editor_;
+  ProjectController* projects_;
+  StatusPanel* status_;
+  SessionSnapshot last_;  // the latest products, for the export dialog
 };
 
 }  // namespace agrimap::workbench

@@ -5,10 +5,10 @@
 #include <QImage>
 #include <cstdio>
 
-#include "pipeline/project.h"
 #include "render/vtk_view.h"
 #include "workbench/main_window.h"
 #include "workbench/pipeline_dock.h"
+#include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
 
 namespace agrimap::workbench {
@@ -24,23 +24,11 @@ StartupScript::StartupScript(MainWindow& window, CommandLine command_line, QObje
 void StartupScript::start() {
   if (!cl_.screenshot.isEmpty()) timeout_.start();
   if (!cl_.project.isEmpty()) {
-    // The project's choices come first; --set overrides on the command line win.
-    auto project = pipeline::load_project(cl_.project.toStdString(), [this](const std::string& id) {
-      return window_.registry().find_pipeline(id);
-    });
-    if (!project.ok()) return fail(QString::fromStdString(project.error()));
-    if (project->inputs.empty()) return fail(tr("%1: the project has no inputs").arg(cl_.project));
-    for (const auto& problem : pipeline::check_inputs(*project)) {
-      return fail(QString::fromStdString(problem));
+    // The project's file, pipeline, parameters and edits; --set overrides on the command
+    // line apply on top.
+    if (Status st = window_.projects()->open(cl_.project); !st.ok()) {
+      return fail(QString::fromStdString(st.error()));
     }
-    cl_.open = QString::fromStdString(project->resolve(0));
-    cl_.pipeline = QString::fromStdString(project->pipeline_id);
-    std::vector<std::string> sets;
-    for (const auto& [key, value] : project->parameters) {
-      sets.push_back(key + "=" + pipeline::format_value(value));
-    }
-    sets.insert(sets.end(), cl_.sets.begin(), cl_.sets.end());
-    cl_.sets = std::move(sets);
   }
   if (!cl_.open.isEmpty()) {
     if (Status st = window_.open_file(cl_.open); !st.ok()) {

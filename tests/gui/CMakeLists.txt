@@ -36,3 +36,21 @@ $<TARGET_FILE:agrimap> --project ${PROJECT_BINARY_DIR}/share/agrimap/demo/demo.a
 --run --screenshot '${demo_png}' && test -s '${demo_png}'")
   set_tests_properties(gui_demo_project PROPERTIES LABELS gui TIMEOUT 300)
 endif()
+
+# The editing half: map view, gap tool, undo/redo, projects, export (edit_test.cpp).
+add_executable(gui_edit_test edit_test_main.cpp edit_test.cpp gui_test_util.cpp)
+set_target_properties(gui_edit_test PROPERTIES
+  AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_link_libraries(gui_edit_test PRIVATE agrimap_workbench Qt6::Test)
+target_compile_definitions(gui_edit_test PRIVATE
+  AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
+  AGRIMAP_CLI_BINARY="$<TARGET_FILE:agrimap-cli>")
+add_dependencies(gui_edit_test agrimap-cli agrimap_plugin_afpcp_slam)
+agrimap_set_warnings(gui_edit_test)
+if(AGRIMAP_XVFB_RUN)
+  add_test(NAME gui_edit
+           COMMAND ${AGRIMAP_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                   $<TARGET_FILE:gui_edit_test>)
+  set_tests_properties(gui_edit PROPERTIES LABELS gui TIMEOUT 900)
+endif()

@@ -1,0 +1,83 @@
+// The 2D map tab: the MapView with the session's occupancy grid, trajectory and submap
+// outlines, and the gap tool (brush, line, close row gaps) on a tool bar above it. Edits go
+// through a core edit::EditStack, driven by a QUndoStack so that Ctrl+Z / Ctrl+Shift+Z undo
+// and redo them; after every run the edits are applied again to the new products
+// (EditStack::rebase), and those that no longer apply are logged.
+#pragma once
+
+#include <QWidget>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "edit/edit_stack.h"
+#include "model/expected.h"
+#include "pipeline/product.h"
+#include "workbench/gap_tools.h"
+
+class QActionGroup;
+class QComboBox;
+class QDoubleSpinBox;
+class QUndoStack;
+
+namespace agrimap::render {
+class MapView;
+}
+
+namespace agrimap::workbench {
+
+class MapEditor : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum class Tool { kPan, kBrush, kLine, kRowGaps };
+
+  explicit MapEditor(QWidget* parent = nullptr);
+  ~MapEditor() override;
+
+  // The session's latest products; `shown` are the pipeline's results (see SessionSnapshot).
+  void show_products(const pipeline::ProductMap& products, const std::vector<std::string>& shown);
+  // Replaces every edit (a project was opened or a new one started); clears undo history.
+  void set_edits(const std::vector<edit::Edit>& edits);
+  std::vector<edit::Edit> edits() const { return stack_.edits(); }
+  // The products with the edits in effect applied: what an export writes.
+  pipeline::ProductMap edited_products() const;
+  // Applies an edit as if drawn (through the undo stack); the error says why it was refused.
+  Status add_edit(edit::Edit e);
+
+  void set_tool(Tool tool);
+  ToolSettings& settings() { return settings_; }
+  std::string product() const { return product_; }  // the grid edited
+  render::MapView* view() const { return view_; }
+  QUndoStack* undo_stack() const { return undo_; }
+  RowGapTool* row_tool() const { return row_.get(); }
+
+ signals:
+  void edits_changed();
+  void log(int level, QString source, QString message);  // level: pipeline::LogLevel
+
+ private:
+  void build_tool_bar();
+  void on_edit_drawn(edit::EditOp op);
+  void refresh();  // the view from the stack
+  void choose_product(const std::vector<std::string>& shown);
+
+  edit::EditStack stack_;
+  QUndoStack* undo_;
+  ToolSettings settings_;
+  std::unique_ptr<BrushTool> brush_;
+  std::unique_ptr<LineTool> line_;
+  std::unique_ptr<RowGapTool> row_;
+  render::MapView* view_;
+  QComboBox* product_box_;
+  QComboBox* value_box_;
+  QDoubleSpinBox* radius_box_;
+  QDoubleSpinBox* gap_box_;
+  QActionGroup* tools_;
+  std::string product_;                        // grid product being edited ("" none)
+  std::map<std::string, std::uint64_t> keys_;  // grid/trajectory -> key at the last rebase
+};
+
+}  // namespace agrimap::workbench

@@ -1,0 +1,62 @@
+#include "workbench/status_panel.h"
+
+#include <QLabel>
+#include <QLocale>
+#include <QStatusBar>
+
+#include "model/cloud.h"
+#include "model/laser_scan.h"
+
+namespace agrimap::workbench {
+
+std::optional<double> latest_stamp(const pipeline::ProductMap& products) {
+  std::optional<double> t;
+  for (const auto& [name, p] : products) {
+    std::optional<double> s;
+    if (const auto* c = p.get<PointCloudFrame>()) s = c->stamp;
+    if (const auto* l = p.get<LaserScan>()) s = l->stamp;
+    if (s && (!t || *s > *t)) t = s;
+  }
+  return t;
+}
+
+StatusPanel::StatusPanel(QStatusBar* bar) : QObject(bar) {
+  frame_ = new QLabel;
+  time_ = new QLabel;
+  cursor_ = new QLabel;
+  frame_->setObjectName("status_frame");
+  time_->setObjectName("status_time");
+  cursor_->setObjectName("status_cursor");
+  for (QLabel* l : {frame_, time_, cursor_}) {
+    l->setMinimumWidth(120);
+    bar->addPermanentWidget(l);
+  }
+  clear();
+}
+
+void StatusPanel::show_snapshot(const SessionSnapshot& s) {
+  frame_->setText(tr("frame %1/%2").arg(s.frames_done).arg(s.frames_total));
+  if (const auto t = latest_stamp(s.products)) {
+    time_->setText(tr("t = %1 s").arg(QLocale().toString(*t, 'f', 2)));
+  }
+}
+
+void StatusPanel::show_cursor(QPointF map) {
+  cursor_->setText(
+      tr("x %1 m, y %2 m")
+          .arg(QLocale().toString(map.x(), 'f', 2), QLocale().toString(map.y(), 'f', 2)));
+}
+
+void StatusPanel::clear_cursor() { cursor_->setText(tr("x –, y –")); }
+
+void StatusPanel::clear() {
+  frame_->setText(tr("frame –"));
+  time_->setText(tr("t = –"));
+  clear_cursor();
+}
+
+QString StatusPanel::frame_text() const { return frame_->text(); }
+QString StatusPanel::time_text() const { return time_->text(); }
+QString StatusPanel::cursor_text() const { return cursor_->text(); }
+
+}  // namespace agrimap::workbench

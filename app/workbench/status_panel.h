@@ -1,0 +1,37 @@
+// The status bar's permanent fields: the session's frame, the time of the latest frame and
+// the map coordinates under the cursor in the 2D view.
+#pragma once
+
+#include <QObject>
+#include <QPointF>
+#include <optional>
+
+#include "pipeline/product.h"
+#include "workbench/session_snapshot.h"
+
+class QLabel;
+class QStatusBar;
+
+namespace agrimap::workbench {
+
+// The newest sensor stamp among the products (clouds, scans) [s], if any has one.
+std::optional<double> latest_stamp(const pipeline::ProductMap& products);
+
+class StatusPanel : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit StatusPanel(QStatusBar* bar);
+  void show_snapshot(const SessionSnapshot& s);
+  void show_cursor(QPointF map);  // [m]
+  void clear_cursor();
+  void clear();
+  QString frame_text() const;
+  QString time_text() const;
+  QString cursor_text() const;
+
+ private:
+  QLabel *frame_, *time_, *cursor_;
+};
+
+}  // namespace agrimap::workbench
