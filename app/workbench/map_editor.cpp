@@ -50,6 +50,7 @@ void MapEditor::build_tool_bar() {
   connect(product_box_, &QComboBox::currentTextChanged, this, [this](const QString& name) {
     if (name.isEmpty() || name.toStdString() == product_) return;
     product_ = name.toStdString();
+    auto_product_ = false;
     refresh();
   });
   bar->addSeparator();
@@ -69,7 +70,10 @@ void MapEditor::build_tool_bar() {
            tr("Click the corners of a crop row; double-click or Enter fills its gaps up to "
               "the maximum length"),
            Tool::kRowGaps);
-  bar->addSeparator();
+  bar->addAction(tr("Fit"), view_, &render::MapView::fit)->setToolTip(tr("Show the whole grid"));
+  // The tool settings on a second row, so that neither row overflows a narrow window.
+  bar = new QToolBar;
+  layout()->addWidget(bar);
   value_box_ = new QComboBox;
   value_box_->addItem(tr("Occupied"), static_cast<int>(edit::CellValue::kOccupied));
   value_box_->addItem(tr("Free"), static_cast<int>(edit::CellValue::kFree));
@@ -106,7 +110,6 @@ void MapEditor::build_tool_bar() {
   QAction* redo = undo_->createRedoAction(this, tr("Redo"));
   bar->addAction(undo);
   bar->addAction(redo);
-  bar->addAction(tr("Fit"), view_, &render::MapView::fit)->setToolTip(tr("Show the whole grid"));
 }
 
 void MapEditor::set_tool(Tool tool) {
@@ -192,7 +195,9 @@ void MapEditor::choose_product(const std::vector<std::string>& shown) {
     if (p.get<OccupancyGrid>()) grids.insert(name), names << q(name);
   }
   std::string pick = product_;
-  if (!grids.count(pick)) {
+  // Until the operator picks a grid, follow the pipeline's result (the per-frame submap
+  // exists long before the final map does).
+  if (auto_product_ || !grids.count(pick)) {
     pick.clear();
     for (const auto& s : shown) {
       if (grids.count(s)) {

@@ -76,7 +76,8 @@ class MapEditor : public QWidget {
   QDoubleSpinBox* radius_box_;
   QDoubleSpinBox* gap_box_;
   QActionGroup* tools_;
-  std::string product_;                        // grid product being edited ("" none)
+  std::string product_;       // grid product being edited ("" none)
+  bool auto_product_ = true;  // product_ follows the pipeline's results (not chosen by hand)
   std::map<std::string, std::uint64_t> keys_;  // grid/trajectory -> key at the last rebase
 };
 

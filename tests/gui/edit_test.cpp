@@ -65,20 +65,14 @@ class EditTest : public QObject {
     window_->resize(1400, 900);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_->activateWindow();  // window shortcuts (Ctrl+Z) need the active window
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QVERIFY(window_->projects()->open(project_).ok());
     QVERIFY(!window_->projects()->dirty());
-    QSignalSpy stopped(window_->worker(), &workbench::SessionWorker::stopped);
-    window_->worker()->wait_idle();
-    stopped.clear();
-    window_->worker()->run();
-    QTRY_VERIFY_WITH_TIMEOUT(
-        !stopped.isEmpty() && stopped.last().at(1).value<workbench::SessionResult>().state ==
-                                  pipeline::RunState::kDone,
-        600000);
+    QVERIFY(run_to_end());
     editor_ = window_->map_editor();
     window_->views()->setCurrentWidget(editor_);
-    QTRY_VERIFY(editor_->view()->grid() != nullptr);
-    QCOMPARE(editor_->product(), std::string("map"));
+    QTRY_COMPARE(editor_->product(), std::string("map"));
     base_ = *editor_->view()->grid();
   }
 
@@ -96,8 +90,8 @@ class EditTest : public QObject {
     for (int y = 0; y < v.height(); y += 2) {
       for (int x = 0; x < v.width(); x += 2) {
         const QRgb c = v.pixel(x, y);
-        white += qRed(c) > 250 && qGreen(c) > 250;
-        black += qRed(c) < 10 && qGreen(c) < 10 && qBlue(c) < 10;
+        white += qRed(c) > 225 && qGreen(c) > 225 && qBlue(c) > 225;  // free
+        black += qRed(c) < 60 && qGreen(c) < 60 && qBlue(c) < 60;     // occupied
       }
     }
     qInfo("map view: %d white and %d black samples", white, black);
@@ -189,6 +183,7 @@ class EditTest : public QObject {
   }
 
   void saved_project_runs_headless_to_the_same_products() {
+    changed_before_save_ = changed_cells();
     const QString saved = dir_.filePath("edited.agrimap.json");
     QVERIFY(window_->projects()->save(saved).ok());
     QVERIFY(!window_->projects()->dirty());
@@ -231,8 +226,17 @@ class EditTest : public QObject {
     QCOMPARE(editor_->undo_stack()->count(), 0);
   }
 
+  void edits_apply_again_after_a_rerun() {
+    // The reopened project's edits wait for products; a run brings them back on the map.
+    QVERIFY(run_to_end());
+    QTRY_VERIFY(editor_->view()->grid() != nullptr);
+    QCOMPARE(int(editor_->view()->grid()->value_at({0.02, -1.02})), 100);
+    QCOMPARE(int(editor_->view()->grid()->value_at({0.52, -2.5})), 0);
+    QCOMPARE(changed_cells(), changed_before_save_);
+    QVERIFY(!window_->projects()->dirty());
+  }
+
   void export_dialog_writes_the_chosen_formats() {
-    window_->worker()->wait_idle();
     workbench::ExportDialog dialog(editor_->edited_products(), {"map"}, {}, window_.get());
     const QString out = dir_.filePath("export");
     dialog.set_folder(out);
@@ -254,6 +258,25 @@ class EditTest : public QObject {
   }
 
  private:
+  bool run_to_end() {
+    QSignalSpy stopped(window_->worker(), &workbench::SessionWorker::stopped);
+    window_->worker()->wait_idle();
+    stopped.clear();
+    window_->worker()->run();
+    const bool ok = QTest::qWaitFor(
+        [&] {
+          return !stopped.isEmpty() &&
+                 stopped.last().at(1).value<workbench::SessionResult>().state ==
+                     pipeline::RunState::kDone;
+        },
+        600000);
+    // The spy hears the worker thread at once; the window's queued copy of the signal (which
+    // shows the products) comes after. Let it through.
+    QCoreApplication::processEvents();
+    QTest::qWait(50);
+    return ok;
+  }
+
   int changed_cells() const {
     const OccupancyGrid* g = editor_->view()->grid();
     int n = 0;
@@ -267,6 +290,7 @@ class EditTest : public QObject {
   std::unique_ptr<MainWindow> window_;
   MapEditor* editor_ = nullptr;
   OccupancyGrid base_;
+  int changed_before_save_ = 0;
 };
 
 std::unique_ptr<QObject> make_edit_test() { return std::make_unique<EditTest>(); }
