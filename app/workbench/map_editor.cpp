@@ -106,10 +106,17 @@ void MapEditor::build_tool_bar() {
   connect(gap_box_, &QDoubleSpinBox::valueChanged, this,
           [this](double v) { settings_.max_gap = v; });
   bar->addSeparator();
-  QAction* undo = undo_->createUndoAction(this, tr("Undo"));
-  QAction* redo = undo_->createRedoAction(this, tr("Redo"));
-  bar->addAction(undo);
-  bar->addAction(redo);
+  // Short fixed labels here (the Edit menu's actions name the edit they undo).
+  QAction* undo = bar->addAction(tr("Undo"), undo_, &QUndoStack::undo);
+  QAction* redo = bar->addAction(tr("Redo"), undo_, &QUndoStack::redo);
+  undo->setEnabled(false);
+  redo->setEnabled(false);
+  connect(undo_, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
+  connect(undo_, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
+  connect(undo_, &QUndoStack::undoTextChanged, undo,
+          [undo](const QString& text) { undo->setToolTip(tr("Undo %1").arg(text)); });
+  connect(undo_, &QUndoStack::redoTextChanged, redo,
+          [redo](const QString& text) { redo->setToolTip(tr("Redo %1").arg(text)); });
 }
 
 void MapEditor::set_tool(Tool tool) {
