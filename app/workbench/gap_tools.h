@@ -24,39 +24,45 @@ struct ToolSettings {
 
 using EditSink = std::function<void(edit::EditOp)>;
 
-class BrushTool : public render::MapTool {
+// What the three modes share: the settings they read and where their edits go.
+class GapTool : public render::MapTool {
  public:
-  BrushTool(const ToolSettings& s, EditSink sink) : settings_(s), sink_(std::move(sink)) {}
+  GapTool(const ToolSettings& s, EditSink sink) : settings_(s), sink_(std::move(sink)) {}
+
+ protected:
+  const ToolSettings& settings_;
+  EditSink sink_;
+};
+
+class BrushTool : public GapTool {
+ public:
+  using GapTool::GapTool;
   void press(render::MapView& v, QPointF map, Qt::KeyboardModifiers mods) override;
   void move(render::MapView& v, QPointF map, bool dragging) override;
   void release(render::MapView& v, QPointF map) override;
   void paint(QPainter& p, const render::MapView& v) const override;
 
  private:
-  const ToolSettings& settings_;
-  EditSink sink_;
   std::vector<QPointF> points_;  // [m] the stroke being drawn
   QPointF hover_;
 };
 
-class LineTool : public render::MapTool {
+class LineTool : public GapTool {
  public:
-  LineTool(const ToolSettings& s, EditSink sink) : settings_(s), sink_(std::move(sink)) {}
+  using GapTool::GapTool;
   void press(render::MapView& v, QPointF map, Qt::KeyboardModifiers mods) override;
   void move(render::MapView& v, QPointF map, bool dragging) override;
   void release(render::MapView& v, QPointF map) override;
   void paint(QPainter& p, const render::MapView& v) const override;
 
  private:
-  const ToolSettings& settings_;
-  EditSink sink_;
   bool active_ = false;
   QPointF from_, to_;  // [m]
 };
 
-class RowGapTool : public render::MapTool {
+class RowGapTool : public GapTool {
  public:
-  RowGapTool(const ToolSettings& s, EditSink sink) : settings_(s), sink_(std::move(sink)) {}
+  using GapTool::GapTool;
   void press(render::MapView& v, QPointF map, Qt::KeyboardModifiers mods) override;
   void move(render::MapView& v, QPointF map, bool dragging) override;
   void release(render::MapView& v, QPointF map) override;
@@ -67,8 +73,6 @@ class RowGapTool : public render::MapTool {
 
  private:
   void finish();
-  const ToolSettings& settings_;
-  EditSink sink_;
   QPolygonF polygon_;  // [m] corners clicked so far
   QPointF hover_;
 };
