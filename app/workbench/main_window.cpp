@@ -60,12 +60,12 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
           [this](const SessionSnapshot& s) { products_->show(s.products, s.shown); });
   connect(worker_.get(), &SessionWorker::progress, this, [this](const SessionSnapshot& s) {
     last_ = s;
-    map_editor_->show_products(s.products, s.shown);
+    map_editor_->show_products(s.products, s.shown, false);
     status_->show_snapshot(s);
   });
   connect(worker_.get(), &SessionWorker::stopped, this, [this](const SessionSnapshot& s) {
     last_ = s;
-    map_editor_->show_products(s.products, s.shown);
+    map_editor_->show_products(s.products, s.shown, s.finished);
     status_->show_snapshot(s);
   });
   connect(map_editor_, &MapEditor::log, log_dock_, &LogDock::append);

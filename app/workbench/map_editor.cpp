@@ -178,21 +178,29 @@ void MapEditor::set_edits(const std::vector<edit::Edit>& edits) {
 }
 
 void MapEditor::show_products(const pipeline::ProductMap& products,
-                              const std::vector<std::string>& shown) {
+                              const std::vector<std::string>& shown, bool finished) {
   std::map<std::string, std::uint64_t> keys;
   for (const auto& [name, p] : products) {
     if (p.get<OccupancyGrid>() || p.get<Trajectory>()) keys[name] = p.key();
   }
-  if (keys == keys_ && !products.empty() && !stack_.base().empty()) return;
-  keys_ = keys;
-  const auto outcomes = stack_.rebase(products);
-  for (const auto& o : outcomes) {
-    if (!o.applied) {
-      emit log(static_cast<int>(pipeline::LogLevel::kWarning), "map", q(edit::outcome_message(o)));
+  latest_ = products;
+  const bool same = keys == keys_ && !products.empty() && !stack_.base().empty();
+  if (!same) {
+    keys_ = keys;
+    outcomes_ = stack_.rebase(products);
+    reported_ = false;
+    choose_product(shown);
+    refresh();
+  }
+  if (finished && !reported_) {
+    reported_ = true;
+    for (const auto& o : outcomes_) {
+      if (!o.applied) {
+        emit log(static_cast<int>(pipeline::LogLevel::kWarning), "map",
+                 q(edit::outcome_message(o)));
+      }
     }
   }
-  choose_product(shown);
-  refresh();
 }
 
 void MapEditor::choose_product(const std::vector<std::string>& shown) {
@@ -246,7 +254,7 @@ void MapEditor::refresh() {
 }
 
 pipeline::ProductMap MapEditor::edited_products() const {
-  pipeline::ProductMap out = stack_.base();
+  pipeline::ProductMap out = latest_;  // not the stack's base: other products move on
   (void)edit::apply_edits(out, stack_.edits());
   return out;
 }

@@ -38,7 +38,10 @@ class MapEditor : public QWidget {
   ~MapEditor() override;
 
   // The session's latest products; `shown` are the pipeline's results (see SessionSnapshot).
-  void show_products(const pipeline::ProductMap& products, const std::vector<std::string>& shown);
+  // `finished`: the run is complete, so edits that do not apply are logged (mid-run, the
+  // final map does not exist yet and saying so every frame would bury the log).
+  void show_products(const pipeline::ProductMap& products, const std::vector<std::string>& shown,
+                     bool finished = true);
   // Replaces every edit (a project was opened or a new one started); clears undo history.
   void set_edits(const std::vector<edit::Edit>& edits);
   std::vector<edit::Edit> edits() const { return stack_.edits(); }
@@ -79,6 +82,9 @@ class MapEditor : public QWidget {
   std::string product_;       // grid product being edited ("" none)
   bool auto_product_ = true;  // product_ follows the pipeline's results (not chosen by hand)
   std::map<std::string, std::uint64_t> keys_;  // grid/trajectory -> key at the last rebase
+  std::vector<edit::EditOutcome> outcomes_;    // of the last rebase
+  pipeline::ProductMap latest_;                // the session's newest products
+  bool reported_ = false;                      // outcomes_ were logged
 };
 
 }  // namespace agrimap::workbench
