@@ -26,6 +26,7 @@
 #include "workbench/map_editor.h"
 #include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
+#include "workbench/settings_dialog.h"
 #include "workbench/status_panel.h"
 
 namespace agrimap::gui_test {
@@ -255,6 +256,30 @@ class EditTest : public QObject {
         QDir(out).entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot).size(),
         3);  // no staging folder left behind
     save_screenshot(dialog.grab().toImage(), "edit-export.png");
+  }
+
+  void keyboard_shortcuts_reset_and_step() {
+    window_->worker()->wait_idle();
+    QTRY_VERIFY(!window_->worker()->busy());
+    QTest::keyClick(window_.get(), Qt::Key_R, Qt::ControlModifier);  // Reset
+    window_->worker()->wait_idle();
+    QTRY_VERIFY(!window_->worker()->busy());  // its end reaches the UI thread queued
+    QTRY_COMPARE(window_->status_panel()->frame_text(), QString("frame 0/360"));
+    QTest::keyClick(window_.get(), Qt::Key_F10);  // Step
+    window_->worker()->wait_idle();
+    QTRY_COMPARE(window_->status_panel()->frame_text(), QString("frame 1/360"));
+    QVERIFY(window_->status_panel()->time_text().contains("s"));
+  }
+
+  void language_is_chosen_in_the_settings() {
+    workbench::SettingsDialog dialog(window_.get());
+    dialog.set_language("zh_CN");
+    dialog.save();
+    QCOMPARE(workbench::saved_language(), QString("zh_CN"));
+    QCOMPARE(workbench::SettingsDialog().language(), QString("zh_CN"));
+    dialog.set_language("");
+    dialog.save();
+    QCOMPARE(workbench::saved_language(), QString());
   }
 
  private:
