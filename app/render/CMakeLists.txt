@@ -4,6 +4,7 @@ add_library(agrimap_render STATIC
   cloud_colors.cpp
   cloud_layer.cpp
   line_layers.cpp
+  map_view.cpp
   point_budget.cpp
   roi_widget.cpp
   vtk_event_bridge.cpp

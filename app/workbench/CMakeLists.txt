@@ -4,17 +4,25 @@ add_library(agrimap_workbench STATIC
   dataset_dock.cpp
   frame_history.cpp
   inspector_dock.cpp
+  edit_command.cpp
+  export_dialog.cpp
+  gap_tools.cpp
   layers_dock.cpp
   log_dock.cpp
   main_window.cpp
+  main_window_edit.cpp
+  map_editor.cpp
   param_editors.cpp
   param_panel.cpp
   pipeline_dock.cpp
   product_layers.cpp
   run_compare.cpp
+  project_controller.cpp
   roi_editor.cpp
   session_worker.cpp
+  settings_dialog.cpp
   startup_script.cpp
+  status_panel.cpp
   step_list.cpp
   timeline.cpp
   view_controller.cpp)
