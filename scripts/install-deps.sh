@@ -22,6 +22,10 @@ PACKAGES=(
   python3 python3-numpy nlohmann-json3-dev libcli11-dev libxxhash-dev
   # map YAML (Nav2 map_server files)
   libyaml-cpp-dev
+  # libFuzzer harnesses of the hand-written parsers (scripts/fuzz.sh, run briefly by CI)
+  clang-14 libclang-rt-14-dev
+  # a CJK font, so the Simplified Chinese interface shows its characters
+  fonts-wqy-microhei
 )
 
 # npm packages of the MCAP cross-check test (tests/mcap_js: @mcap/core,

@@ -9,9 +9,15 @@ set_tests_properties(linkage PROPERTIES LABELS cli)
 
 if(AGRIMAP_BUILD_GUI)
   add_subdirectory(gui)
+  # Every tr() string in app/ has a German and a Simplified Chinese translation.
+  add_test(NAME translations COMMAND /usr/bin/python3
+           ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.py ${PROJECT_SOURCE_DIR}
+           $<TARGET_FILE:Qt6::lupdate>)
+  set_tests_properties(translations PROPERTIES LABELS gui)
 endif()
 
 # `agrimap-cli run` with a project's map edits (core/edit).
 agrimap_add_test(cli_edit_run_test SOURCES cli/edit_run_test.cpp LIBS agrimap_edit agrimap_io
+                 nlohmann_json::nlohmann_json
                  LABELS cli)
 add_dependencies(cli_edit_run_test agrimap-cli agrimap_plugin_afpcp_slam)

@@ -54,25 +54,26 @@ std::map<std::string, std::string> parse_streams(const std::vector<std::string>&
 }
 
 // The run as a project file beside `path`: inputs relative to its folder (with their content
-// hashes), streams, pipeline, every parameter value and the exports.
+// hashes), streams, pipeline, every parameter value, the edits and the exports.
 Status save_project(const std::string& path, const pipeline::PipelineDef& def,
                     const std::string& input, const std::map<std::string, std::string>& streams,
-                    const pipeline::ParamValues& values, const std::vector<std::string>& exports) {
+                    const pipeline::ParamValues& values, const std::vector<edit::Edit>& edits,
+                    const std::vector<std::string>& exports) {
   pipeline::Project project;
   project.file = path;
   if (!input.empty()) {
-    const fs::path folder = fs::absolute(path).parent_path();
     const auto hash = pipeline::hash_file(input);
     if (!hash.ok()) return Error{hash.error()};
-    project.inputs.push_back({fs::absolute(input).lexically_relative(folder).string(),
-                              "xxh3:" + pipeline::to_hex(*hash)});
+    project.inputs.push_back(
+        {pipeline::project_input_path(input, path), "xxh3:" + pipeline::to_hex(*hash)});
   }
   project.streams = streams;
   project.pipeline_id = def.id;
   project.pipeline_version = def.version;
   project.parameters = values;
+  edit::set_project_edits(project, edits);
   project.exports = exports;
-  return io::write_file_atomically(path, pipeline::project_to_text(project));
+  return pipeline::save_project(project, path);
 }
 
 }  // namespace
@@ -223,7 +224,7 @@ int run_command(const RunOptions& opt) {
       return print_error(outcome.error.empty() ? "run did not finish" : outcome.error), 1;
   }
   if (!opt.save_project.empty()) {
-    auto s = save_project(opt.save_project, *def, input, streams, session.params(), exports);
+    auto s = save_project(opt.save_project, *def, input, streams, session.params(), edits, exports);
     if (!s.ok()) return print_error(s.error()), 1;
   }
   if (!opt.quiet) std::cerr << "agrimap-cli: wrote " << report_path << "\n";

@@ -22,6 +22,7 @@
 
 #include "io/export.h"
 #include "model/cloud.h"
+#include "model/lane_graph.h"
 #include "model/laser_scan.h"
 #include "model/occupancy_grid.h"
 #include "model/trajectory.h"
@@ -36,26 +37,43 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 
 }  // namespace
 
+// The formats core/io's export_product_files writes for each product type, by file extension.
 std::vector<ExportFormat> export_formats(const pipeline::Product& p) {
-  if (p.get<PointCloudFrame>())
-    return {{QCoreApplication::translate("agrimap::workbench::ExportDialog", "Point cloud (PCD)"),
-             {".pcd"}}};
-  if (p.get<LaserScan>())
-    return {
-        {QCoreApplication::translate("agrimap::workbench::ExportDialog", "ROS 1 bag"), {".bag"}}};
-  if (p.get<OccupancyGrid>()) {
-    return {
-        {QCoreApplication::translate("agrimap::workbench::ExportDialog", "Nav2 map (PGM + YAML)"),
-         {".pgm", ".yaml"}},
-        {QCoreApplication::translate("agrimap::workbench::ExportDialog", "GeoTIFF"), {".tif"}}};
+  const auto label = [](const char* text) {
+    return QCoreApplication::translate("agrimap::workbench::ExportDialog", text);
+  };
+  if (p.get<PointCloudFrame>()) {
+    return {{label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (PCD)")),
+             {".pcd"}},
+            {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (PLY)")),
+             {".ply"}},
+            {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (LAS)")),
+             {".las"}}};
   }
-  if (p.get<Trajectory>())
-    return {{QCoreApplication::translate("agrimap::workbench::ExportDialog", "TUM trajectory"),
-             {".tum"}},
-            {QCoreApplication::translate("agrimap::workbench::ExportDialog", "CSV"), {".csv"}}};
+  if (p.get<LaserScan>())
+    return {{label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "ROS 1 bag")), {".bag"}}};
+  if (p.get<OccupancyGrid>()) {
+    return {{label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nav2 map (PGM + YAML)")),
+             {".pgm", ".yaml"}},
+            {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "GeoTIFF")), {".tif"}}};
+  }
+  if (p.get<Trajectory>()) {
+    return {
+        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "TUM trajectory")), {".tum"}},
+        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "CSV")), {".csv"}},
+        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "GeoJSON line")),
+         {".geojson"}}};
+  }
+  if (p.get<LaneGraph>()) {
+    return {
+        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nav2 route graph (GeoJSON)")),
+         {".geojson"}},
+        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nodes and edges (CSV)")),
+         {"_nodes.csv", "_edges.csv"}}};
+  }
   if (p.get<pipeline::ExportablePtr>())
-    return {{QCoreApplication::translate("agrimap::workbench::ExportDialog", "The plugin's files"),
-             {}}};
+    return {
+        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "The plugin's files")), {}}};
   return {};
 }
 

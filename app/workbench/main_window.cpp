@@ -25,8 +25,8 @@
 #include "workbench/product_layers.h"
 #include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
-#include "workbench/view_controller.h"
 #include "workbench/status_panel.h"
+#include "workbench/view_controller.h"
 
 namespace agrimap::workbench {
 

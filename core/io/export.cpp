@@ -7,6 +7,7 @@
 #include "io/geojson.h"
 #include "io/geotiff_writer.h"
 #include "io/grid_map_io.h"
+#include "io/las_writer.h"
 #include "io/rosbag_writer.h"
 #include "io/trajectory_export.h"
 #include "model/cloud.h"
@@ -28,6 +29,15 @@ Expected<std::vector<std::string>> export_product_files(const pipeline::Product&
       files.push_back(base + ext);
       if (auto s = write_cloud_file(files.back(), *cloud); !s.ok()) return Error{s.error()};
     }
+    // LAS 1.4 format 6 in the cloud's own (local) frame: no CRS record, no creation date, so
+    // the same cloud gives the same bytes.
+    LasData las;
+    las.frame = *cloud;
+    files.push_back(base + ".las");
+    LasWriteOptions options;
+    options.point_format = 6;
+    options.system_id = "agrimap export";
+    if (auto s = write_las(files.back(), las, options); !s.ok()) return Error{s.error()};
     return files;
   }
   if (const auto* scan = product.get<LaserScan>()) {  // a one-message ROS 1 bag on /scan

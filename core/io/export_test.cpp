@@ -14,6 +14,7 @@
 #include "io/geotiff_writer.h"
 #include "io/grid_map_io.h"
 #include "io/io_test_util.h"
+#include "io/las_reader.h"
 #include "model/cloud.h"
 #include "model/occupancy_grid.h"
 #include "model/trajectory.h"
@@ -223,7 +224,7 @@ TEST(Export, TrajectoryWritesTumAndCsv) {
   EXPECT_FALSE(export_product_files(pipeline::Product::make(42, 1), "n", dir).ok());
 }
 
-TEST(Export, PointCloudWritesPcdAndPlyThatReadBack) {
+TEST(Export, PointCloudWritesPcdPlyAndLasThatReadBack) {
   const std::string dir = test::temp_dir("export_cloud");
   auto cloud = std::make_shared<Cloud>();
   for (int i = 0; i < 5; ++i) {
@@ -239,16 +240,28 @@ TEST(Export, PointCloudWritesPcdAndPlyThatReadBack) {
   frame.fields = {"x", "y", "z", "intensity"};
   auto files = export_product_files(pipeline::Product::make(frame, 1), "cloud", dir);
   ASSERT_TRUE(files.ok()) << files.error();
-  ASSERT_EQ(files->size(), 2u);
+  ASSERT_EQ(files->size(), 3u);
   EXPECT_EQ(fs::path((*files)[0]).extension(), ".pcd");
   EXPECT_EQ(fs::path((*files)[1]).extension(), ".ply");
-  for (const auto& f : *files) {
+  EXPECT_EQ(fs::path((*files)[2]).extension(), ".las");
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& f = (*files)[i];
     auto back = read_cloud_file(f);
     ASSERT_TRUE(back.ok()) << back.error();
     ASSERT_EQ(back->cloud->size(), 5u) << f;
     EXPECT_FLOAT_EQ(back->cloud->points[4].x, 2.0f) << f;
     EXPECT_FLOAT_EQ(back->cloud->points[4].z, 6.0f) << f;
   }
+  // The LAS copy: the same points within the 1 mm scale, intensities kept, no CRS.
+  auto las = read_las((*files)[2]);
+  ASSERT_TRUE(las.ok()) << las.error();
+  ASSERT_EQ(las->frame.cloud->size(), 5u);
+  const auto& p4 = las->frame.cloud->points[4];
+  EXPECT_NEAR(p4.x + las->origin.x(), 2.0, 1e-3);
+  EXPECT_NEAR(p4.y + las->origin.y(), -1.0, 1e-3);
+  EXPECT_NEAR(p4.z + las->origin.z(), 6.0, 1e-3);
+  EXPECT_FLOAT_EQ(p4.intensity, 40.0f);
+  EXPECT_FALSE(las->header.crs.has_value());
   EXPECT_EQ(test::read_bytes((*files)[1]).rfind("ply\n", 0), 0u);
 }
 

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
 #include "edit/edit_json.h"
 #include "io/grid_map_io.h"
 #include "test_files.h"
@@ -97,9 +99,16 @@ TEST(EditRun, ProjectEditsReachTheExportedMap) {
                        "made no product 'nope'"),
             std::string::npos)
       << r.err;
-  r = run("run " + edited.string() + " -q --out " + b.string());
+  const fs::path saved = scratch("saved") / "saved.agrimap.json";
+  r = run("run " + edited.string() + " -q --out " + b.string() + " --save-project " +
+          saved.string());
   ASSERT_EQ(r.code, 0) << r.err;
-
+  // --save-project keeps the project's edits, in order and exactly.
+  const auto edits_of = [](const fs::path& project) {
+    return nlohmann::json::parse(agrimap::test::read_bytes(project)).at("edits");
+  };
+  EXPECT_EQ(edits_of(saved), edits_of(edited));
+  EXPECT_EQ(edits_of(saved).size(), edits().size());
   // The same project twice: the same bytes.
   const std::string map_a = agrimap::test::read_bytes(a / "map.pgm");
   ASSERT_FALSE(map_a.empty());

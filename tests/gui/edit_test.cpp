@@ -204,7 +204,7 @@ class EditTest : public QObject {
          {"trajectory", workbench::export_formats(editor_->edited_products().at("trajectory"))}},
         gui_dir, {}, cancel);
     QVERIFY2(summary.errors.isEmpty(), qPrintable(summary.errors.join("; ")));
-    QCOMPARE(summary.written.size(), 5);
+    QCOMPARE(summary.written.size(), 6);  // pgm yaml tif + tum csv geojson
 
     QProcess cli;
     cli.setProcessChannelMode(QProcess::MergedChannels);
