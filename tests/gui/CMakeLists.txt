@@ -17,9 +17,18 @@ target_compile_definitions(gui_workbench_test PRIVATE
   AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
   AGRIMAP_GUI_BINARY="$<TARGET_FILE:agrimap>"
   AGRIMAP_PLUGIN_DIR="${AGRIMAP_PLUGIN_OUTPUT_DIR}"
-  AGRIMAP_DEMO_CLOUD="${PROJECT_BINARY_DIR}/share/agrimap/demo/demo_greenhouse.pcd")
+  AGRIMAP_DEMO_CLOUD="${PROJECT_BINARY_DIR}/tests/demo_greenhouse.pcd")
 add_dependencies(gui_workbench_test agrimap agrimap_plugin_afpcp_slam agrimap_plugin_agrisim
-  agrimap_plugin_cloud_preprocess)
+  agrimap_plugin_cloud_preprocess gui_demo_cloud)
+
+# A greenhouse-like cloud for the box-ROI tests (cloud_preprocess), generated at build time.
+add_executable(gui_make_demo_cloud make_demo_cloud.cpp)
+target_link_libraries(gui_make_demo_cloud PRIVATE agrimap_io)
+agrimap_set_warnings(gui_make_demo_cloud)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/tests/demo_greenhouse.pcd
+  COMMAND gui_make_demo_cloud ${PROJECT_BINARY_DIR}/tests/demo_greenhouse.pcd
+  DEPENDS gui_make_demo_cloud COMMENT "Generating the GUI tests' greenhouse cloud")
+add_custom_target(gui_demo_cloud DEPENDS ${PROJECT_BINARY_DIR}/tests/demo_greenhouse.pcd)
 agrimap_set_warnings(gui_workbench_test)
 
 if(AGRIMAP_XVFB_RUN)
