@@ -100,6 +100,22 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
                    "prediction, then anchors the Ceres translation term.",
                    local),
               &Config::csm_branch_and_bound, false);
+  t->add_enum({"match_score",
+               "Match score",
+               {},
+               {},
+               {},
+               {},
+               "",
+               "What the scan matchers score a point by: the cell's 'probability' "
+               "(Cartographer), or a 'likelihood' field of the distance to the nearest "
+               "occupied cell (Olson), for logs that keep only a scan every 0.5-1 m.",
+               {},
+               local},
+              &Config::match_score, "probability", {"probability", "likelihood"});
+  t->add_double(spec("likelihood_sigma", "Likelihood sigma", 0.001, 1.0, "m",
+                     "Standard deviation of the likelihood field around occupied cells.", local),
+                &Config::likelihood_sigma, 0.05);
   t->add_double(spec("csm_linear_window", "CSM linear window", 0.0, 5.0, "m",
                      "Half size of the correlative search in x and y.", local),
                 &Config::csm_linear_window, 0.1);
@@ -159,6 +175,11 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
   t->add_int(spec("loop_node_stride", "Loop node stride", 1, 1000, "",
                   "Only every n-th node is matched against finished submaps.", global),
              &Config::loop_node_stride, 3);
+  t->add_int(spec("loop_rounds", "Loop search rounds", 1, 20, "",
+                  "Search, optimise, and search again from the optimised poses, until a round "
+                  "finds nothing new or this many rounds ran.",
+                  global),
+             &Config::loop_rounds, 1);
   t->add_double(spec("constraint_translation_weight", "Constraint translation weight", 0.0, 1e6,
                      "1/m", "Square root information of constraint translations.", global),
                 &Config::constraint_translation_weight, 100.0);

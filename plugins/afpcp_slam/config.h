@@ -37,6 +37,8 @@ struct Config {
   bool use_odometry;                // odometry motion as the prediction (else constant pose)
   bool online_correlative;          // real-time correlative matching before Ceres
   bool csm_branch_and_bound;        // search the correlative window by branch and bound
+  std::string match_score;          // "probability" (Cartographer) or "likelihood" field
+  double likelihood_sigma;          // [m] of the likelihood field
   double csm_linear_window;         // [m] +- search in x and y
   double csm_angular_window;        // [deg] +- search in yaw
   double csm_translation_cost;      // score penalty per m of offset from the prediction
@@ -56,6 +58,7 @@ struct Config {
   double loop_max_distance;              // [m] node-to-submap distance for a search
   int loop_branch_depth;                 // precomputed grid levels (window 2^(depth-1) cells)
   int loop_node_stride;                  // try every n-th node
+  int loop_rounds;                       // search-and-optimise rounds
   double constraint_translation_weight;  // [1/m] sqrt-information of constraints
   double constraint_rotation_weight;     // [1/rad]
   double loop_huber_scale;               // Huber loss scale of loop-closure residuals

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry2d.h"
+#include "score_field.h"
 
 namespace agrimap::afpcp {
 
@@ -24,9 +25,12 @@ double match_score(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2
   return sum / static_cast<double>(points.size());
 }
 
-MatchResult match_correlative(const ProbabilityGrid& grid,
-                              const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
-                              const CorrelativeOptions& o) {
+namespace {
+
+template <typename Grid>
+MatchResult search(const Grid& grid, const std::vector<Eigen::Vector2d>& points,
+                   const Pose2& initial, const CorrelativeOptions& o,
+                   float (Grid::*at)(int, int) const) {
   MatchResult best;
   best.pose = initial;
   if (points.empty() || grid.empty()) return best;
@@ -45,7 +49,7 @@ MatchResult match_correlative(const ProbabilityGrid& grid,
     for (int dy = -n_cells; dy <= n_cells; ++dy) {
       for (int dx = -n_cells; dx <= n_cells; ++dx) {
         double sum = 0.0;
-        for (const auto& c : cells) sum += grid.probability(c.x() + dx, c.y() + dy);
+        for (const auto& c : cells) sum += (grid.*at)(c.x() + dx, c.y() + dy);
         const double penalty =
             std::hypot(dx * r, dy * r) * o.translation_cost + std::abs(dyaw) * o.rotation_cost;
         const double score = sum * inv * std::exp(-penalty * penalty);
@@ -58,6 +62,19 @@ MatchResult match_correlative(const ProbabilityGrid& grid,
   }
   best.converged = true;
   return best;
+}
+
+}  // namespace
+
+MatchResult match_correlative(const ProbabilityGrid& grid,
+                              const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
+                              const CorrelativeOptions& o) {
+  return search(grid, points, initial, o, &ProbabilityGrid::probability);
+}
+
+MatchResult match_correlative(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
+                              const Pose2& initial, const CorrelativeOptions& o) {
+  return search(field, points, initial, o, &ScoreField::value);
 }
 
 }  // namespace agrimap::afpcp

@@ -11,6 +11,8 @@
 
 namespace agrimap::afpcp {
 
+class ScoreField;
+
 // Outcome of a scan match, with its status.
 struct MatchResult {
   Pose2 pose;              // T_grid_base found
@@ -37,6 +39,10 @@ MatchResult match_correlative(const ProbabilityGrid& grid,
                               const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
                               const CorrelativeOptions& options);
 
+// The same on a score field.
+MatchResult match_correlative(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
+                              const Pose2& initial, const CorrelativeOptions& options);
+
 // Weights of the Ceres scan matcher's three cost terms.
 struct CeresMatchOptions {
   double occupied_weight = 1.0;      // of (1 - P(T p)) over the points, bicubic P
@@ -48,6 +54,11 @@ struct CeresMatchOptions {
 // Minimises the occupied-space cost on a bicubic interpolation of the grid plus the
 // translation (to `target`) and rotation (to `initial`) terms, starting at `initial`.
 MatchResult match_ceres(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2d>& points,
+                        const Pose2& target, const Pose2& initial,
+                        const CeresMatchOptions& options);
+
+// The same on a score field (e.g. a likelihood field); score = field_score at the result.
+MatchResult match_ceres(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
                         const Pose2& target, const Pose2& initial,
                         const CeresMatchOptions& options);
 

@@ -8,20 +8,24 @@
 
 namespace agrimap::afpcp {
 
-PrecomputedGrids::PrecomputedGrids(const ProbabilityGrid& grid, int depth) : grid_(grid) {
+PrecomputedGrids::PrecomputedGrids(const ProbabilityGrid& grid, int depth)
+    : PrecomputedGrids(ScoreField::probability(grid), depth) {}
+
+PrecomputedGrids::PrecomputedGrids(ScoreField field, int depth) : field_(std::move(field)) {
   for (int k = 0; k < depth; ++k) {
     Level l;
     l.offset = (1 << k) - 1;
-    l.width = grid.width() + l.offset;
-    l.height = grid.height() + l.offset;
-    l.cells.assign(static_cast<std::size_t>(l.width) * static_cast<std::size_t>(l.height), 0.0f);
+    l.width = field_.width() + l.offset;
+    l.height = field_.height() + l.offset;
+    l.cells.assign(static_cast<std::size_t>(l.width) * static_cast<std::size_t>(l.height),
+                   field_.outside());
     const int h = k == 0 ? 0 : 1 << (k - 1);
     for (int y = 0; y < l.height; ++y) {
       for (int x = 0; x < l.width; ++x) {
         const int cx = x - l.offset, cy = y - l.offset;
         float v;
         if (k == 0) {
-          v = grid.raw(cx, cy);
+          v = field_.value(cx, cy);
         } else {
           v = std::max({value(k - 1, cx, cy), value(k - 1, cx + h, cy), value(k - 1, cx, cy + h),
                         value(k - 1, cx + h, cy + h)});
@@ -37,7 +41,7 @@ PrecomputedGrids::PrecomputedGrids(const ProbabilityGrid& grid, int depth) : gri
 float PrecomputedGrids::value(int k, int cx, int cy) const {
   const Level& l = levels_[static_cast<std::size_t>(k)];
   const int x = cx + l.offset, y = cy + l.offset;
-  if (x < 0 || y < 0 || x >= l.width || y >= l.height) return 0.0f;
+  if (x < 0 || y < 0 || x >= l.width || y >= l.height) return field_.outside();
   return l.cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(l.width) +
                  static_cast<std::size_t>(x)];
 }
@@ -57,7 +61,7 @@ MatchResult match_branch_and_bound(const PrecomputedGrids& grids,
                                    const BranchAndBoundOptions& o) {
   MatchResult best;
   best.pose = initial;
-  const ProbabilityGrid& grid = grids.grid();
+  const ScoreField& grid = grids.field();
   if (points.empty() || grid.empty() || grids.depth() < 1) return best;
   const double r = grid.resolution();
   const double step = angular_search_step(r, points);
@@ -75,12 +79,28 @@ MatchResult match_branch_and_bound(const PrecomputedGrids& grids,
     yaws.push_back(p.yaw);
   }
   const double inv = 1.0 / static_cast<double>(points.size());
+  // Offset [cells] nearest 0 among [lo, lo + w - 1] (clipped to the window).
+  auto nearest = [&](int lo, int w) {
+    const int hi = std::min(lo + w - 1, n_cells);
+    return lo > 0 ? lo : (hi < 0 ? -hi : 0);
+  };
+  const bool priced = o.translation_cost > 0.0 || o.rotation_cost > 0.0;
   auto score = [&](int k, const Candidate& c) {
     double s = 0.0;
     for (const auto& cell : scans[static_cast<std::size_t>(c.angle)]) {
       s += grids.value(k, cell.x() + c.dx, cell.y() + c.dy);
     }
-    return s * inv;
+    s *= inv;
+    if (priced) {
+      const int w = 1 << k;
+      const double t = r * std::hypot(nearest(c.dx, w), nearest(c.dy, w));
+      const double penalty =
+          t * o.translation_cost +
+          std::abs(angle_difference(yaws[static_cast<std::size_t>(c.angle)], initial.yaw)) *
+              o.rotation_cost;
+      s *= std::exp(-penalty * penalty);
+    }
+    return s;
   };
   const int top = grids.depth() - 1;
   const int w_top = 1 << top;

@@ -6,6 +6,7 @@
 
 #include "fast_correlative_matcher.h"
 #include "geometry2d.h"
+#include "score_field.h"
 
 namespace agrimap::afpcp {
 namespace {
@@ -95,6 +96,9 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
   up.pose = predicted;
   if (!next->active.empty() && !pts->empty()) {
     const Submap& target = *next->submaps[static_cast<std::size_t>(next->active.front())];
+    std::optional<ScoreField> field;
+    if (o.likelihood_field)
+      field = ScoreField::likelihood(target.grid, o.likelihood_sigma, o.likelihood_unknown);
     Pose2 initial = predicted;
     Pose2 ceres_target = predicted;
     if (o.online_correlative && o.correlative_branch_and_bound) {
@@ -104,14 +108,20 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
       const int cells = static_cast<int>(std::ceil(o.correlative.linear_window / o.resolution));
       const int depth =
           std::clamp(1 + static_cast<int>(std::ceil(std::log2(std::max(1, cells)))), 1, 8);
-      const PrecomputedGrids grids(target.grid, depth);
-      const MatchResult r = match_branch_and_bound(
-          grids, *pts, predicted, {o.correlative.linear_window, o.correlative.angular_window, 0.0});
+      const PrecomputedGrids grids =
+          field ? PrecomputedGrids(*field, depth) : PrecomputedGrids(target.grid, depth);
+      const MatchResult r =
+          match_branch_and_bound(grids, *pts, predicted,
+                                 {o.correlative.linear_window, o.correlative.angular_window, 0.0,
+                                  o.correlative.translation_cost, o.correlative.rotation_cost});
       if (r.converged) initial = ceres_target = r.pose;
     } else if (o.online_correlative) {
-      initial = match_correlative(target.grid, *pts, predicted, o.correlative).pose;
+      initial = (field ? match_correlative(*field, *pts, predicted, o.correlative)
+                       : match_correlative(target.grid, *pts, predicted, o.correlative))
+                    .pose;
     }
-    up.match = match_ceres(target.grid, *pts, ceres_target, initial, o.ceres);
+    up.match = field ? match_ceres(*field, *pts, ceres_target, initial, o.ceres)
+                     : match_ceres(target.grid, *pts, ceres_target, initial, o.ceres);
     up.pose = up.match.pose;
     up.matched = true;
     next->last_score = up.match.score;

@@ -68,6 +68,9 @@ struct LocalSlamOptions {
   bool use_odometry = true;
   bool online_correlative = true;
   bool correlative_branch_and_bound = false;  // search the window by branch and bound
+  bool likelihood_field = false;    // match on the submap's likelihood field (score_field.h)
+  double likelihood_sigma = 0.05;   // [m]
+  double likelihood_unknown = 0.3;  // score of a point in a cell not known to be free
   CorrelativeOptions correlative;
   CeresMatchOptions ceres;
   double motion_filter_distance = 0.2;  // [m]

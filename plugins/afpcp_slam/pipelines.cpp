@@ -247,6 +247,8 @@ LocalSlamOptions local_options(const Config& c) {
   o.use_odometry = c.use_odometry;
   o.online_correlative = c.online_correlative;
   o.correlative_branch_and_bound = c.csm_branch_and_bound;
+  o.likelihood_field = c.match_score == "likelihood";
+  o.likelihood_sigma = c.likelihood_sigma;
   o.correlative = {c.csm_linear_window, c.csm_angular_window * kDegree, c.csm_translation_cost,
                    c.csm_rotation_cost};
   o.ceres = {c.ceres_occupied_weight, c.ceres_translation_weight, c.ceres_rotation_weight,
@@ -265,6 +267,7 @@ GlobalSlamOptions global_options(const Config& c) {
   o.max_distance = c.loop_max_distance;
   o.branch_depth = c.loop_branch_depth;
   o.node_stride = c.loop_node_stride;
+  o.rounds = c.loop_rounds;
   o.translation_weight = c.constraint_translation_weight;
   o.rotation_weight = c.constraint_rotation_weight;
   o.huber_scale = c.loop_huber_scale;

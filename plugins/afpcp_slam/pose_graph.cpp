@@ -44,11 +44,19 @@ std::vector<Constraint> intra_submap_constraints(const LocalSlamState& state) {
   return out;
 }
 
+// One search round. `poses` gives every node's and submap's current pose in the map frame:
+// the local poses in the first round, the optimised ones after. Pairs already constrained by
+// an earlier round are not searched again.
 void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
-                        pipeline::Context& ctx, PoseGraphResult& res) {
-  std::vector<std::unique_ptr<PrecomputedGrids>> grids(state.submaps.size());
+                        const PoseGraphResult& poses, pipeline::Context& ctx,
+                        std::vector<std::unique_ptr<PrecomputedGrids>>& grids,
+                        PoseGraphResult& res) {
   const std::size_t n = state.nodes.size();
   const auto stride = static_cast<std::size_t>(std::max(1, o.node_stride));
+  std::vector<std::pair<int, int>> done;
+  for (const auto& c : res.constraints) {
+    if (c.loop) done.emplace_back(c.submap, c.node);
+  }
   for (std::size_t j = 0; j < n; j += stride) {
     if (ctx.cancelled()) return;
     ctx.progress(static_cast<double>(j) / static_cast<double>(n), "loop closure search");
@@ -61,11 +69,16 @@ void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
           node.submaps.end()) {
         continue;
       }
-      if (distance(node.local_pose, sm.local_pose) > o.max_distance) continue;
+      const std::pair<int, int> key{static_cast<int>(s), static_cast<int>(j)};
+      if (std::find(done.begin(), done.end(), key) != done.end()) continue;
+      if (distance(poses.node_poses[j], poses.submap_poses[s]) > o.max_distance) continue;
       if (!grids[s]) grids[s] = std::make_unique<PrecomputedGrids>(sm.grid, o.branch_depth);
-      // Grids live in the local frame, so the local pose is the initial estimate there.
+      // Grids live in the local frame: the node's current pose relative to the submap, put
+      // at the submap's local pose, is the initial estimate there.
+      const Pose2 initial =
+          compose(sm.local_pose, compose(inverse(poses.submap_poses[s]), poses.node_poses[j]));
       const MatchResult coarse =
-          match_branch_and_bound(*grids[s], *node.match_points, node.local_pose, o.search);
+          match_branch_and_bound(*grids[s], *node.match_points, initial, o.search);
       if (!coarse.converged) continue;
       const MatchResult fine =
           match_ceres(sm.grid, *node.match_points, coarse.pose, coarse.pose, o.refine);
@@ -129,13 +142,19 @@ PoseGraphResult optimize_pose_graph(const LocalSlamState& state, const GlobalSla
   for (const auto& n : state.nodes) res.node_poses.push_back(n.local_pose);
   for (const auto& s : state.submaps) res.submap_poses.push_back(s->local_pose);
   res.constraints = intra_submap_constraints(state);
-  if (o.loop_closure) find_loop_closures(state, o, ctx, res);
-  if (ctx.cancelled()) return res;
-  if (res.loop_closures > 0) {
+  res.converged = true;  // local SLAM's poses satisfy every intra-submap constraint
+  std::vector<std::unique_ptr<PrecomputedGrids>> grids(state.submaps.size());
+  // Each round searches from the poses the previous round's optimisation left, so loops
+  // that local SLAM's drift had put out of reach come into the window (iterated closest
+  // loops; Cartographer gets the same by optimising while it maps).
+  for (int round = 0; o.loop_closure && round < std::max(1, o.rounds); ++round) {
+    const int before = res.loop_closures;
+    const PoseGraphResult poses = res;
+    find_loop_closures(state, o, poses, ctx, grids, res);
+    if (ctx.cancelled()) return res;
+    if (res.loop_closures == before) break;
     solve(o, res);
     if (!res.converged) res.warnings.push_back("sparse pose adjustment did not converge");
-  } else {
-    res.converged = true;  // local SLAM's poses satisfy every intra-submap constraint
   }
   ctx.progress(1.0, "pose graph");
   return res;

@@ -29,6 +29,7 @@ struct GlobalSlamOptions {
   double max_distance = 8.0;  // [m] node to submap origin for a search
   int branch_depth = 7;
   int node_stride = 3;
+  int rounds = 1;                     // search, optimise, search again from the optimised poses ...
   double translation_weight = 100.0;  // [1/m]
   double rotation_weight = 100.0;     // [1/rad]
   double huber_scale = 1.0;

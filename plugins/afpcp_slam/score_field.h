@@ -1,0 +1,59 @@
+// What the scan matchers score a point by, cell by cell, on a submap's lattice.
+//
+// Cartographer scores a point by the probability of its cell: right for submaps built from
+// many scans, where free space has fallen to ~0.1 and walls have risen to ~0.9. Scan-only
+// logs that keep one scan per 0.5-1 m (the CARMEN benchmark logs) give a young submap one
+// update per cell: walls 0.55, free space 0.49. There the probability score measures how
+// much of a scan falls into *observed* space and the search pulls scans back into the
+// mapped area. The likelihood field of Olson's real-time correlative scan matching
+// (Olson 2009, Sec. III-B) scores the distance to the nearest occupied cell instead, so free
+// and unknown space both score nothing. The distance transform is OpenCV's.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "probability_grid.h"
+
+namespace agrimap::afpcp {
+
+class ScoreField {
+ public:
+  // Probability scores: the cell's probability, unknown and outside cells kMinProbability.
+  static ScoreField probability(const ProbabilityGrid& grid);
+  // Likelihood field: exp(-d^2 / (2 sigma^2)) of the distance d [m] from the cell's centre to
+  // the nearest cell with probability above 0.5 (0 beyond 4 sigma), but at least
+  // `unknown_score` in cells not known to be free (probability 0.5 or above, or unknown). A
+  // point that falls into space the submap has seen through then scores less than one that
+  // falls into space not seen yet: this is what stops a scan being pulled back into the
+  // mapped area when its new part has nothing to match.
+  static ScoreField likelihood(const ProbabilityGrid& grid, double sigma,
+                               double unknown_score = 0.0);
+
+  double resolution() const { return resolution_; }
+  const Eigen::Vector2d& origin() const { return origin_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool empty() const { return width_ == 0; }
+  Eigen::Vector2i cell(const Eigen::Vector2d& p) const;
+  float outside() const { return outside_; }
+  float value(int cx, int cy) const {
+    if (cx < 0 || cy < 0 || cx >= width_ || cy >= height_) return outside_;
+    return values_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) +
+                   static_cast<std::size_t>(cx)];
+  }
+
+ private:
+  explicit ScoreField(const ProbabilityGrid& grid);
+  double resolution_;
+  Eigen::Vector2d origin_;
+  int width_, height_;
+  float outside_ = 0.0f;
+  std::vector<float> values_;
+};
+
+// Mean score of `points` (base frame) at `pose` (T_grid_base), nearest cell.
+double field_score(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
+                   const Pose2& pose);
+
+}  // namespace agrimap::afpcp
