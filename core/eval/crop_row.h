@@ -4,6 +4,14 @@
 // The row axis is the principal axis of the polygon's cells (or given). Cells inside the
 // polygon are binned along that axis in bins of `bin_width`; a bin is occupied when any of its
 // cells is (the row's cross-section there has an occupied cell).
+//
+// Row length runs edge to edge: (last occupied bin - first occupied bin + 1) x bin width, what
+// a ruler laid on the drawn map from one visible row end to the other reads. It is quantised to
+// the bin: an object that ends a few millimetres into a cell occupies that whole cell (e.g. the
+// 15 mm of support rod standing out of agrisim's rows), and whether it does depends on where
+// the map's lattice falls. The occupancy values do not refine it: a mapped row's cells are
+// saturated (afpcp_slam's maps clamp them at 0.1 / 0.9), so there is no sub-cell edge to
+// interpolate; a finer length needs a finer map.
 #pragma once
 
 #include <Eigen/Core>

@@ -59,6 +59,54 @@ TEST(CropRow, ThresholdIsInclusive) {
   EXPECT_EQ(compute_crop_row_metrics(grid, row_polygon(), o)->occupied_cells, 37u * 4u);
 }
 
+// The length runs edge to edge over the occupied bins: n occupied bins in a row are n bins
+// long, not n - 1 (centre to centre) and not the number of occupied bins (which skips gaps).
+TEST(CropRow, OneOccupiedCellIsOneBinLong) {
+  GridGeometry g;
+  g.width = 100;
+  g.height = 50;
+  g.resolution = 0.1;
+  OccupancyGrid grid = OccupancyGrid::make(g, 0);
+  grid.at(30, 21) = 100;
+  const auto m = compute_crop_row_metrics(grid, row_polygon());
+  ASSERT_TRUE(m.ok()) << m.error();
+  EXPECT_EQ(m->occupied_cells, 1u);
+  EXPECT_NEAR(m->row_length, 0.1, 1e-9);
+  EXPECT_NEAR(m->max_gap, 0.0, 1e-9);
+}
+
+// One occupied cell beyond the row's end, inside the polygon (what a support rod standing out
+// of the canopy leaves in the map), lengthens the row by exactly its bin.
+TEST(CropRow, ALoneCellBeyondTheRowEndAddsItsBin) {
+  OccupancyGrid grid = row_grid();
+  grid.at(9, 21) = 100;  // before cx 10, centre x 0.95 (inside the polygon)
+  auto m = compute_crop_row_metrics(grid, row_polygon());
+  ASSERT_TRUE(m.ok()) << m.error();
+  EXPECT_EQ(m->occupied_cells, 37u * 4u + 1u);
+  EXPECT_NEAR(m->row_length, 4.1, 1e-9);  // cx 9..49
+  grid.at(50, 23) = 100;                  // and after cx 49
+  m = compute_crop_row_metrics(grid, row_polygon());
+  ASSERT_TRUE(m.ok()) << m.error();
+  EXPECT_NEAR(m->row_length, 4.2, 1e-9);  // cx 9..50
+  EXPECT_NEAR(m->max_gap, 0.3, 1e-9);
+}
+
+// Cells whose centre lies outside the polygon (the next row, a wall) count for nothing, even
+// when the polygon's edge crosses them.
+TEST(CropRow, OccupiedCellsWithTheirCentreOutsideDoNotCount) {
+  OccupancyGrid grid = row_grid();
+  grid.at(8, 21) = 100;   // centre x 0.85 < 0.92
+  grid.at(51, 21) = 100;  // centre x 5.15 > 5.08
+  grid.at(30, 24) = 100;  // centre y 2.45 > 2.42
+  grid.at(21, 19) = 100;  // centre y 1.95 < 1.98, in the gap's columns
+  const auto m = compute_crop_row_metrics(grid, row_polygon());
+  ASSERT_TRUE(m.ok()) << m.error();
+  EXPECT_EQ(m->polygon_cells, 42u * 4u);
+  EXPECT_EQ(m->occupied_cells, 37u * 4u);
+  EXPECT_NEAR(m->row_length, 4.0, 1e-9);
+  EXPECT_NEAR(m->max_gap, 0.3, 1e-9);
+}
+
 TEST(CropRow, RotatedGridGivesTheSameAnswer) {
   // The same grid turned 30 deg about a shifted origin; the polygon turned with it.
   OccupancyGrid grid = row_grid();
