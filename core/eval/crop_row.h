@@ -7,7 +7,7 @@
 //
 // Row length runs edge to edge: (last occupied bin - first occupied bin + 1) x bin width, what
 // a ruler laid on the drawn map from one visible row end to the other reads. It is quantised to
-// the bin: an object that ends a few millimetres into a cell occupies that whole cell (e.g. the
+// the bin: an object that reaches ~1 cm into a cell can occupy that whole cell (e.g. the
 // 15 mm of support rod standing out of agrisim's rows), and whether it does depends on where
 // the map's lattice falls. The occupancy values do not refine it: a mapped row's cells are
 // saturated (afpcp_slam's maps clamp them at 0.1 / 0.9), so there is no sub-cell edge to
