@@ -150,7 +150,10 @@ int run_command(const RunOptions& opt) {
     source = *made;
   }
 
-  pipeline::Session session(def, source);
+  // One pass, never revisited: per-frame results are not cached (only the latest is kept).
+  pipeline::SessionOptions one_pass;
+  one_pass.cache_frames = false;
+  pipeline::Session session(def, source, one_pass);
   if (auto issues = session.set_params(all); !issues.empty()) {
     return print_error("parameter '" + issues[0].key + "': " + issues[0].message), 2;
   }

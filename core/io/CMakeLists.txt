@@ -9,7 +9,7 @@ pkg_check_modules(ROS2DEPS REQUIRED IMPORTED_TARGET sqlite3 libzstd)
 find_package(yaml-cpp REQUIRED)  # Nav2 map YAML reading; headers stay in grid_map_io.cpp
 
 add_library(agrimap_io SHARED cloud_dataset.cpp cloud_io.cpp dataset.cpp
-  export.cpp file_key.cpp ros1_convert.cpp rosbag_dataset.cpp rosbag_writer.cpp
+  export.cpp file_key.cpp read_ahead.cpp ros1_convert.cpp rosbag_dataset.cpp rosbag_writer.cpp
   laser_log_dataset.cpp carmen_log.cpp breezyslam_dat.cpp las_reader.cpp las_dataset.cpp
   provenance.cpp grid_map_io.cpp geotiff_writer.cpp trajectory_export.cpp
   cdr_reader.cpp ros2_messages.cpp ros2_dataset.cpp rosbag2_sqlite.cpp mcap_records.cpp
@@ -25,6 +25,7 @@ install(TARGETS agrimap_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 agrimap_add_test(io_cloud_io_test SOURCES cloud_io_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_transform_tree_test SOURCES transform_tree_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_rosbag_test SOURCES rosbag_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_read_ahead_test SOURCES read_ahead_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_rosbag_write_test SOURCES rosbag_write_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_las_test SOURCES las_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_laser_log_test SOURCES laser_log_test.cpp LIBS agrimap_io ZLIB::ZLIB)

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "io/file_key.h"
+#include "io/read_ahead.h"
 #include "io/ros1_convert.h"
 #include "pipeline/hash.h"
 
@@ -19,7 +20,8 @@ struct RosBagDataset::Impl {
     std::vector<rosbag::MessageInstance> messages;  // index entries only, no data read
   };
   rosbag::Bag bag;
-  std::vector<Topic> topics;  // sorted by name
+  std::vector<Topic> topics;         // sorted by name
+  std::unique_ptr<ReadAhead> ahead;  // over `topics`, made by the first read()
   const Topic* find(const std::string& name) const {
     for (const auto& t : topics) {
       if (t.info.name == name) return &t;
@@ -132,6 +134,63 @@ Expected<std::shared_ptr<const TransformTree>> RosBagDataset::transform_tree(
   return tree_;
 }
 
+ReadAhead::Decoded RosBagDataset::decode(std::size_t topic, std::size_t index) const {
+  const auto& t = impl_->topics[topic];
+  const std::string where = path() + ": " + t.info.name + " #" + std::to_string(index);
+  pipeline::Hasher h;
+  h.add(content_key_).add(t.info.name).add(static_cast<std::uint64_t>(index));
+  const std::uint64_t key = h.digest();
+  const std::string& type = t.info.type;
+  const rosbag::MessageInstance& m = t.messages[index];
+  ReadAhead::Decoded out;
+  auto wrong = [&]() {
+    out.error = where + ": cannot decode " + m.getDataType() + " as " + type;
+    return out;
+  };
+  try {
+    if (type == "LaserScan") {
+      auto msg = m.instantiate<sensor_msgs::LaserScan>();
+      if (!msg) return wrong();
+      std::size_t bad = 0;
+      out.product = pipeline::Product::make(ros1::from_ros(*msg, &bad), key);
+      if (bad) out.warnings.push_back(where + ": " + std::to_string(bad) + " non-finite ranges");
+    } else if (type == "PointCloud2") {
+      auto msg = m.instantiate<sensor_msgs::PointCloud2>();
+      if (!msg) return wrong();
+      std::size_t dropped = 0;
+      auto frame = ros1::from_ros(*msg, &dropped);
+      if (!frame.ok()) {
+        out.error = where + ": " + frame.error();
+        return out;
+      }
+      out.product = pipeline::Product::make(std::move(*frame), key);
+      if (dropped) {
+        out.warnings.push_back(where + ": dropped " + std::to_string(dropped) +
+                               " non-finite points");
+      }
+    } else if (type == "Odometry") {
+      auto msg = m.instantiate<nav_msgs::Odometry>();
+      if (!msg) return wrong();
+      out.product = pipeline::Product::make(ros1::from_ros(*msg), key);
+    } else if (type == "Imu") {
+      auto msg = m.instantiate<sensor_msgs::Imu>();
+      if (!msg) return wrong();
+      out.product = pipeline::Product::make(ros1::from_ros(*msg), key);
+    } else if (type == "NavSatFix") {
+      auto msg = m.instantiate<sensor_msgs::NavSatFix>();
+      if (!msg) return wrong();
+      out.product = pipeline::Product::make(ros1::from_ros(*msg), key);
+    } else {
+      out.error = where + ": no decoder for " + t.ros_type;
+    }
+  } catch (const std::exception& e) {
+    out.error = where + ": corrupt message (" + e.what() + ")";
+  } catch (...) {
+    out.error = where + ": corrupt message";
+  }
+  return out;
+}
+
 Expected<pipeline::Product> RosBagDataset::read(const std::string& stream, std::size_t index,
                                                 pipeline::Context& ctx) {
   const auto* t = impl_->find(stream);
@@ -140,60 +199,29 @@ Expected<pipeline::Product> RosBagDataset::read(const std::string& stream, std::
     return Error{path() + ": no message " + std::to_string(index) + " on '" + stream + "' (" +
                  std::to_string(t->messages.size()) + " messages)"};
   }
-  const std::string where = path() + ": " + stream + " #" + std::to_string(index);
-  pipeline::Hasher h;
-  h.add(content_key_).add(stream).add(static_cast<std::uint64_t>(index));
-  const std::uint64_t key = h.digest();
-  const std::string& type = t->info.type;
-  if (type == "TF") {
+  if (t->info.type == "TF") {
     auto tree = transform_tree(ctx);
     if (!tree.ok()) return Error{tree.error()};
     return pipeline::Product::make(**tree, content_key_);
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  const rosbag::MessageInstance& m = t->messages[index];
-  auto wrong = [&]() {
-    return Error{where + ": cannot decode " + m.getDataType() + " as " + type};
-  };
-  try {
-    if (type == "LaserScan") {
-      auto msg = m.instantiate<sensor_msgs::LaserScan>();
-      if (!msg) return wrong();
-      std::size_t bad = 0;
-      auto scan = ros1::from_ros(*msg, &bad);
-      if (bad) ctx.warn(where + ": " + std::to_string(bad) + " non-finite ranges");
-      return pipeline::Product::make(std::move(scan), key);
+  if (!impl_->ahead) {  // built on the first read: opening stays an index-only pass
+    std::vector<std::vector<double>> stamps;
+    for (const auto& topic : impl_->topics) {
+      auto& s = stamps.emplace_back();
+      // TF is read by transform_tree(), other unreadable topics not at all: never decoded.
+      if (topic.info.type == "TF" || !topic.info.readable) continue;
+      s.reserve(topic.messages.size());
+      for (const auto& m : topic.messages) s.push_back(m.getTime().toSec());
     }
-    if (type == "PointCloud2") {
-      auto msg = m.instantiate<sensor_msgs::PointCloud2>();
-      if (!msg) return wrong();
-      std::size_t dropped = 0;
-      auto frame = ros1::from_ros(*msg, &dropped);
-      if (!frame.ok()) return Error{where + ": " + frame.error()};
-      if (dropped) ctx.warn(where + ": dropped " + std::to_string(dropped) + " non-finite points");
-      return pipeline::Product::make(std::move(*frame), key);
-    }
-    if (type == "Odometry") {
-      auto msg = m.instantiate<nav_msgs::Odometry>();
-      if (!msg) return wrong();
-      return pipeline::Product::make(ros1::from_ros(*msg), key);
-    }
-    if (type == "Imu") {
-      auto msg = m.instantiate<sensor_msgs::Imu>();
-      if (!msg) return wrong();
-      return pipeline::Product::make(ros1::from_ros(*msg), key);
-    }
-    if (type == "NavSatFix") {
-      auto msg = m.instantiate<sensor_msgs::NavSatFix>();
-      if (!msg) return wrong();
-      return pipeline::Product::make(ros1::from_ros(*msg), key);
-    }
-  } catch (const std::exception& e) {
-    return Error{where + ": corrupt message (" + e.what() + ")"};
-  } catch (...) {
-    return Error{where + ": corrupt message"};
+    impl_->ahead = std::make_unique<ReadAhead>(
+        stamps, [this](std::size_t s, std::size_t i) { return decode(s, i); });
   }
-  return Error{where + ": no decoder for " + t->ros_type};
+  if (!t->info.readable) return Error{decode(t - impl_->topics.data(), index).error};
+  auto d = impl_->ahead->fetch(static_cast<std::size_t>(t - impl_->topics.data()), index);
+  for (const auto& w : d.warnings) ctx.warn(w);
+  if (!d.error.empty()) return Error{d.error};
+  return d.product;
 }
 
 }  // namespace agrimap::io

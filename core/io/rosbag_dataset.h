@@ -1,6 +1,7 @@
 // ROS 1 bags (uncompressed, bz2, lz4) through Debian's rosbag_storage. Opening reads only the
-// bag's index (connections and chunk indexes); read() decodes one message on demand.
-// rosbag headers stay in the .cpp: this header is light.
+// bag's index (connections and chunk indexes); read() decodes messages on demand, through a
+// ReadAhead (io/read_ahead.h) so that a pipeline's frame-by-frame reads of several streams
+// decompress each chunk once. rosbag headers stay in the .cpp: this header is light.
 #pragma once
 
 #include <memory>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "io/dataset.h"
+#include "io/read_ahead.h"
 #include "model/transform_tree.h"
 
 namespace agrimap::io {
@@ -37,6 +39,8 @@ class RosBagDataset : public Dataset {
  private:
   struct Impl;
   explicit RosBagDataset(std::string path);
+  // Message `index` of topic number `topic` (impl_->topics), with the errors read() returns.
+  ReadAhead::Decoded decode(std::size_t topic, std::size_t index) const;
   std::unique_ptr<Impl> impl_;
   std::mutex mutex_;       // rosbag::Bag is not thread-safe
   std::mutex tree_mutex_;  // one transform_tree() pass at a time

@@ -29,7 +29,8 @@ Session::Session(std::shared_ptr<const PipelineDef> pipeline, std::shared_ptr<Fr
       source_(std::move(source)),
       values_(pipeline_->defaults()),
       config_(pipeline_->make_config(values_)),
-      cache_(options.cache_budget_bytes) {
+      cache_(options.cache_budget_bytes),
+      cache_frames_(options.cache_frames) {
   const auto& steps = pipeline_->steps;
   first_batch_ = steps.size();
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -189,7 +190,8 @@ RunOutcome Session::execute(std::size_t index, ProductMap& available) {
       (step.kind == StepKind::kPerFrame ? " (frame " + std::to_string(next_frame_) + ")"
                                         : std::string());
   ProductMap outputs;
-  if (const ProductMap* hit = cache_.find(key)) {
+  const bool cached = cache_frames_ || step.kind != StepKind::kPerFrame;
+  if (const ProductMap* hit = cached ? cache_.find(key) : nullptr) {
     outputs = *hit;
     ++st.cache_hits;
     st.last_was_hit = true;
@@ -224,7 +226,7 @@ RunOutcome Session::execute(std::size_t index, ProductMap& available) {
       h.add(key).add(name);
       outputs[name] = it->second.rekeyed(h.digest());
     }
-    cache_.put(key, outputs);
+    if (cached) cache_.put(key, outputs);
     ++st.executions;
     st.last_ms = ms;
     st.total_ms += ms;

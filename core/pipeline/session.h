@@ -35,6 +35,11 @@ struct StepStats {
 
 struct SessionOptions {
   std::size_t cache_budget_bytes = std::size_t{2} << 30;
+  // Whether per-frame step outputs go into the cache. A session that revisits frames (the
+  // GUI: scrubbing, a parameter change re-running the frames) keeps this on. A one-pass batch
+  // run (agrimap-cli run) never reads them back: off, it holds only the latest frame's
+  // products instead of every frame's clouds (batch step outputs are still cached).
+  bool cache_frames = true;
 };
 
 class Session {
@@ -87,6 +92,7 @@ class Session {
   std::size_t first_batch_ = 0;                  // index of the first batch step
   Context ctx_;
   StepCache cache_;
+  bool cache_frames_ = true;
   std::atomic<bool> pause_{false};
 
   std::size_t next_frame_ = 0;

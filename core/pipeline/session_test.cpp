@@ -120,6 +120,21 @@ TEST(Session, ParameterChangeRerunsOnlyReadersAndLaterSteps) {
   EXPECT_DOUBLE_EQ(*s.products().at("sum").get<double>(), 25.0);
 }
 
+TEST(Session, WithoutFrameCachingOnlyBatchOutputsAreKept) {
+  SessionOptions one_pass;
+  one_pass.cache_frames = false;
+  Session s(make_pipeline(), make_source(5), one_pass);
+  ASSERT_EQ(s.run().state, RunState::kDone);
+  EXPECT_DOUBLE_EQ(*s.products().at("sum").get<double>(), 25.0);
+  EXPECT_EQ(s.cache().size(), 1u);  // the batch step "total" only
+  // Still correct when frames are revisited, just computed again.
+  ASSERT_TRUE(s.set_param("offset", 3.0).empty());
+  ASSERT_EQ(s.rerun().state, RunState::kDone);
+  EXPECT_EQ(execs(s, "scale"), 10u);
+  EXPECT_DOUBLE_EQ(*s.products().at("sum").get<double>(), 35.0);
+  for (const auto& st : s.stats()) EXPECT_EQ(st.cache_hits, 0u) << st.id;
+}
+
 TEST(Session, SettingTheCurrentValueRerunsNothing) {
   Session s(make_pipeline(), make_source(3));
   ASSERT_EQ(s.run().state, RunState::kDone);

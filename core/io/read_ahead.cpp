@@ -1,0 +1,66 @@
+#include "io/read_ahead.h"
+
+#include <algorithm>
+
+namespace agrimap::io {
+
+ReadAhead::ReadAhead(const std::vector<std::vector<double>>& stamps, Decoder decode,
+                     ReadAheadOptions options)
+    : decode_(std::move(decode)),
+      options_(options),
+      at_(stamps.size()),
+      last_(stamps.size(), 0.0),
+      asked_(stamps.size(), false) {
+  for (std::size_t s = 0; s < stamps.size(); ++s) {
+    for (std::size_t i = 0; i < stamps[s].size(); ++i) order_.push_back({stamps[s][i], s, i});
+  }
+  std::stable_sort(order_.begin(), order_.end(),
+                   [](const Slot& a, const Slot& b) { return a.stamp < b.stamp; });
+  for (std::size_t s = 0; s < stamps.size(); ++s) at_[s].resize(stamps[s].size());
+  for (std::size_t p = 0; p < order_.size(); ++p) at_[order_[p].stream][order_[p].index] = p;
+}
+
+// A message the walk decodes: its stream was read, and it lies (at most `span`) after that
+// stream's latest request, where the stream's next requests go.
+bool ReadAhead::recent(const Slot& s) const {
+  const double ahead = s.stamp - last_[s.stream];
+  return asked_[s.stream] && ahead >= 0.0 && ahead <= options_.span;
+}
+
+void ReadAhead::keep(std::size_t position, Decoded d) {
+  bytes_ += d.product.bytes();
+  kept_.emplace(position, std::move(d));
+  fifo_.push_back(position);
+  while (bytes_ > options_.budget_bytes && fifo_.size() > 1) {
+    auto it = kept_.find(fifo_.front());
+    bytes_ -= it->second.product.bytes();
+    kept_.erase(it);
+    fifo_.pop_front();
+  }
+}
+
+ReadAhead::Decoded ReadAhead::fetch(std::size_t stream, std::size_t index) {
+  const std::size_t pos = at_.at(stream).at(index);
+  const double stamp = order_[pos].stamp;
+  if (auto it = kept_.find(pos); it != kept_.end()) {
+    last_[stream] = stamp;
+    return it->second;
+  }
+  // Walk forward only over a short stretch: a long jump decodes just the message asked for.
+  if (pos >= cursor_ && cursor_ < order_.size() && stamp - order_[cursor_].stamp <= options_.span) {
+    for (std::size_t q = cursor_; q < pos; ++q) {
+      if (!recent(order_[q]) || kept_.count(q)) continue;
+      ++decodes_;
+      keep(q, decode_(order_[q].stream, order_[q].index));
+    }
+  }
+  last_[stream] = stamp;  // after the walk, which decoded this stream's messages on the way
+  asked_[stream] = true;
+  ++decodes_;
+  Decoded d = decode_(stream, index);
+  keep(pos, d);
+  cursor_ = pos + 1;
+  return d;
+}
+
+}  // namespace agrimap::io
