@@ -5,7 +5,7 @@
 namespace agrimap::io {
 
 ReadAhead::ReadAhead(const std::vector<std::vector<double>>& stamps, Decoder decode,
-                     ReadAheadOptions options)
+                     ReadAheadOptions options, const std::vector<int>& tie_rank)
     : decode_(std::move(decode)),
       options_(options),
       at_(stamps.size()),
@@ -14,8 +14,11 @@ ReadAhead::ReadAhead(const std::vector<std::vector<double>>& stamps, Decoder dec
   for (std::size_t s = 0; s < stamps.size(); ++s) {
     for (std::size_t i = 0; i < stamps[s].size(); ++i) order_.push_back({stamps[s][i], s, i});
   }
-  std::stable_sort(order_.begin(), order_.end(),
-                   [](const Slot& a, const Slot& b) { return a.stamp < b.stamp; });
+  auto rank = [&](std::size_t s) { return s < tie_rank.size() ? tie_rank[s] : 0; };
+  std::stable_sort(order_.begin(), order_.end(), [&](const Slot& a, const Slot& b) {
+    if (a.stamp != b.stamp) return a.stamp < b.stamp;
+    return rank(a.stream) < rank(b.stream);
+  });
   for (std::size_t s = 0; s < stamps.size(); ++s) at_[s].resize(stamps[s].size());
   for (std::size_t p = 0; p < order_.size(); ++p) at_[order_[p].stream][order_[p].index] = p;
 }

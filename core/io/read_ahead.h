@@ -41,8 +41,10 @@ class ReadAhead {
   using Decoder = std::function<Decoded(std::size_t stream, std::size_t index)>;
 
   // stamps[s]: the stamps [s] of stream s's messages, sorted. `decode` reads one message.
+  // Messages with equal stamps are walked in the order of tie_rank[s] (lower first; empty:
+  // stream order), which should be the order the file stores them in.
   ReadAhead(const std::vector<std::vector<double>>& stamps, Decoder decode,
-            ReadAheadOptions options = {});
+            ReadAheadOptions options = {}, const std::vector<int>& tie_rank = {});
 
   // Message `index` of `stream`, decoded once however often and in whichever order asked for
   // while it stays in the FIFO. Not thread-safe: the caller serialises (as for the bag).

@@ -97,5 +97,24 @@ TEST(ReadAhead, AJumpDecodesOnlyWhatIsAskedForAndTheBudgetHolds) {
   EXPECT_EQ((f.calls[{1, 401}]), 2);
 }
 
+// Equal stamps are walked in tie-rank order: a decoder that records the order sees the
+// cloud (rank 0) before the odometry (rank 1) stamped the same.
+TEST(ReadAhead, EqualStampsFollowTheTieRank) {
+  std::vector<std::vector<double>> stamps{{0.0, 0.1, 0.2}, {0.0, 0.1, 0.2}};
+  std::vector<std::pair<std::size_t, std::size_t>> seen;
+  ReadAhead ra(stamps,
+               [&](std::size_t s, std::size_t i) {
+                 seen.emplace_back(s, i);
+                 return ReadAhead::Decoded{pipeline::Product::make(1.0, 0), {}, {}};
+               },
+               {}, {1, 0});
+  ra.fetch(0, 0);
+  ra.fetch(1, 0);
+  ra.fetch(0, 2);  // walks cloud #1, odometry #1, cloud #2: at each stamp the cloud first
+  const std::vector<std::pair<std::size_t, std::size_t>> want{{0, 0}, {1, 0}, {1, 1},
+                                                              {0, 1}, {1, 2}, {0, 2}};
+  EXPECT_EQ(seen, want);
+}
+
 }  // namespace
 }  // namespace agrimap::io

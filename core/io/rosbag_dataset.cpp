@@ -207,7 +207,13 @@ Expected<pipeline::Product> RosBagDataset::read(const std::string& stream, std::
   std::lock_guard<std::mutex> lock(mutex_);
   if (!impl_->ahead) {  // built on the first read: opening stays an index-only pass
     std::vector<std::vector<double>> stamps;
+    std::vector<int> tie_rank;
     for (const auto& topic : impl_->topics) {
+      // Equal stamps (common in simulated recordings): scans and clouds first, the order
+      // write_ros1_bag stores them in. A chunk ends after the big message that filled it, so
+      // the other order would switch chunks at every frame.
+      const auto& type = topic.info.type;
+      tie_rank.push_back(type == "LaserScan" || type == "PointCloud2" ? 0 : 1);
       auto& s = stamps.emplace_back();
       // TF is read by transform_tree(), other unreadable topics not at all: never decoded.
       if (topic.info.type == "TF" || !topic.info.readable) continue;
@@ -215,7 +221,8 @@ Expected<pipeline::Product> RosBagDataset::read(const std::string& stream, std::
       for (const auto& m : topic.messages) s.push_back(m.getTime().toSec());
     }
     impl_->ahead = std::make_unique<ReadAhead>(
-        stamps, [this](std::size_t s, std::size_t i) { return decode(s, i); });
+        stamps, [this](std::size_t s, std::size_t i) { return decode(s, i); }, ReadAheadOptions{},
+        tie_rank);
   }
   if (!t->info.readable) return Error{decode(t - impl_->topics.data(), index).error};
   auto d = impl_->ahead->fetch(static_cast<std::size_t>(t - impl_->topics.data()), index);
