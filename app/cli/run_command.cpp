@@ -167,10 +167,9 @@ int run_command(const RunOptions& opt) {
   fs::create_directories(opt.out, ec);
   if (ec) return print_error(opt.out + ": cannot create output folder (" + ec.message() + ")"), 1;
   std::vector<ReportInput> inputs;
-  if (!input.empty()) {
-    const auto hash = pipeline::hash_file(input);
-    inputs.push_back({input, hash.ok() ? "xxh3:" + pipeline::to_hex(*hash) : ""});
-  }
+  const auto input_hash = pipeline::hash_file(input);  // one pass over the input, used twice
+  const std::string input_xxh3 = input_hash.ok() ? "xxh3:" + pipeline::to_hex(*input_hash) : "";
+  if (!input.empty()) inputs.push_back({input, input_xxh3});
   io::ExportProvenance provenance;
   provenance.pipeline = def->id + "@" + std::to_string(def->version);
   provenance.parameters_json = pipeline::values_to_json(session.params()).dump();
@@ -210,10 +209,7 @@ int run_command(const RunOptions& opt) {
       }
     }
   }
-  const auto hash = pipeline::hash_file(input);
-  const auto report =
-      make_report(session, outcome, {{input, hash.ok() ? "xxh3:" + pipeline::to_hex(*hash) : ""}},
-                  written, wall);
+  const auto report = make_report(session, outcome, {{input, input_xxh3}}, written, wall);
   const std::string report_path = (fs::path(opt.out) / "report.json").string();
   if (auto s = io::write_file_atomically(report_path, report.dump(2) + "\n"); !s.ok()) {
     return print_error(s.error()), 1;

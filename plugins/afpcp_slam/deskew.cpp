@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace agrimap::afpcp {
@@ -57,13 +58,23 @@ DeskewResult deskew_cloud(const Cloud& cloud_base, double sweep_start, double sc
                   std::to_string(t_end) + "] s: poses extrapolated";
   }
   const Pose2 p0 = *odometry.at(sweep_start);
-  const Eigen::Rotation2Dd R0_inv(-p0.yaw);
-  const Eigen::Vector2d l0(p0.x, p0.y);
+  const Eigen::Matrix2d R0_inv = Eigen::Rotation2Dd(-p0.yaw).toRotationMatrix();
+  const Eigen::Vector2d R0_inv_l0 = R0_inv * Eigen::Vector2d(p0.x, p0.y);
+  // The pose at a point's time, reused while the time repeats (the rings of one firing share
+  // it): the same values as evaluating it per point, without the search and sin/cos.
+  float last_time = std::numeric_limits<float>::quiet_NaN();
+  Eigen::Matrix2d Ri = Eigen::Matrix2d::Identity();
+  Eigen::Vector2d li = Eigen::Vector2d::Zero();
   for (auto& pt : out.cloud.points) {
-    const Pose2 pi = *odometry.at(sweep_start + pt.time);
+    if (!(pt.time == last_time)) {
+      const Pose2 pi = *odometry.at(sweep_start + pt.time);
+      Ri = Eigen::Rotation2Dd(pi.yaw).toRotationMatrix();
+      li = Eigen::Vector2d(pi.x, pi.y);
+      last_time = pt.time;
+    }
     const Eigen::Vector2d p(pt.x, pt.y);
-    const Eigen::Vector2d o = Eigen::Rotation2Dd(pi.yaw) * p + Eigen::Vector2d(pi.x, pi.y);  // 5
-    const Eigen::Vector2d q = R0_inv * o - R0_inv * l0;                                      // 6b
+    const Eigen::Vector2d o = Ri * p + li;             // 5
+    const Eigen::Vector2d q = R0_inv * o - R0_inv_l0;  // 6b
     out.max_shift = std::max(out.max_shift, (q - p).norm());
     pt.x = static_cast<float>(q.x());
     pt.y = static_cast<float>(q.y());
