@@ -10,7 +10,9 @@ ReadAhead::ReadAhead(const std::vector<std::vector<double>>& stamps, Decoder dec
       options_(options),
       at_(stamps.size()),
       last_(stamps.size(), 0.0),
-      asked_(stamps.size(), false) {
+      last_index_(stamps.size(), 0),
+      asked_(stamps.size(), false),
+      dense_(stamps.size(), false) {
   for (std::size_t s = 0; s < stamps.size(); ++s) {
     for (std::size_t i = 0; i < stamps[s].size(); ++i) order_.push_back({stamps[s][i], s, i});
   }
@@ -23,11 +25,12 @@ ReadAhead::ReadAhead(const std::vector<std::vector<double>>& stamps, Decoder dec
   for (std::size_t p = 0; p < order_.size(); ++p) at_[order_[p].stream][order_[p].index] = p;
 }
 
-// A message the walk decodes: its stream was read, and it lies (at most `span`) after that
-// stream's latest request, where the stream's next requests go.
+// A message the walk decodes: its stream is read message after message, and it lies (at most
+// `span`) after that stream's latest request, where the stream's next requests go. A stream
+// read sparsely (every n-th message, a jump) never has the messages in between decoded.
 bool ReadAhead::recent(const Slot& s) const {
   const double ahead = s.stamp - last_[s.stream];
-  return asked_[s.stream] && ahead >= 0.0 && ahead <= options_.span;
+  return dense_[s.stream] && ahead >= 0.0 && ahead <= options_.span;
 }
 
 void ReadAhead::keep(std::size_t position, Decoded d) {
@@ -45,10 +48,12 @@ void ReadAhead::keep(std::size_t position, Decoded d) {
 ReadAhead::Decoded ReadAhead::fetch(std::size_t stream, std::size_t index) {
   const std::size_t pos = at_.at(stream).at(index);
   const double stamp = order_[pos].stamp;
-  if (auto it = kept_.find(pos); it != kept_.end()) {
-    last_[stream] = stamp;
-    return it->second;
-  }
+  dense_[stream] =
+      asked_[stream] && (index == last_index_[stream] + 1 || index == last_index_[stream]);
+  asked_[stream] = true;
+  last_[stream] = stamp;
+  last_index_[stream] = index;
+  if (auto it = kept_.find(pos); it != kept_.end()) return it->second;
   // Walk forward only over a short stretch: a long jump decodes just the message asked for.
   if (pos >= cursor_ && cursor_ < order_.size() && stamp - order_[cursor_].stamp <= options_.span) {
     for (std::size_t q = cursor_; q < pos; ++q) {
@@ -57,8 +62,6 @@ ReadAhead::Decoded ReadAhead::fetch(std::size_t stream, std::size_t index) {
       keep(q, decode_(order_[q].stream, order_[q].index));
     }
   }
-  last_[stream] = stamp;  // after the walk, which decoded this stream's messages on the way
-  asked_[stream] = true;
   ++decodes_;
   Decoded d = decode_(stream, index);
   keep(pos, d);

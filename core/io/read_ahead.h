@@ -3,14 +3,14 @@
 //
 // A pipeline reads its primary stream frame by frame and, for a windowed input, the secondary
 // messages up to a little after each frame (odometry 0.25 s ahead). Read one message at a time,
-// that pattern jumps between chunks: the frame's cloud, the odometry in the next chunks, then
-// back to the next cloud, so every chunk was decompressed (and its XXH32 checksums run) two to
-// five times. ReadAhead walks the messages of all streams in stamp order (the order the bag
-// stores them) with a cursor: a request ahead of the cursor decodes, on the way, the messages
-// of every stream read recently that lie just after that stream's latest request, so each chunk is
-// decompressed once, and keeps the decoded messages in a small FIFO that later requests (the
-// overlapping odometry windows) are served from. Requests far from the cursor (a jump in the GUI)
-// decode only what they ask for.
+// that pattern jumps between chunks: the frame's cloud, the odometry in the next chunk, back to
+// the next cloud, so every chunk was decompressed (and its XXH32 checksums run) three times.
+// ReadAhead walks the messages of all streams in stamp order (the order the bag stores them)
+// with a cursor: a request ahead of the cursor decodes, on the way, the messages of the streams
+// read message after message that lie just after that stream's latest request, so each chunk
+// is decompressed once; the decoded messages stay in a small FIFO that later requests (the
+// overlapping odometry windows) are served from. A stream read sparsely (every n-th message)
+// and a request far from the cursor (a jump in the GUI) decode only what they ask for.
 #pragma once
 
 #include <cstddef>
@@ -63,11 +63,13 @@ class ReadAhead {
 
   Decoder decode_;
   ReadAheadOptions options_;
-  std::vector<Slot> order_;                        // every message in stamp order
-  std::vector<std::vector<std::size_t>> at_;       // stream -> index -> position in order_
-  std::vector<double> last_;                       // stream -> stamp of its latest request
-  std::vector<bool> asked_;                        // stream -> requested at least once
-  std::size_t cursor_ = 0;                         // next position the walk decodes
+  std::vector<Slot> order_;                   // every message in stamp order
+  std::vector<std::vector<std::size_t>> at_;  // stream -> index -> position in order_
+  std::vector<double> last_;                  // stream -> stamp of its latest request
+  std::vector<std::size_t> last_index_;       // stream -> index of its latest request
+  std::vector<bool> asked_;                   // stream -> requested at least once
+  std::vector<bool> dense_;  // stream -> its latest request was the message after the one before
+  std::size_t cursor_ = 0;   // next position the walk decodes
   std::unordered_map<std::size_t, Decoded> kept_;  // by position
   std::deque<std::size_t> fifo_;                   // positions in kept_, oldest first
   std::size_t bytes_ = 0, decodes_ = 0;

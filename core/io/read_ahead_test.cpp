@@ -66,12 +66,23 @@ TEST(ReadAhead, WarningsTravelWithTheMessage) {
   Fixture f;
   auto ra = f.make();
   ra.fetch(0, 0);
-  ra.fetch(0, 5);  // the walk decodes #1..#4 on the way
+  ra.fetch(0, 1);  // clouds read one after another
+  ra.fetch(1, 0);
+  ra.fetch(1, 16);  // odometry at 0.321 s: the walk decodes clouds #2 and #3 on the way
   EXPECT_EQ((f.calls.count({0, 3})), 1u);
   const auto d = ra.fetch(0, 3);
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_EQ(d.warnings[0], "cloud #3 dropped points");
   EXPECT_EQ((f.calls[{0, 3}]), 1);
+}
+
+// Every 7th message of a stream (a sparse reader): nothing in between is decoded.
+TEST(ReadAhead, ASparseReaderDecodesOnlyWhatItAsksFor) {
+  Fixture f;
+  auto ra = f.make();
+  for (std::size_t i = 0; i < f.stamps[1].size(); i += 7) ra.fetch(1, i);
+  for (std::size_t i = 0; i < f.stamps[0].size(); i += 3) ra.fetch(0, i);
+  EXPECT_EQ(ra.decodes(), (f.stamps[1].size() + 6) / 7 + (f.stamps[0].size() + 2) / 3);
 }
 
 TEST(ReadAhead, StreamsReadOneAfterAnotherAreNotDecodedTwice) {
@@ -97,23 +108,33 @@ TEST(ReadAhead, AJumpDecodesOnlyWhatIsAskedForAndTheBudgetHolds) {
   EXPECT_EQ((f.calls[{1, 401}]), 2);
 }
 
-// Equal stamps are walked in tie-rank order: a decoder that records the order sees the
-// cloud (rank 0) before the odometry (rank 1) stamped the same.
+// Equal stamps are walked in tie-rank order: with the cloud ranked first, the walk to odometry
+// #2 decodes cloud #2 (stamped the same) on the way; ranked after it, it would not.
 TEST(ReadAhead, EqualStampsFollowTheTieRank) {
   std::vector<std::vector<double>> stamps{{0.0, 0.1, 0.2}, {0.0, 0.1, 0.2}};
   std::vector<std::pair<std::size_t, std::size_t>> seen;
-  ReadAhead ra(stamps,
-               [&](std::size_t s, std::size_t i) {
-                 seen.emplace_back(s, i);
-                 return ReadAhead::Decoded{pipeline::Product::make(1.0, 0), {}, {}};
-               },
-               {}, {1, 0});
-  ra.fetch(0, 0);
-  ra.fetch(1, 0);
-  ra.fetch(0, 2);  // walks cloud #1, odometry #1, cloud #2: at each stamp the cloud first
-  const std::vector<std::pair<std::size_t, std::size_t>> want{{0, 0}, {1, 0}, {1, 1},
-                                                              {0, 1}, {1, 2}, {0, 2}};
-  EXPECT_EQ(seen, want);
+  auto make = [&](std::vector<int> rank) {
+    return ReadAhead(
+        stamps,
+        [&](std::size_t s, std::size_t i) {
+          seen.emplace_back(s, i);
+          return ReadAhead::Decoded{pipeline::Product::make(1.0, 0), {}, {}};
+        },
+        {}, rank);
+  };
+  auto read = [](ReadAhead ra) {
+    ra.fetch(0, 0);
+    ra.fetch(1, 0);
+    ra.fetch(1, 1);
+    ra.fetch(0, 1);
+    ra.fetch(0, 2);
+  };
+  using Seen = std::vector<std::pair<std::size_t, std::size_t>>;
+  read(make({1, 0}));
+  EXPECT_EQ(seen, (Seen{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {1, 2}, {0, 2}}));
+  seen.clear();
+  read(make({0, 1}));
+  EXPECT_EQ(seen, (Seen{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 2}}));
 }
 
 }  // namespace
