@@ -23,7 +23,7 @@ double LasDataset::stamp(const std::string&, std::size_t) const { return 0.0; }
 Expected<std::shared_ptr<const LasData>> LasDataset::las_data() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!data_) {
-    auto data = read_las(path());
+    auto data = read_las(path(), header_);  // the header, VLRs and CRS open() already read
     if (!data.ok()) return Error{data.error()};
     data_ = std::make_shared<const LasData>(std::move(*data));
   }

@@ -30,6 +30,13 @@ std::string laz_message(const std::string& path) {
          "`pdal translate " + path + " out.las` or `las2las -i " + path + " -o out.las`";
 }
 
+bool is_laz_name(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".laz";
+}
+
 // VLRs sit between the header and the points; a VLR that runs past them ends the list.
 void read_vlrs(std::ifstream& in, std::uint16_t header_size, LasHeader* hd) {
   in.clear();
@@ -156,13 +163,14 @@ Expected<LasHeader> read_las_header(const std::string& path) {
 }
 
 Expected<LasData> read_las(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".laz") return Error{laz_message(path)};
+  if (is_laz_name(path)) return Error{laz_message(path)};
   auto header = read_las_header(path);
   if (!header.ok()) return Error{header.error()};
-  const LasHeader& hd = *header;
+  return read_las(path, *header);
+}
+
+Expected<LasData> read_las(const std::string& path, const LasHeader& hd) {
+  if (is_laz_name(path)) return Error{laz_message(path)};
   std::error_code ec;
   const auto file_size = std::filesystem::file_size(path, ec);
   const std::uint64_t needed = hd.point_offset + hd.point_count * hd.record_length;

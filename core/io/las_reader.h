@@ -55,5 +55,8 @@ Expected<LasHeader> read_las_header(const std::string& path);
 // Header and points. A LAZ file (compressed bit in the format id, or .laz) is refused with a
 // message that says how to convert it. A file shorter than its header promises is an error.
 Expected<LasData> read_las(const std::string& path);
+// The points of `path` laid out as `header` (read_las_header of the same file) says, without
+// reading the header, VLRs and CRS again; out.header is a copy of `header`.
+Expected<LasData> read_las(const std::string& path, const LasHeader& header);
 
 }  // namespace agrimap::io

@@ -320,6 +320,38 @@ TEST(Las, UnusableCrsRecordsAndOversizedExtraBytesAreWarnings) {
   std::filesystem::remove_all(dir);
 }
 
+// LasDataset::open reads the header, VLRs and CRS; reading the points must reuse them, not
+// parse them (and look the CRS up in GDAL) a second time. Spoiling the WKT on disk after
+// open() shows which header the points came with.
+TEST(Las, DatasetReadsThePointsWithTheHeaderOpenRead) {
+  const std::string wkt =
+      "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257223563]],"
+      "PRIMEM[\"Greenwich\",0],UNIT[\"degree\",0.0174532925199433],AUTHORITY[\"EPSG\",\"4326\"]]";
+  const std::string dir = test::temp_dir("las_reuse");
+  std::string bytes = las_file({{"LASF_Projection", 2112, "", wkt}}, 0, {std::string(20, '\0')});
+  const auto path = test::write_bytes(dir + "/reuse.las", bytes);
+  auto ds = open_dataset(path);
+  ASSERT_TRUE(ds.ok()) << ds.error();
+  auto& las = static_cast<LasDataset&>(**ds);
+  ASSERT_TRUE(las.header().crs.has_value());
+  const auto at = bytes.find("GEOGCS");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 6, "XXXXXX");  // same length: the layout stays valid, the WKT does not
+  test::write_bytes(path, bytes);
+  ASSERT_FALSE(read_las(path)->header.crs.has_value());  // a fresh read sees the damage
+  auto data = las.las_data();
+  ASSERT_TRUE(data.ok()) << data.error();
+  ASSERT_TRUE((*data)->header.crs.has_value());
+  EXPECT_EQ((*data)->header.crs->geo.epsg, 4326);
+  EXPECT_TRUE((*data)->header.warnings.empty()) << (*data)->header.warnings.front();
+  EXPECT_EQ((*data)->frame.cloud->size(), 1u);
+  // The overload refuses LAZ by name, as read_las(path) does.
+  auto laz = read_las(dir + "/x.laz", las.header());
+  ASSERT_FALSE(laz.ok());
+  EXPECT_NE(laz.error().find("LAZ"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Las, AFileWithoutPointsIsAnEmptyCloudWithAWarning) {
   const std::string dir = test::temp_dir("las_empty");
   const auto path = test::write_bytes(dir + "/empty.las", las_file({}, 0, {}));
