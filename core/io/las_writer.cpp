@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <vector>
 
 #include "io/atomic_file.h"
@@ -48,6 +49,18 @@ Expected<std::string> wkt_of(const std::string& path, const LasWriteOptions& o) 
   std::string wkt(text);
   CPLFree(text);
   return wkt;
+}
+
+// LAS stores intensity as uint16 and its users read it as the sensor's own integer scale
+// (0..255 for most spinning LiDARs), so the value is written as it is, rounded to the nearest
+// integer. One that does not round into 0..65535 would have to be clamped or rescaled
+// behind the user's back: it is an error naming the point and the value instead.
+Status check_intensity(const std::string& path, std::size_t i, float v) {
+  if (v >= -0.5f && v < 65535.5f) return {};  // false for NaN as well
+  std::ostringstream text;
+  text << v;
+  return Error{path + ": point " + std::to_string(i) + " has intensity " + text.str() +
+               ", which a LAS intensity (an integer 0..65535) cannot hold"};
 }
 
 }  // namespace
@@ -107,6 +120,7 @@ Status write_las(const std::string& path, const LasData& d, const LasWriteOption
       lo[k] = std::min(lo[k], q);
       hi[k] = std::max(hi[k], q);
     }
+    if (auto s = check_intensity(path, i, cloud[i].intensity); !s.ok()) return s;
   }
   const std::uint16_t rec = record_length(o.point_format);
   auto crs = wkt_of(path, o);
@@ -169,8 +183,7 @@ Status write_las(const std::string& path, const LasData& d, const LasWriteOption
         const auto& q = cloud[i];
         for (int k = 0; k < 3; ++k)
           put<std::int32_t>(p + 4 * k, static_cast<std::int32_t>(quantise(i, k)));
-        put<std::uint16_t>(
-            p + 12, static_cast<std::uint16_t>(std::clamp(std::lround(q.intensity), 0L, 65535L)));
+        put<std::uint16_t>(p + 12, static_cast<std::uint16_t>(std::lround(q.intensity)));
         const int r = d.return_number.empty() ? 1 : d.return_number[i];
         const int nr = d.number_of_returns.empty() ? 1 : d.number_of_returns[i];
         p[14] = static_cast<char>((r & 0x0F) | ((nr & 0x0F) << 4));

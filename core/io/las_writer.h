@@ -29,10 +29,12 @@ struct LasWriteOptions {
 // Writes the points of `data`: world coordinate = frame point + origin; intensity, GPS time
 // (data.gps_time, else the point's time), classification, return numbers (1 of 1 when empty)
 // and RGB from the arrays. The header's offset is the origin rounded to whole CRS units, its
-// bounds are those of the stored (rounded) coordinates. Errors name the file: arrays whose
-// size differs from the cloud's, a format without RGB data, coordinates out of int32 range,
-// an unknown EPSG code. Without a CRS no projection record is written (the WKT bit is set
-// all the same, as LAS 1.4 requires for formats 6-10).
+// bounds are those of the stored (rounded) coordinates. Intensity is written as it is,
+// rounded to an integer (LAS holds uint16, in the sensor's own scale). Errors name the file:
+// arrays whose size differs from the cloud's, a format without RGB data, coordinates out of
+// int32 range, an intensity that does not round into 0..65535 (naming the point and the
+// value; nothing is clamped), an unknown EPSG code. Without a CRS no projection record is written
+// (the WKT bit is set all the same, as LAS 1.4 requires for formats 6-10).
 Status write_las(const std::string& path, const LasData& data, const LasWriteOptions& options = {});
 
 }  // namespace agrimap::io

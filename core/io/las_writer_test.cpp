@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -123,6 +124,32 @@ TEST(LasWriter, BadInputIsAnErrorAndLeavesTheOldFile) {
   far.frame.cloud = cloud;
   EXPECT_EQ(write_las(path.string(), far).error(),
             path.string() + ": point 3 lies outside the range the LAS scale can store");
+  // Intensity out of what a LAS record holds: an error naming the point and the value, not a
+  // clamped 65535 or 0. Values that round into 0..65535 are written rounded.
+  for (const auto& [value, text] : std::vector<std::pair<float, std::string>>{
+           {70000.5f, "70000.5"}, {-3.f, "-3"}, {std::nanf(""), "nan"}}) {
+    LasData odd = d;
+    auto c = std::make_shared<Cloud>(*d.frame.cloud);
+    (*c)[7].intensity = value;
+    odd.frame.cloud = c;
+    EXPECT_EQ(write_las(path.string(), odd).error(),
+              path.string() + ": point 7 has intensity " + text +
+                  ", which a LAS intensity (an integer 0..65535) cannot hold");
+  }
+  EXPECT_EQ(agrimap::test::read_bytes(path), before);
+  LasData edge = d;
+  auto c = std::make_shared<Cloud>(*d.frame.cloud);
+  (*c)[0].intensity = 65535.4f;
+  (*c)[1].intensity = -0.4f;
+  (*c)[2].intensity = 12.6f;
+  edge.frame.cloud = c;
+  const fs::path edge_path = path.parent_path() / "edge.las";
+  ASSERT_TRUE(write_las(edge_path.string(), edge).ok());
+  auto r = read_las(edge_path.string());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ((*r->frame.cloud)[0].intensity, 65535.f);
+  EXPECT_EQ((*r->frame.cloud)[1].intensity, 0.f);
+  EXPECT_EQ((*r->frame.cloud)[2].intensity, 13.f);
   LasWriteOptions o;
   o.point_format = 3;
   EXPECT_EQ(write_las(path.string(), d, o).error(),
