@@ -8,6 +8,17 @@
 #include "model/laser_scan.h"
 
 namespace agrimap::workbench {
+namespace {
+
+// The user's locale (its decimal separator) without digit grouping: a GPS-week stamp or a
+// UTM easting reads 1282836406.79, not 1,282,836,406.79.
+QString plain_number(double v, int decimals) {
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  return locale.toString(v, 'f', decimals);
+}
+
+}  // namespace
 
 std::optional<double> latest_stamp(const pipeline::ProductMap& products) {
   std::optional<double> t;
@@ -37,14 +48,12 @@ StatusPanel::StatusPanel(QStatusBar* bar) : QObject(bar) {
 void StatusPanel::show_snapshot(const SessionSnapshot& s) {
   frame_->setText(tr("frame %1/%2").arg(s.frames_done).arg(s.frames_total));
   if (const auto t = latest_stamp(s.products)) {
-    time_->setText(tr("t = %1 s").arg(QLocale().toString(*t, 'f', 2)));
+    time_->setText(tr("t = %1 s").arg(plain_number(*t, 2)));
   }
 }
 
 void StatusPanel::show_cursor(QPointF map) {
-  cursor_->setText(
-      tr("x %1 m, y %2 m")
-          .arg(QLocale().toString(map.x(), 'f', 2), QLocale().toString(map.y(), 'f', 2)));
+  cursor_->setText(tr("x %1 m, y %2 m").arg(plain_number(map.x(), 2), plain_number(map.y(), 2)));
 }
 
 void StatusPanel::clear_cursor() { cursor_->setText(tr("x –, y –")); }

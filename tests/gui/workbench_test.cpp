@@ -18,6 +18,7 @@
 
 #include "gui_test_classes.h"
 #include "gui_test_util.h"
+#include "model/cloud.h"
 #include "render/vtk_view.h"
 #include "test_pipeline.h"
 #include "workbench/dataset_dock.h"
@@ -27,6 +28,7 @@
 #include "workbench/param_panel.h"
 #include "workbench/pipeline_dock.h"
 #include "workbench/session_worker.h"
+#include "workbench/status_panel.h"
 
 namespace agrimap::gui_test {
 
@@ -169,6 +171,31 @@ class WorkbenchTest : public QObject {
     QVERIFY(view.has_layer("cloud") && !view.layer_visible("cloud"));
     QVERIFY(wait_full_frame(view));
     QCOMPARE(view.drawn_points(), std::size_t{83599});
+  }
+
+  void status_bar_numbers_have_no_digit_grouping() {
+    // A GPS-week stamp and UTM coordinates: the locale's decimal separator, no grouping
+    // ("t = 1,282,836,406.79 s" is hard to read and looks like a list).
+    const QLocale saved;
+    PointCloudFrame frame;
+    frame.stamp = 1282836406.79;
+    frame.cloud = std::make_shared<Cloud>();
+    workbench::SessionSnapshot s;
+    s.products["cloud"] = pipeline::Product::make(frame, 1);
+    workbench::StatusPanel& status = *window_->status_panel();
+    const std::pair<QLocale, QStringList> cases[] = {
+        {QLocale(QLocale::English, QLocale::UnitedStates),
+         {"t = 1282836406.79 s", "x 383012.25 m, y 5813456.50 m"}},
+        {QLocale(QLocale::German, QLocale::Germany),
+         {"t = 1282836406,79 s", "x 383012,25 m, y 5813456,50 m"}}};
+    for (const auto& [locale, want] : cases) {
+      QLocale::setDefault(locale);
+      status.show_snapshot(s);
+      status.show_cursor(QPointF(383012.25, 5813456.5));
+      QCOMPARE(status.time_text(), want[0]);
+      QCOMPARE(status.cursor_text(), want[1]);
+    }
+    QLocale::setDefault(saved);
   }
 
   void command_line_screenshot() {
