@@ -11,10 +11,12 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QResizeEvent>
 #include <QSignalBlocker>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace agrimap::workbench {
 namespace {
@@ -22,6 +24,29 @@ namespace {
 QString number(const std::optional<double>& v, int decimals) {
   return v ? QString::number(*v, 'f', decimals) : QStringLiteral("–");
 }
+
+// A word-wrapped caption whose minimum height is what its text needs at its current width.
+// QLabel's own minimum assumes a much wider line, so when the dock is short (the Inspector of
+// a 1400x900 window) the layout gave the caption two lines of its four and clipped the rest.
+class Caption : public QLabel {
+ public:
+  Caption() {
+    setWordWrap(true);
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+  }
+  QSize minimumSizeHint() const override {
+    QSize s = QLabel::minimumSizeHint();
+    if (width() > 0) s.setHeight(std::max(s.height(), heightForWidth(width())));
+    return s;
+  }
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override {
+    QLabel::resizeEvent(e);
+    // A new width can need another number of lines: ask the layout again.
+    if (e->size().width() != e->oldSize().width()) updateGeometry();
+  }
+};
 
 }  // namespace
 
@@ -43,8 +68,8 @@ InspectorDock::InspectorDock(QWidget* parent) : QDockWidget(tr("Inspector"), par
   auto* ghost = new QVBoxLayout(ghost_box);
   ghost_ = new QCheckBox(tr("Overlay the scan at the cursor on the map"));
   ghost_->setChecked(true);
-  ghost_text_ = new QLabel;
-  ghost_text_->setWordWrap(true);
+  ghost_text_ = new Caption;
+  ghost_text_->setObjectName("ghost_caption");
   ghost->addWidget(ghost_);
   ghost->addWidget(ghost_text_);
 

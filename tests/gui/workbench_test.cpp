@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QProcess>
@@ -22,6 +23,8 @@
 #include "render/vtk_view.h"
 #include "test_pipeline.h"
 #include "workbench/dataset_dock.h"
+#include "workbench/inspector_dock.h"
+#include "workbench/layers_dock.h"
 #include "workbench/log_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/param_editors.h"
@@ -196,6 +199,31 @@ class WorkbenchTest : public QObject {
       QCOMPARE(status.cursor_text(), want[1]);
     }
     QLocale::setDefault(saved);
+  }
+
+  void ghost_caption_is_not_clipped_at_1400_by_900() {
+    // The caption as ViewController writes it for a long recording (a GPS-week stamp), in the
+    // 1400x900 window of this test: every line must get its height.
+    QLabel* caption = window_->inspector_dock()->findChild<QLabel*>("ghost_caption");
+    QVERIFY(caption);
+    window_->inspector_dock()->set_ghost_text(
+        "Frame 1234 at 1282836406.79 s: matched at x 123.45 m, y -67.89 m, yaw -123.4°; "
+        "108796 points in magenta over the map.");
+    // The demo project's window left the Inspector short: the caption's box was squeezed to
+    // a line and a half. Give the Layers dock all the right column it can take to squeeze the
+    // Inspector to its minimum height.
+    window_->resizeDocks({window_->layers_dock(), window_->inspector_dock()}, {860, 40},
+                         Qt::Vertical);
+    QTest::qWait(50);
+    QCoreApplication::processEvents();
+    save_screenshot(window_->screenshot().copy(window_->inspector_dock()->geometry()),
+                    "inspector-1400x900.png");
+    const int need = caption->heightForWidth(caption->width());
+    qInfo("ghost caption: %d x %d px, its text needs %d px", caption->width(), caption->height(),
+          need);
+    QVERIFY(caption->isVisible());
+    QVERIFY2(need > 2 * caption->fontMetrics().lineSpacing(), "the caption is not wrapped");
+    QVERIFY2(caption->height() >= need, "the ghost caption is clipped");
   }
 
   void command_line_screenshot() {
