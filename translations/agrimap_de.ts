@@ -401,6 +401,14 @@
         <source>Show handles on the ROI box; dragging a face changes the ROI parameter and re-runs</source>
         <translation>Griffe am ROI-Quader zeigen; das Ziehen einer Fläche ändert den ROI-Parameter und startet neu</translation>
     </message>
+    <message>
+        <source>RGB</source>
+        <translation>RGB</translation>
+    </message>
+    <message>
+        <source>The colour each point was recorded with (LAS, PCD or PLY colours)</source>
+        <translation>Die Farbe, mit der jeder Punkt aufgenommen wurde (Farben aus LAS, PCD oder PLY)</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>

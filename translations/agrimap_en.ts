@@ -401,6 +401,14 @@
         <source>Show handles on the ROI box; dragging a face changes the ROI parameter and re-runs</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>RGB</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The colour each point was recorded with (LAS, PCD or PLY colours)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>

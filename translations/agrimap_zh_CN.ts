@@ -400,6 +400,14 @@
         <source>Show handles on the ROI box; dragging a face changes the ROI parameter and re-runs</source>
         <translation>在 ROI 框上显示手柄；拖动某个面会修改 ROI 参数并重新运行</translation>
     </message>
+    <message>
+        <source>RGB</source>
+        <translation>RGB</translation>
+    </message>
+    <message>
+        <source>The colour each point was recorded with (LAS, PCD or PLY colours)</source>
+        <translation>每个点记录时的颜色（LAS、PCD 或 PLY 颜色）</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>

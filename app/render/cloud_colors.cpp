@@ -78,9 +78,24 @@ ValueRange robust_range(const Cloud& cloud, ColorMode mode) {
   return {at(0.02), at(0.98)};
 }
 
+ColorMode default_color_mode(const PointCloudFrame& frame) {
+  if (frame.has_rgb()) return ColorMode::kRgb;
+  return frame.has_field("intensity") ? ColorMode::kIntensity : ColorMode::kHeight;
+}
+
 std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std::uint32_t>& order,
-                                       ColorMode mode, Rgb8 solid) {
+                                       ColorMode mode, Rgb8 solid, const PointColours* colours) {
   std::vector<std::uint8_t> rgb(order.size() * 3);
+  if (mode == ColorMode::kRgb) {
+    if (colours && colours->size() == cloud.size()) {
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        const auto& c = (*colours)[order[k]];
+        std::copy(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * k));
+      }
+      return rgb;
+    }
+    mode = ColorMode::kHeight;
+  }
   ValueRange range;
   const bool ramp = mode != ColorMode::kSolid && mode != ColorMode::kSubmap;
   if (ramp) {

@@ -2,9 +2,11 @@
 // budgeted subset (a prefix of the same arrays) costs no extra colour work.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "model/cloud.h"
 #include "model/point_types.h"
 
 namespace agrimap::render {
@@ -15,7 +17,11 @@ enum class ColorMode {
   kSolid,      // one colour for the whole layer
   kScanTime,   // the per-point `time` field [s] (sweep time; scan time in a map cloud)
   kSubmap,     // categorical colour of the `ring` field (the submap index in a map cloud)
+  kRgb,        // the colour each point was recorded with (PointCloudFrame::rgb)
 };
+
+// One 8-bit sRGB colour per point, as PointCloudFrame::rgb holds them.
+using PointColours = std::vector<std::array<std::uint8_t, 3>>;
 
 struct Rgb8 {
   std::uint8_t r = 0, g = 0, b = 0;
@@ -33,8 +39,14 @@ Rgb8 category_colour(std::size_t k);
 
 // Colours for the points of `cloud` listed in `order` (one RGB triple per entry, in that
 // order). kIntensity or kScanTime on a cloud whose values are all equal falls back to
-// kHeight, as a flat colour would hide the geometry.
+// kHeight, as a flat colour would hide the geometry; so does kRgb without `rgb` (one colour
+// per point of `cloud`).
 std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std::uint32_t>& order,
-                                       ColorMode mode, Rgb8 solid);
+                                       ColorMode mode, Rgb8 solid,
+                                       const PointColours* rgb = nullptr);
+
+// What a cloud is first shown in: its recorded colours, else intensity where the sensor
+// really had it (on most scans it shows more structure than height), else height.
+ColorMode default_color_mode(const PointCloudFrame& frame);
 
 }  // namespace agrimap::render

@@ -122,8 +122,20 @@ void VtkView::drop(std::unique_ptr<Layer> layer) {
 }
 
 void VtkView::set_cloud_layer(const std::string& id, std::shared_ptr<const agrimap::Cloud> cloud,
-                              ColorMode mode, QColor solid) {
-  add_layer(id, std::make_unique<CloudLayer>(std::move(cloud), mode, to_rgb8(solid), d_->point_px));
+                              ColorMode mode, QColor solid,
+                              std::shared_ptr<const PointColours> rgb) {
+  add_layer(id, std::make_unique<CloudLayer>(std::move(cloud), mode, to_rgb8(solid), d_->point_px,
+                                             std::move(rgb)));
+}
+
+void VtkView::set_cloud_layer(const std::string& id,
+                              std::shared_ptr<const agrimap::PointCloudFrame> frame,
+                              ColorMode mode) {
+  if (!frame) return;
+  // Shares the frame's colours (aliasing pointer: the frame stays alive with them).
+  std::shared_ptr<const PointColours> rgb;
+  if (frame->has_rgb()) rgb = std::shared_ptr<const PointColours>(frame, &frame->rgb);
+  set_cloud_layer(id, frame->cloud, mode, QColor(230, 230, 230), std::move(rgb));
 }
 
 void VtkView::set_polyline_layer(const std::string& id, const std::vector<Eigen::Vector3d>& points,
@@ -145,6 +157,11 @@ void VtkView::set_layer_color_mode(const std::string& id, ColorMode mode) {
 std::optional<ColorMode> VtkView::layer_color_mode(const std::string& id) const {
   auto it = d_->layers.find(id);
   return it == d_->layers.end() ? std::nullopt : it->second->color_mode();
+}
+
+bool VtkView::layer_has_rgb(const std::string& id) const {
+  auto it = d_->layers.find(id);
+  return it != d_->layers.end() && it->second->has_rgb();
 }
 
 void VtkView::set_layer_visible(const std::string& id, bool visible) {

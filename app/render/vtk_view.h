@@ -40,16 +40,23 @@ class VtkView : public QOpenGLWidget {
 
   // Adds or replaces the cloud layer `id`. Points [m] are drawn in the cloud's own frame,
   // which the view treats as its world frame (z up). `solid` is the colour of kSolid.
+  // `rgb`: one recorded colour per point for kRgb, or null.
   void set_cloud_layer(const std::string& id, std::shared_ptr<const agrimap::Cloud> cloud,
-                       ColorMode mode, QColor solid = QColor(230, 230, 230));
+                       ColorMode mode, QColor solid = QColor(230, 230, 230),
+                       std::shared_ptr<const PointColours> rgb = nullptr);
+  // The frame's cloud, with its recorded colours when it has them (PointCloudFrame::has_rgb).
+  void set_cloud_layer(const std::string& id, std::shared_ptr<const agrimap::PointCloudFrame> frame,
+                       ColorMode mode);
   // Adds or replaces a polyline layer (e.g. a trajectory): `points` [m], joined in order.
   void set_polyline_layer(const std::string& id, const std::vector<Eigen::Vector3d>& points,
                           QColor colour, float width_px = 2.f);
   // Adds or replaces a wireframe box layer showing the ROI's box [m] (range limits not drawn).
   void set_box_layer(const std::string& id, const agrimap::Roi& roi, QColor colour);
   // Recolours cloud layer `id`; ignored for other layers. nullopt: not a cloud layer.
+  // kRgb is ignored for a layer without recorded colours.
   void set_layer_color_mode(const std::string& id, ColorMode mode);
   std::optional<ColorMode> layer_color_mode(const std::string& id) const;
+  bool layer_has_rgb(const std::string& id) const;
   void set_layer_visible(const std::string& id, bool visible);
   bool layer_visible(const std::string& id) const;
   void remove_layer(const std::string& id);

@@ -6,6 +6,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QStandardItemModel>
 #include <QVBoxLayout>
 
 #include "render/vtk_view.h"
@@ -26,6 +27,9 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
   colour_->addItem(tr("Scan time"), static_cast<int>(ColorMode::kScanTime));
   colour_->addItem(tr("Submap"), static_cast<int>(ColorMode::kSubmap));
   colour_->addItem(tr("Solid"), static_cast<int>(ColorMode::kSolid));
+  colour_->addItem(tr("RGB"), static_cast<int>(ColorMode::kRgb));
+  colour_->setItemData(5, tr("The colour each point was recorded with (LAS, PCD or PLY colours)"),
+                       Qt::ToolTipRole);
   colour_->setItemData(2, tr("Per-point time; in the map cloud, the time of the point's scan"),
                        Qt::ToolTipRole);
   colour_->setItemData(3, tr("In the map cloud, the submap of the point's scan; else the ring"),
@@ -82,6 +86,11 @@ void LayersDock::on_selection() {
   const auto mode = item ? view_.layer_color_mode(item->data(Qt::UserRole).toString().toStdString())
                          : std::nullopt;
   colour_->setEnabled(mode.has_value());
+  // RGB only for a cloud that has recorded colours.
+  const bool rgb = item && view_.layer_has_rgb(item->data(Qt::UserRole).toString().toStdString());
+  if (auto* model = qobject_cast<QStandardItemModel*>(colour_->model())) {
+    model->item(colour_->findData(static_cast<int>(ColorMode::kRgb)))->setEnabled(rgb);
+  }
   if (mode) colour_->setCurrentIndex(colour_->findData(static_cast<int>(*mode)));
 }
 

@@ -176,9 +176,7 @@ void MainWindow::show_first_cloud() {
       return;
     }
     if (auto frame = product->shared<PointCloudFrame>(); frame && frame->cloud) {
-      view_->set_cloud_layer("input", frame->cloud,
-                             frame->has_field("intensity") ? render::ColorMode::kIntensity
-                                                           : render::ColorMode::kHeight);
+      view_->set_cloud_layer("input", frame, render::default_color_mode(*frame));
       view_->reset_camera();
     }
     return;

@@ -18,11 +18,7 @@ void ProductLayers::show(const pipeline::ProductMap& products,
     const bool is_new = !view_.has_layer(name);
     if (auto frame = product.shared<PointCloudFrame>()) {
       if (!frame->cloud) continue;
-      // Intensity where the sensor really had it: on most scans it shows more structure
-      // (lane markings, leaves vs stems) than height does.
-      const auto mode = frame->has_field("intensity") ? render::ColorMode::kIntensity
-                                                      : render::ColorMode::kHeight;
-      view_.set_cloud_layer(name, frame->cloud, mode);
+      view_.set_cloud_layer(name, frame, render::default_color_mode(*frame));
     } else if (const auto* trajectory = product.get<Trajectory>()) {
       std::vector<Eigen::Vector3d> points;
       points.reserve(trajectory->size());

@@ -170,19 +170,18 @@ void ViewController::show_raw_frame(int frame) {
     pipeline::Context ctx;
     auto product = dataset_->read(s.name, static_cast<std::size_t>(frame), ctx);
     if (!product.ok()) return;
-    std::shared_ptr<const Cloud> cloud;
-    bool intensity = false;
-    if (auto pc = product->shared<PointCloudFrame>()) {
-      cloud = pc->cloud;
-      intensity = pc->has_field("intensity");
-    } else if (const auto* scan = product->get<LaserScan>()) {
-      cloud = scan_cloud(*scan);
+    std::shared_ptr<const PointCloudFrame> pc = product->shared<PointCloudFrame>();
+    if (!pc) {
+      if (const auto* scan = product->get<LaserScan>()) {
+        auto f = std::make_shared<PointCloudFrame>();
+        f->cloud = scan_cloud(*scan);
+        pc = f;
+      }
     }
-    if (!cloud) return;
+    if (!pc || !pc->cloud) return;
     raw_frame_ = frame;
-    const auto mode = p_.view.layer_color_mode("input").value_or(
-        intensity ? render::ColorMode::kIntensity : render::ColorMode::kHeight);
-    p_.view.set_cloud_layer("input", cloud, mode);
+    const auto mode = p_.view.layer_color_mode("input").value_or(render::default_color_mode(*pc));
+    p_.view.set_cloud_layer("input", pc, mode);
     return;
   }
 }

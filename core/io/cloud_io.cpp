@@ -6,8 +6,10 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -57,6 +59,32 @@ Status check_pcd(const std::string& path, pcl::PCLPointCloud2& header) {
   return {};
 }
 
+// The colour of every point from a packed `rgb` (float32 bits, PCL's convention) or `rgba`
+// (uint32) field: 0x00RRGGBB in the low 24 bits. PCL's PLY reader packs `red green blue`
+// properties into such a field. Empty when the cloud has neither.
+std::vector<std::array<std::uint8_t, 3>> packed_colours(const pcl::PCLPointCloud2& blob) {
+  std::vector<std::array<std::uint8_t, 3>> out;
+  for (const auto& f : blob.fields) {
+    if ((f.name != "rgb" && f.name != "rgba") || f.count != 1 ||
+        (f.datatype != pcl::PCLPointField::FLOAT32 && f.datatype != pcl::PCLPointField::UINT32 &&
+         f.datatype != pcl::PCLPointField::INT32)) {
+      continue;
+    }
+    if (f.offset + 4 > blob.point_step) return {};
+    out.reserve(std::size_t{blob.width} * blob.height);
+    for (std::uint32_t row = 0; row < blob.height; ++row) {
+      for (std::uint32_t col = 0; col < blob.width; ++col) {
+        std::uint32_t v = 0;
+        std::memcpy(&v, &blob.data[row * blob.row_step + col * blob.point_step + f.offset], 4);
+        out.push_back({static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8),
+                       static_cast<std::uint8_t>(v)});
+      }
+    }
+    return out;
+  }
+  return out;
+}
+
 }  // namespace
 
 Expected<PointCloudFrame> read_cloud_file(const std::string& path, std::size_t* dropped) {
@@ -93,17 +121,26 @@ Expected<PointCloudFrame> read_cloud_file(const std::string& path, std::size_t* 
   auto cloud = std::make_shared<Cloud>();
   // Missing fields (intensity, ring, time) are left zero by fromPCLPointCloud2.
   pcl::fromPCLPointCloud2(blob, *cloud);
+  auto rgb = packed_colours(blob);
+  if (rgb.size() != cloud->size()) rgb.clear();
   std::size_t bad = 0;
   Cloud clean;
   clean.reserve(cloud->size());
-  for (const auto& p : cloud->points) {
+  std::vector<std::array<std::uint8_t, 3>> clean_rgb;
+  for (std::size_t i = 0; i < cloud->size(); ++i) {
+    const auto& p = (*cloud)[i];
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
       clean.push_back(p);
+      if (!rgb.empty()) clean_rgb.push_back(rgb[i]);
     } else {
       ++bad;
     }
   }
-  if (bad) *cloud = std::move(clean);
+  if (bad) {
+    *cloud = std::move(clean);
+    rgb = std::move(clean_rgb);
+  }
+  frame.rgb = std::move(rgb);
   cloud->is_dense = true;
   if (dropped) *dropped = bad;
   frame.frame_id = blob.header.frame_id.empty() ? "sensor" : blob.header.frame_id;

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "io/dataset.h"
 
@@ -60,6 +62,39 @@ TEST(CloudIo, WriteThenReadRoundTripsEveryField) {
     EXPECT_FLOAT_EQ(back->cloud->points[42].y, -8.4f);
     EXPECT_EQ(back->cloud->points[42].ring, 10);
     EXPECT_FLOAT_EQ(back->cloud->points[42].time, 0.042f);
+  }
+}
+
+// Colours: PCD's packed `rgba` field (0x00RRGGBB), kept aligned with the points when a NaN
+// point is dropped, and PLY's red green blue properties; none for a cloud without colour.
+TEST(CloudIo, ReadsPcdAndPlyColours) {
+  const auto dir = temp_dir();
+  const std::string pcd = (dir / "rgb.pcd").string(), ply = (dir / "rgb.ply").string();
+  std::ofstream(pcd) << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"
+                        "FIELDS x y z rgba\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\n"
+                        "WIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n"
+                        "0 0 0 16711680\nnan nan nan 65280\n1 2 3 660510\n";
+  std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                        "property float y\nproperty float z\nproperty uchar red\n"
+                        "property uchar green\nproperty uchar blue\nend_header\n"
+                        "0 0 0 255 0 0\n4 5 6 0 255 0\n1 2 3 10 20 30\n";
+  using C = std::array<std::uint8_t, 3>;
+  std::size_t dropped = 0;
+  auto a = read_cloud_file(pcd, &dropped);
+  ASSERT_TRUE(a.ok()) << a.error();
+  EXPECT_EQ(dropped, 1u);
+  ASSERT_TRUE(a->has_rgb());
+  EXPECT_EQ(a->rgb, (std::vector<C>{{255, 0, 0}, {10, 20, 30}}));  // 660510 = 0x0A141E
+  auto b = read_cloud_file(ply);
+  ASSERT_TRUE(b.ok()) << b.error();
+  ASSERT_TRUE(b->has_rgb());
+  EXPECT_EQ(b->rgb, (std::vector<C>{{255, 0, 0}, {0, 255, 0}, {10, 20, 30}}));
+  EXPECT_FLOAT_EQ(b->cloud->points[2].z, 3.f);
+  if (fs::exists(shared("cloud3d/pcl"))) {
+    auto turtle = read_cloud_file(shared("cloud3d/pcl/cturtle.pcd"));
+    ASSERT_TRUE(turtle.ok()) << turtle.error();
+    EXPECT_FALSE(turtle->has_rgb());
+    EXPECT_TRUE(turtle->rgb.empty());
   }
 }
 

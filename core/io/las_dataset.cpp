@@ -39,6 +39,12 @@ Expected<pipeline::Product> LasDataset::read(const std::string& stream, std::siz
   if (!data.ok()) return Error{data.error()};
   for (const auto& w : header_.warnings) ctx.warn(path() + ": " + w);
   if ((*data)->frame.cloud->empty()) ctx.warn(path() + ": the cloud is empty");
+  if (!(*data)->rgb.empty()) {
+    ctx.info(path() + ((*data)->rgb_8bit
+                           ? ": colours are 8-bit values in LAS's 16-bit fields (none exceeds "
+                             "255); shown as they are"
+                           : ": colours are 16-bit; shown by their top 8 bits"));
+  }
   return pipeline::Product::make((*data)->frame, content_key_);
 }
 

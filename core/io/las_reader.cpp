@@ -93,6 +93,25 @@ void read_evlrs(std::ifstream& in, std::uint64_t start, std::uint32_t count,
   }
 }
 
+// LAS 1.2+ colours are 16-bit, but many writers store 8-bit values in those fields. As
+// PotreeConverter, CloudCompare and libtiff's colour-map check do, a file none of whose
+// channels exceeds 255 holds 8-bit values, taken as they are; otherwise the top byte is the
+// 8-bit colour (v >> 8 gives back k exactly for both usual widenings, k * 256 and k * 257).
+// A genuinely 16-bit file that is nearly black everywhere is shown too bright: the format
+// cannot tell the two apart.
+void fill_frame_rgb(LasData* out) {
+  std::uint16_t top = 0;
+  for (const auto& c : out->rgb) top = std::max({top, c[0], c[1], c[2]});
+  out->rgb_8bit = top <= 255;
+  const int shift = out->rgb_8bit ? 0 : 8;
+  out->frame.rgb.resize(out->rgb.size());
+  for (std::size_t i = 0; i < out->rgb.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      out->frame.rgb[i][k] = static_cast<std::uint8_t>(out->rgb[i][k] >> shift);
+    }
+  }
+}
+
 }  // namespace
 
 bool LasHeader::has_rgb() const {
@@ -236,6 +255,7 @@ Expected<LasData> read_las(const std::string& path, const LasHeader& hd) {
     const double t0 = *std::min_element(out.gps_time.begin(), out.gps_time.end());
     for (std::size_t i = 0; i < n; ++i) (*cloud)[i].time = static_cast<float>(out.gps_time[i] - t0);
   }
+  if (hd.has_rgb()) fill_frame_rgb(&out);
   out.frame.frame_id = "las";
   out.frame.fields = {"x", "y", "z", "intensity", "classification", "return_number"};
   if (hd.has_gps_time()) out.frame.fields.push_back("gps_time");

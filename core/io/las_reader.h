@@ -39,11 +39,16 @@ struct LasData {
   // Subtracted from every coordinate so float32 keeps mm precision with large CRS values
   // (the header's min corner). World coordinate = frame point + origin, in CRS units.
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  PointCloudFrame frame;  // x y z - origin, intensity, time = GPS time - earliest GPS time [s]
+  // x y z - origin, intensity, time = GPS time - earliest GPS time [s]; rgb as 8-bit colours
+  // (see rgb_8bit).
+  PointCloudFrame frame;
   std::vector<std::uint8_t> classification;  // ASPRS class (2 ground, 6 building ...)
   std::vector<std::uint8_t> return_number;   // 1-based
   std::vector<std::uint8_t> number_of_returns;
-  std::vector<std::array<std::uint16_t, 3>> rgb;
+  std::vector<std::array<std::uint16_t, 3>> rgb;  // as stored
+  // True when no colour channel of any point exceeds 255: the writer put 8-bit values in the
+  // 16-bit fields (frame.rgb = rgb); otherwise frame.rgb = rgb >> 8.
+  bool rgb_8bit = false;
   std::vector<double> gps_time;  // [s] as stored (GPS week or adjusted standard time)
   // One array per header.extra_fields entry: scaled values, NaN for no-data / opaque bytes.
   std::vector<std::vector<double>> extra;

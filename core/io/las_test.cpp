@@ -31,6 +31,22 @@ TEST(Las, SampleCFormat3WithRgb) {
   EXPECT_EQ(h[6], 12525u);
   EXPECT_EQ(d->rgb.size(), 14408u);
   EXPECT_EQ(d->gps_time.size(), 14408u);
+  // sample_c holds real 16-bit colours (first point 48896 51712 49408 = 191 202 193 times
+  // 256): the frame gets their top byte. autzen-thin holds 8-bit values (none above 255) in
+  // the same fields: the frame gets them as they are.
+  EXPECT_FALSE(d->rgb_8bit);
+  ASSERT_TRUE(d->frame.has_rgb());
+  EXPECT_EQ(d->rgb[0], (std::array<std::uint16_t, 3>{48896, 51712, 49408}));
+  EXPECT_EQ(d->frame.rgb[0], (std::array<std::uint8_t, 3>{191, 202, 193}));
+  auto autzen = read_las(shared_data("aerial/autzen-thin.las"));
+  ASSERT_TRUE(autzen.ok()) << autzen.error();
+  EXPECT_TRUE(autzen->rgb_8bit);
+  ASSERT_TRUE(autzen->frame.has_rgb());
+  EXPECT_EQ(autzen->frame.rgb[0], (std::array<std::uint8_t, 3>{86, 106, 86}));
+  // Without colour in the point format, the frame has none.
+  auto mvk = read_las(shared_data("aerial/mvk-thin.las"));
+  ASSERT_TRUE(mvk.ok()) << mvk.error();
+  EXPECT_FALSE(mvk->frame.has_rgb());
   // Points lie inside the header's bounds (relative to the origin, the min corner).
   for (const auto& q : *d->frame.cloud) {
     ASSERT_GE(q.x, -0.01f);
@@ -143,6 +159,15 @@ TEST(Las, Format7FromTheSpecificationTables) {
   EXPECT_EQ(d->classification[0], 40);
   EXPECT_DOUBLE_EQ(d->gps_time[0], 123456.5);
   EXPECT_EQ(d->rgb[0][2], 30);
+  EXPECT_EQ(d->frame.rgb[0], (std::array<std::uint8_t, 3>{10, 20, 30}));  // 8-bit values
+  // The same point with 16-bit colours widened as k * 257 (65535 = 255): k comes back.
+  put(p, 30, std::uint16_t{10 * 257});
+  put(p, 32, std::uint16_t{255 * 257});
+  put(p, 34, std::uint16_t{0});
+  auto wide = read_las(test::write_bytes(dir + "/f7w.las", h + p));
+  ASSERT_TRUE(wide.ok()) << wide.error();
+  EXPECT_FALSE(wide->rgb_8bit);
+  EXPECT_EQ(wide->frame.rgb[0], (std::array<std::uint8_t, 3>{10, 255, 0}));
   std::filesystem::remove_all(dir);
 }
 

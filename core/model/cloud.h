@@ -1,6 +1,7 @@
 // One sensor point cloud with its stamp and frame.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,7 +20,12 @@ struct PointCloudFrame {
   // semantic class (PointCloud2 field `label`) and object / plant id (field `plant_id`).
   std::vector<std::uint8_t> labels;
   std::vector<std::uint32_t> instances;
+  // Optional per-point colour as 8-bit sRGB (LAS, PCD `rgb`/`rgba`, PLY red green blue), one
+  // entry per point of `cloud` or empty when the source has none. A step that keeps the
+  // frame but drops or reorders points leaves it stale: readers of it check has_rgb().
+  std::vector<std::array<std::uint8_t, 3>> rgb;
   bool has_field(const std::string& name) const;
+  bool has_rgb() const { return cloud && !rgb.empty() && rgb.size() == cloud->size(); }
 };
 
 // Approximate memory of a frame [bytes], used by the step cache's budget.

@@ -3,7 +3,8 @@
 // opened, scrubbed on the timeline, run to the cursor and to the end with AF-PCP; the map
 // cloud, trajectory and ROI layers and their colour modes; the Inspector's submaps, the
 // ghost of the scan at the cursor, and the A/B comparison against Cartographer 2D with the
-// pose errors against the simulator's ground truth; dragging a face of the ROI box.
+// pose errors against the simulator's ground truth; dragging a face of the ROI box; the UAV
+// survey (LAS with 16-bit colours) in its recorded colours.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
@@ -12,9 +13,11 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStandardItemModel>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 
 #include "gui_test_classes.h"
 #include "gui_test_util.h"
@@ -292,6 +295,67 @@ class ViewingTest : public QObject {
     shot("view-roi-edited.png");
     window_->layers_dock()->roi_editing_box()->setChecked(false);
     QVERIFY(!view.roi_widget_visible());
+  }
+
+  void uav_survey_is_shown_in_its_recorded_colours() {
+    // The agrisim UAV survey: LAS 1.4 point format 7 with 16-bit colours, as the README's
+    // screenshot makes it (0.1 ha, about a million points).
+    QVERIFY(select_and_wait("agrisim_uav"));
+    QVERIFY(window_->pipeline_dock()->apply_overrides({"area_ha=0.1"}).empty());
+    SessionSnapshot s;
+    const auto r = wait_stopped([this] { window_->pipeline_dock()->run(); }, &s);
+    QCOMPARE(pipeline::state_name(r.state), pipeline::state_name(pipeline::RunState::kDone));
+    auto survey = s.products.at("survey").shared<pipeline::ExportablePtr>();
+    QVERIFY(survey && *survey);
+    pipeline::Context ctx;
+    auto files = (*survey)->write(dir_.path().toStdString(), ctx);
+    QVERIFY2(files.ok(), files.ok() ? "" : files.error().c_str());
+    QVERIFY(window_->open_file(dir_.filePath("uav.las")).ok());
+    while (window_->worker()->busy()) QTest::qWait(20);
+    render::VtkView& view = *window_->view();
+    QVERIFY(view.layer_has_rgb("input"));
+    QVERIFY(view.layer_color_mode("input") == render::ColorMode::kRgb);
+    // The Layers dock offers RGB for this cloud.
+    auto* colour = window_->layers_dock()->findChild<QComboBox*>();
+    QVERIFY(colour);
+    const int rgb_row = colour->findData(static_cast<int>(render::ColorMode::kRgb));
+    auto* model = qobject_cast<QStandardItemModel*>(colour->model());
+    QVERIFY(model && rgb_row >= 0);
+    QVERIFY(model->item(rgb_row)->isEnabled());
+    QCOMPARE(colour->currentIndex(), rgb_row);
+    view.reset_camera();
+    const QImage rgb = shot("view-rgb.png").copy(view.geometry());
+    view.set_layer_color_mode("input", render::ColorMode::kHeight);
+    const QImage height = shot("view-rgb-as-height.png").copy(view.geometry());
+    // The simulator's soil, grass, crop and hedge colours are dim earth tones and greens:
+    // red and green above blue, no channel above 160. The height map has no such colour (its
+    // greens with little blue are bright), nor has the background.
+    auto natural = [](const QImage& im) {
+      std::size_t n = 0, all = 0;
+      for (int y = 0; y < im.height(); y += 2) {
+        for (int x = 0; x < im.width(); x += 2, ++all) {
+          const QColor c = im.pixelColor(x, y);
+          n += c.red() > c.blue() + 8 && c.green() > c.blue() + 8 &&
+               std::max({c.red(), c.green(), c.blue()}) < 160;
+        }
+      }
+      return static_cast<double>(n) / static_cast<double>(all);
+    };
+    qInfo("pixels in natural colours: RGB %.1f %%, height %.1f %%", 100 * natural(rgb),
+          100 * natural(height));
+    QVERIFY(natural(rgb) > 0.04);  // 8.9 % here: the points leave background between them
+    QVERIFY(natural(height) < 0.01);
+    view.set_layer_color_mode("input", render::ColorMode::kRgb);
+    QVERIFY(view.layer_color_mode("input") == render::ColorMode::kRgb);
+
+    // A LAS file without colour (point format 1): RGB is not offered and cannot be set.
+    QVERIFY(window_->open_file(AGRIMAP_SHARED_DATA_DIR "/aerial/mvk-thin.las").ok());
+    QVERIFY(!view.layer_has_rgb("input"));
+    QVERIFY(!model->item(rgb_row)->isEnabled());
+    const auto before = view.layer_color_mode("input");
+    QVERIFY(before && *before != render::ColorMode::kRgb);
+    view.set_layer_color_mode("input", render::ColorMode::kRgb);
+    QVERIFY(view.layer_color_mode("input") == before);
   }
 
  private:
