@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QProcess>
@@ -18,15 +19,19 @@
 
 #include "gui_test_classes.h"
 #include "gui_test_util.h"
+#include "model/cloud.h"
 #include "render/vtk_view.h"
 #include "test_pipeline.h"
 #include "workbench/dataset_dock.h"
+#include "workbench/inspector_dock.h"
+#include "workbench/layers_dock.h"
 #include "workbench/log_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/param_editors.h"
 #include "workbench/param_panel.h"
 #include "workbench/pipeline_dock.h"
 #include "workbench/session_worker.h"
+#include "workbench/status_panel.h"
 
 namespace agrimap::gui_test {
 
@@ -169,6 +174,56 @@ class WorkbenchTest : public QObject {
     QVERIFY(view.has_layer("cloud") && !view.layer_visible("cloud"));
     QVERIFY(wait_full_frame(view));
     QCOMPARE(view.drawn_points(), std::size_t{83599});
+  }
+
+  void status_bar_numbers_have_no_digit_grouping() {
+    // A GPS-week stamp and UTM coordinates: the locale's decimal separator, no grouping
+    // ("t = 1,282,836,406.79 s" is hard to read and looks like a list).
+    const QLocale saved;
+    PointCloudFrame frame;
+    frame.stamp = 1282836406.79;
+    frame.cloud = std::make_shared<Cloud>();
+    workbench::SessionSnapshot s;
+    s.products["cloud"] = pipeline::Product::make(frame, 1);
+    workbench::StatusPanel& status = *window_->status_panel();
+    const std::pair<QLocale, QStringList> cases[] = {
+        {QLocale(QLocale::English, QLocale::UnitedStates),
+         {"t = 1282836406.79 s", "x 383012.25 m, y 5813456.50 m"}},
+        {QLocale(QLocale::German, QLocale::Germany),
+         {"t = 1282836406,79 s", "x 383012,25 m, y 5813456,50 m"}}};
+    for (const auto& [locale, want] : cases) {
+      QLocale::setDefault(locale);
+      status.show_snapshot(s);
+      status.show_cursor(QPointF(383012.25, 5813456.5));
+      QCOMPARE(status.time_text(), want[0]);
+      QCOMPARE(status.cursor_text(), want[1]);
+    }
+    QLocale::setDefault(saved);
+  }
+
+  void ghost_caption_is_not_clipped_at_1400_by_900() {
+    // The caption as ViewController writes it for a long recording (a GPS-week stamp), in the
+    // 1400x900 window of this test: every line must get its height.
+    QLabel* caption = window_->inspector_dock()->findChild<QLabel*>("ghost_caption");
+    QVERIFY(caption);
+    window_->inspector_dock()->set_ghost_text(
+        "Frame 1234 at 1282836406.79 s: matched at x 123.45 m, y -67.89 m, yaw -123.4°; "
+        "108796 points in magenta over the map.");
+    // The demo project's window left the Inspector short: the caption's box was squeezed to
+    // a line and a half. Give the Layers dock all the right column it can take to squeeze the
+    // Inspector to its minimum height.
+    window_->resizeDocks({window_->layers_dock(), window_->inspector_dock()}, {860, 40},
+                         Qt::Vertical);
+    QTest::qWait(50);
+    QCoreApplication::processEvents();
+    save_screenshot(window_->screenshot().copy(window_->inspector_dock()->geometry()),
+                    "inspector-1400x900.png");
+    const int need = caption->heightForWidth(caption->width());
+    qInfo("ghost caption: %d x %d px, its text needs %d px", caption->width(), caption->height(),
+          need);
+    QVERIFY(caption->isVisible());
+    QVERIFY2(need > 2 * caption->fontMetrics().lineSpacing(), "the caption is not wrapped");
+    QVERIFY2(caption->height() >= need, "the ghost caption is clipped");
   }
 
   void command_line_screenshot() {
