@@ -1,6 +1,7 @@
 #include "io/cloud_io.h"
 
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/common/io.h>
 #include <pcl/console/print.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
@@ -193,6 +194,23 @@ Status write_cloud_file(const std::string& path, const PointCloudFrame& frame) {
              "COUNT 1 1 1 1 1 1\nWIDTH 0\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\n"
              "DATA ascii\n";
       rc = out ? 0 : -1;
+    } else if (frame.has_rgb()) {
+      // Colour goes out as PCL's packed `rgba` field next to the cloud's own fields (PCD) or
+      // as red / green / blue / alpha properties (PLY), which our reader and PCL's read back.
+      pcl::PointCloud<pcl::RGB> colours;
+      colours.resize(frame.cloud->size());
+      for (std::size_t i = 0; i < colours.size(); ++i) {
+        colours[i].r = frame.rgb[i][0], colours[i].g = frame.rgb[i][1];
+        colours[i].b = frame.rgb[i][2], colours[i].a = 255;
+      }
+      colours.width = frame.cloud->width;  // resize() made it unorganised
+      colours.height = frame.cloud->height;
+      pcl::PCLPointCloud2 points, rgb, both;
+      pcl::toPCLPointCloud2(*frame.cloud, points);
+      pcl::toPCLPointCloud2(colours, rgb);
+      if (!pcl::concatenateFields(points, rgb, both)) return Error{path + ": write failed"};
+      rc = ext == ".pcd" ? pcl::PCDWriter().writeBinary(tmp, both)
+                         : pcl::PLYWriter().writeBinary(tmp, both);
     } else if (ext == ".pcd") {
       rc = pcl::io::savePCDFileBinary(tmp, *frame.cloud);
     } else {

@@ -263,6 +263,43 @@ TEST(Export, PointCloudWritesPcdPlyAndLasThatReadBack) {
   EXPECT_FLOAT_EQ(p4.intensity, 40.0f);
   EXPECT_FALSE(las->header.crs.has_value());
   EXPECT_EQ(test::read_bytes((*files)[1]).rfind("ply\n", 0), 0u);
+  EXPECT_EQ(las->header.point_format, 6);
+}
+
+TEST(Export, ColouredCloudGoesToLasFormat7WithFullScaleColour) {
+  const std::string dir = test::temp_dir("export_rgb");
+  auto cloud = std::make_shared<Cloud>();
+  PointCloudFrame frame;
+  for (int i = 0; i < 3; ++i) {
+    PointXYZIRT p;
+    p.x = static_cast<float>(i);
+    p.y = p.z = p.intensity = p.time = 0.0f;
+    p.ring = 0;
+    cloud->push_back(p);
+  }
+  frame.cloud = cloud;
+  frame.rgb = {{255, 0, 1}, {12, 200, 128}, {0, 0, 0}};
+  auto files = export_product_files(pipeline::Product::make(frame, 1), "coloured", dir);
+  ASSERT_TRUE(files.ok()) << files.error();
+  auto las = read_las((*files)[2]);
+  ASSERT_TRUE(las.ok()) << las.error();
+  EXPECT_EQ(las->header.point_format, 7);
+  ASSERT_EQ(las->rgb.size(), 3u);
+  EXPECT_EQ(las->rgb[0][0], 65535);  // 255 * 257
+  EXPECT_EQ(las->rgb[0][2], 257);
+  EXPECT_EQ(las->rgb[1][1], 200 * 257);
+  EXPECT_FALSE(las->rgb_8bit);
+  ASSERT_TRUE(las->frame.has_rgb());
+  EXPECT_EQ(las->frame.rgb[1], (std::array<std::uint8_t, 3>{12, 200, 128}));
+  // PCD and PLY keep the colour too, next to the other fields.
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto back = read_cloud_file((*files)[i]);
+    ASSERT_TRUE(back.ok()) << back.error();
+    ASSERT_TRUE(back->has_rgb()) << (*files)[i];
+    EXPECT_EQ(back->rgb[0], (std::array<std::uint8_t, 3>{255, 0, 1})) << (*files)[i];
+    EXPECT_EQ(back->rgb[1], (std::array<std::uint8_t, 3>{12, 200, 128})) << (*files)[i];
+    EXPECT_FLOAT_EQ(back->cloud->points[2].x, 2.0f) << (*files)[i];
+  }
 }
 
 }  // namespace

@@ -16,13 +16,7 @@ double angular_search_step(double resolution, const std::vector<Eigen::Vector2d>
 
 double match_score(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2d>& points,
                    const Pose2& pose) {
-  if (points.empty()) return 0.0;
-  double sum = 0.0;
-  for (const auto& p : points) {
-    const Eigen::Vector2i c = grid.cell(transform(pose, p));
-    sum += grid.probability(c.x(), c.y());
-  }
-  return sum / static_cast<double>(points.size());
+  return mean_cell_score(grid, points, pose, [&](int x, int y) { return grid.probability(x, y); });
 }
 
 namespace {

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "geometry2d.h"
-
 namespace agrimap::afpcp {
 
 ScoreField::ScoreField(const ProbabilityGrid& grid)
@@ -60,13 +58,7 @@ ScoreField ScoreField::likelihood(const ProbabilityGrid& grid, double sigma, dou
 
 double field_score(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
                    const Pose2& pose) {
-  if (points.empty()) return 0.0;
-  double sum = 0.0;
-  for (const auto& p : points) {
-    const Eigen::Vector2i c = field.cell(transform(pose, p));
-    sum += field.value(c.x(), c.y());
-  }
-  return sum / static_cast<double>(points.size());
+  return mean_cell_score(field, points, pose, [&](int x, int y) { return field.value(x, y); });
 }
 
 }  // namespace agrimap::afpcp

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "probability_grid.h"
@@ -51,6 +52,22 @@ class ScoreField {
   float outside_ = 0.0f;
   std::vector<float> values_;
 };
+
+// Mean of score(cell) over the cells `points` (base frame) fall into at `pose` (T_grid_base);
+// `grid` gives cell(p). 0 without points.
+template <typename Grid, typename Score>
+double mean_cell_score(const Grid& grid, const std::vector<Eigen::Vector2d>& points,
+                       const Pose2& pose, Score score) {
+  if (points.empty()) return 0.0;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  double sum = 0.0;
+  for (const auto& p : points) {
+    const Eigen::Vector2i cell =
+        grid.cell({pose.x + c * p.x() - s * p.y(), pose.y + s * p.x() + c * p.y()});
+    sum += score(cell.x(), cell.y());
+  }
+  return sum / static_cast<double>(points.size());
+}
 
 // Mean score of `points` (base frame) at `pose` (T_grid_base), nearest cell.
 double field_score(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
