@@ -26,6 +26,8 @@ PACKAGES=(
   clang-14 libclang-rt-14-dev
   # a CJK font, so the Simplified Chinese interface shows its characters
   fonts-wqy-microhei
+  # GNU time: the benchmarks' peak RSS of a child process (scripts/bench-afpcp.sh)
+  time
 )
 
 # npm packages of the MCAP cross-check test (tests/mcap_js: @mcap/core,

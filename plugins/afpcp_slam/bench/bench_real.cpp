@@ -128,7 +128,8 @@ std::string timing_section(const BenchOptions& o) {
         "pinned to CPU 0 (sched_setaffinity), the 0.2 m/s recording ("
      << fmt("%.1f", data_time)
      << " s of data): wall time from start to exit (bag reading, every step, the exports), "
-        "peak resident memory from getrusage (ru_maxrss). Real-time factor = data time / "
+        "peak resident memory from GNU time's %M (not the child's own ru_maxrss, which Linux "
+        "starts at the forking benchmark's size). Real-time factor = data time / "
         "wall time; CPU time is user + system time of the child (getrusage), which is what one "
         "core spends when the machine is shared. Aim ≥ 10×.\n\n"
      << "| pipeline | wall [s] | real-time factor (wall) | CPU [s] | real-time factor (CPU) | "

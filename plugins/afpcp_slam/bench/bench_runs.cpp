@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "greenhouse_pipeline.h"
@@ -147,8 +148,15 @@ Status write_map_png(const OccupancyGrid& g, const std::string& path, const Traj
   return {};
 }
 
-Expected<ChildRun> run_child_on_one_core(const std::vector<std::string>& argv) {
-  if (argv.empty()) return Error{"run_child_on_one_core: no command"};
+Expected<ChildRun> run_child_on_one_core(const std::vector<std::string>& command) {
+  if (command.empty()) return Error{"run_child_on_one_core: no command"};
+  // The peak RSS comes from GNU time (Debian `time`): a process forked from this benchmark
+  // starts with this process's resident set, which Linux keeps in the child's ru_maxrss across
+  // exec, so wait4's figure would be this process's size. time's own child is forked from a
+  // small process. CPU time stays wait4's (time and its child).
+  const std::string rss_file = "/tmp/afpcp_bench_rss." + std::to_string(getpid());
+  std::vector<std::string> argv{"/usr/bin/time", "-f", "%M", "-o", rss_file};
+  argv.insert(argv.end(), command.begin(), command.end());
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -169,10 +177,17 @@ Expected<ChildRun> run_child_on_one_core(const std::vector<std::string>& argv) {
   ChildRun r;
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.max_rss_mb = static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux: kilobytes
   r.cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
           1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
-  if (r.exit_code == 127) return Error{argv[0] + ": cannot execute"};
+  if (r.exit_code == 127) return Error{argv[0] + " " + command[0] + ": cannot execute"};
+  // The last word of time's output (a failing command adds a line before it).
+  std::string word, last;
+  for (std::ifstream in(rss_file); in >> word;) last = word;
+  std::filesystem::remove(rss_file);
+  char* end = nullptr;
+  const double kb = std::strtod(last.c_str(), &end);
+  if (last.empty() || *end != '\0') return Error{rss_file + ": no peak RSS from time"};
+  r.max_rss_mb = kb / 1024.0;
   return r;
 }
 
