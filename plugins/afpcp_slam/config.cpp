@@ -116,6 +116,11 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
   t->add_double(spec("likelihood_sigma", "Likelihood sigma", 0.001, 1.0, "m",
                      "Standard deviation of the likelihood field around occupied cells.", local),
                 &Config::likelihood_sigma, 0.05);
+  t->add_double(spec("likelihood_unknown", "Likelihood unknown score", 0.0, 1.0, "",
+                     "Score of a point in space the submap has not seen as free (free space "
+                     "scores 0): keeps scans from being pulled back into the mapped area.",
+                     local),
+                &Config::likelihood_unknown, 0.3);
   t->add_double(spec("csm_linear_window", "CSM linear window", 0.0, 5.0, "m",
                      "Half size of the correlative search in x and y.", local),
                 &Config::csm_linear_window, 0.1);

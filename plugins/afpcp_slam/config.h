@@ -39,6 +39,7 @@ struct Config {
   bool csm_branch_and_bound;        // search the correlative window by branch and bound
   std::string match_score;          // "probability" (Cartographer) or "likelihood" field
   double likelihood_sigma;          // [m] of the likelihood field
+  double likelihood_unknown;        // its score in space not seen as free
   double csm_linear_window;         // [m] +- search in x and y
   double csm_angular_window;        // [deg] +- search in yaw
   double csm_translation_cost;      // score penalty per m of offset from the prediction

@@ -249,6 +249,7 @@ LocalSlamOptions local_options(const Config& c) {
   o.correlative_branch_and_bound = c.csm_branch_and_bound;
   o.likelihood_field = c.match_score == "likelihood";
   o.likelihood_sigma = c.likelihood_sigma;
+  o.likelihood_unknown = c.likelihood_unknown;
   o.correlative = {c.csm_linear_window, c.csm_angular_window * kDegree, c.csm_translation_cost,
                    c.csm_rotation_cost};
   o.ceres = {c.ceres_occupied_weight, c.ceres_translation_weight, c.ceres_rotation_weight,

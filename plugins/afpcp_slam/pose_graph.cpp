@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <set>
 
 #include "fast_correlative_matcher.h"
 #include "geometry2d.h"
@@ -53,9 +54,9 @@ void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
                         PoseGraphResult& res) {
   const std::size_t n = state.nodes.size();
   const auto stride = static_cast<std::size_t>(std::max(1, o.node_stride));
-  std::vector<std::pair<int, int>> done;
+  std::set<std::pair<int, int>> done;
   for (const auto& c : res.constraints) {
-    if (c.loop) done.emplace_back(c.submap, c.node);
+    if (c.loop) done.emplace(c.submap, c.node);
   }
   for (std::size_t j = 0; j < n; j += stride) {
     if (ctx.cancelled()) return;
@@ -70,7 +71,7 @@ void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
         continue;
       }
       const std::pair<int, int> key{static_cast<int>(s), static_cast<int>(j)};
-      if (std::find(done.begin(), done.end(), key) != done.end()) continue;
+      if (done.count(key) > 0) continue;
       if (distance(poses.node_poses[j], poses.submap_poses[s]) > o.max_distance) continue;
       if (!grids[s]) grids[s] = std::make_unique<PrecomputedGrids>(sm.grid, o.branch_depth);
       // Grids live in the local frame: the node's current pose relative to the submap, put
