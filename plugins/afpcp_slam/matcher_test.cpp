@@ -87,13 +87,9 @@ TEST(ScanMatchers, LocalSlamWithoutOdometryFindsAKeyframeSixtyCentimetresAway) {
   const Pose2 second{0.6, -0.3, 15 * kDeg};
   auto run = [&](bool branch_and_bound) {
     LocalSlamOptions o;
-    o.use_odometry = false;
     o.correlative_branch_and_bound = branch_and_bound;
     if (branch_and_bound) o.correlative = {1.0, 25 * kDeg, 0.0, 0.0};
-    const OdometryTrack none;
-    auto a = add_scan(nullptr, testing::scan_of_room({}, 0.0), none, o);
-    auto b = add_scan(a.state, testing::scan_of_room(second, 1.0), none, o);
-    return b.pose;
+    return testing::second_keyframe(second, o);
   };
   const Pose2 found = run(true);
   EXPECT_NEAR(found.x, second.x, 0.02);

@@ -82,14 +82,10 @@ TEST(ScoreField, ScanOnlyLocalSlamFindsAKeyframeStepIntoUnmappedSpace) {
   auto run = [&](bool likelihood) {
     LocalSlamOptions o;
     o.range_max = 3.5;
-    o.use_odometry = false;
     o.correlative_branch_and_bound = true;
     o.correlative = {1.2, 20 * kDeg, 0.1, 0.1};
     o.likelihood_field = likelihood;
-    const OdometryTrack none;
-    auto a = add_scan(nullptr, testing::scan_of_room({}, 0.0), none, o);
-    auto b = add_scan(a.state, testing::scan_of_room(second, 1.0), none, o);
-    return b.pose;
+    return testing::second_keyframe(second, o);
   };
   const Pose2 found = run(true);
   EXPECT_NEAR(found.x, second.x, 0.03);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry2d.h"
+#include "local_slam.h"
 #include "model/laser_scan.h"
 
 namespace agrimap::afpcp::testing {
@@ -55,6 +56,15 @@ inline LaserScan scan_of_room(const Pose2& pose, double stamp, int beams = 720) 
     scan.ranges.push_back(static_cast<float>(best));
   }
   return scan;
+}
+
+// Scan-only local SLAM on two keyframes of the room, at the identity and at `second`: the pose
+// local SLAM gives the second one.
+inline Pose2 second_keyframe(const Pose2& second, LocalSlamOptions o) {
+  o.use_odometry = false;
+  const OdometryTrack none;
+  auto a = add_scan(nullptr, scan_of_room({}, 0.0), none, o);
+  return add_scan(a.state, scan_of_room(second, 1.0), none, o).pose;
 }
 
 }  // namespace agrimap::afpcp::testing
