@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cloud_stages.h"
+#include "degeneracy.h"
 #include "deskew.h"
 #include "model/cloud.h"
 #include "model/laser_scan.h"
@@ -124,6 +125,9 @@ std::string run_global_slam(const Config& c, StepIO& io, Context& ctx) {
   ctx.info(std::to_string(state->nodes.size()) + " nodes, " +
            std::to_string(state->submaps.size()) + " submaps, " + std::to_string(g.loop_closures) +
            " loop closures");
+  std::vector<double> shares;
+  for (const auto& n : state->nodes) shares.push_back(n.weak_share);
+  if (const std::string w = degeneracy_warning(shares); !w.empty()) ctx.warn(w);
   io.output("trajectory", assemble_trajectory(*state, g));
   io.output("pose_graph", std::move(g));
   return {};

@@ -29,8 +29,10 @@ inline std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> room() {
   return s;
 }
 
-// A 360-beam scan of room() from `pose` (T_map_base), ranges by ray casting.
-inline LaserScan scan_of_room(const Pose2& pose, double stamp, int beams = 720) {
+using Segments = std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>;
+
+// A 360-degree scan of `segments` from `pose` (T_map_base), ranges by ray casting.
+inline LaserScan scan_of(const Segments& segments, const Pose2& pose, double stamp, int beams) {
   LaserScan scan;
   scan.stamp = stamp;
   scan.frame_id = "base_link";
@@ -39,7 +41,6 @@ inline LaserScan scan_of_room(const Pose2& pose, double stamp, int beams = 720) 
   scan.range_min = 0.1;
   scan.range_max = 30.0;
   const Eigen::Vector2d o(pose.x, pose.y);
-  const auto segments = room();
   for (int i = 0; i < beams; ++i) {
     const double a = pose.yaw + scan.angle(static_cast<std::size_t>(i));
     const Eigen::Vector2d d(std::cos(a), std::sin(a));
@@ -56,6 +57,11 @@ inline LaserScan scan_of_room(const Pose2& pose, double stamp, int beams = 720) 
     scan.ranges.push_back(static_cast<float>(best));
   }
   return scan;
+}
+
+// A scan of room() from `pose`.
+inline LaserScan scan_of_room(const Pose2& pose, double stamp, int beams = 720) {
+  return scan_of(room(), pose, stamp, beams);
 }
 
 // Scan-only local SLAM on two keyframes of the room, at the identity and at `second`: the pose
