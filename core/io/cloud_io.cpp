@@ -15,6 +15,7 @@
 #include <fstream>
 
 #include "io/atomic_file.h"
+#include "io/packed_colour.h"
 
 namespace agrimap::io {
 namespace {
@@ -66,19 +67,13 @@ Status check_pcd(const std::string& path, pcl::PCLPointCloud2& header) {
 std::vector<std::array<std::uint8_t, 3>> packed_colours(const pcl::PCLPointCloud2& blob) {
   std::vector<std::array<std::uint8_t, 3>> out;
   for (const auto& f : blob.fields) {
-    if ((f.name != "rgb" && f.name != "rgba") || f.count != 1 ||
-        (f.datatype != pcl::PCLPointField::FLOAT32 && f.datatype != pcl::PCLPointField::UINT32 &&
-         f.datatype != pcl::PCLPointField::INT32)) {
-      continue;
-    }
+    if (!is_colour_field(f.name) || !is_packed_colour(f.datatype, f.count)) continue;
     if (f.offset + 4 > blob.point_step) return {};
     out.reserve(std::size_t{blob.width} * blob.height);
     for (std::uint32_t row = 0; row < blob.height; ++row) {
       for (std::uint32_t col = 0; col < blob.width; ++col) {
-        std::uint32_t v = 0;
-        std::memcpy(&v, &blob.data[row * blob.row_step + col * blob.point_step + f.offset], 4);
-        out.push_back({static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8),
-                       static_cast<std::uint8_t>(v)});
+        out.push_back(
+            unpack_colour(&blob.data[row * blob.row_step + col * blob.point_step + f.offset]));
       }
     }
     return out;

@@ -71,6 +71,11 @@ Ros1BagContent sample_content() {
     f.stamp = 100.0 + i;
     f.frame_id = "velodyne";
     f.cloud = cloud;
+    if (i == 1) {  // one coloured cloud: PointCloud2 `rgb` round trip
+      for (int k = 0; k < 1000; ++k) {
+        f.rgb.push_back({static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(k / 4), 200});
+      }
+    }
     c.clouds["/points"].push_back(f);
   }
   c.tf = {transform(100.0, "odom", "base_link", 0.0, 0.0),
@@ -124,6 +129,10 @@ void expect_sample_content(Dataset& ds, const Ros1BagContent& c) {
     EXPECT_FLOAT_EQ((*f->cloud)[999].x, 9.99f);
     EXPECT_EQ((*f->cloud)[17].ring, 1);
     EXPECT_FLOAT_EQ((*f->cloud)[6].intensity, 6.0f);
+    EXPECT_EQ(f->has_rgb(), i == 1);
+    if (i == 1) {
+      EXPECT_EQ(f->rgb, c.clouds.at("/points")[1].rgb);
+    }
   }
   auto* r2 = dynamic_cast<Ros2Dataset*>(&ds);
   ASSERT_NE(r2, nullptr);

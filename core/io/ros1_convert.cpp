@@ -6,6 +6,8 @@
 #include <limits>
 #include <optional>
 
+#include "io/packed_colour.h"
+
 namespace agrimap::io::ros1 {
 namespace {
 
@@ -114,6 +116,13 @@ Expected<PointCloudFrame> from_ros(const sensor_msgs::PointCloud2& msg, std::siz
     if (size == 0 || f.offset + size > msg.point_step) {
       return Error{"PointCloud2 field '" + f.name + "' lies outside the point"};
     }
+    if (is_colour_field(f.name) && !is_packed_colour(f.datatype, f.count)) {
+      // Reading such a field as colour would give wrong colours, and skipping it would drop
+      // colour the publisher meant to send without a word: the message is refused instead.
+      return Error{"PointCloud2 field '" + f.name + "' (datatype " + std::to_string(f.datatype) +
+                   ", count " + std::to_string(f.count) +
+                   ") is not one packed 0x00RRGGBB colour (FLOAT32, UINT32 or INT32, count 1)"};
+    }
     fields[f.name] = FieldReader{f.offset, f.datatype};
     frame.fields.push_back(f.name);
   }
@@ -131,6 +140,7 @@ Expected<PointCloudFrame> from_ros(const sensor_msgs::PointCloud2& msg, std::siz
   const auto time = find({"time", "t", "timestamp"});
   const auto time_sec = find({"time_sec"}), time_nsec = find({"time_nsec"});
   const auto label = find({"label"}), instance = find({"plant_id", "instance"});
+  const auto colour = find({"rgb", "rgba"});
   const bool time_is_ns = time && time->datatype != sensor_msgs::PointField::FLOAT32 &&
                           time->datatype != sensor_msgs::PointField::FLOAT64;
   auto cloud = std::make_shared<Cloud>();
@@ -139,6 +149,7 @@ Expected<PointCloudFrame> from_ros(const sensor_msgs::PointCloud2& msg, std::siz
   times.reserve(n);
   if (label) frame.labels.reserve(n);
   if (instance) frame.instances.reserve(n);
+  if (colour) frame.rgb.reserve(n);
   std::size_t bad = 0;
   const FieldReader fx = fields["x"], fy = fields["y"], fz = fields["z"];
   for (std::uint32_t row = 0; row < msg.height; ++row) {
@@ -162,6 +173,7 @@ Expected<PointCloudFrame> from_ros(const sensor_msgs::PointCloud2& msg, std::siz
       cloud->push_back(q);
       if (label) frame.labels.push_back(static_cast<std::uint8_t>(label->read(p)));
       if (instance) frame.instances.push_back(static_cast<std::uint32_t>(instance->read(p)));
+      if (colour) frame.rgb.push_back(unpack_colour(p + colour->offset));
     }
   }
   if (!times.empty()) {  // time since the earliest point, in double before narrowing
@@ -285,6 +297,11 @@ sensor_msgs::PointCloud2 to_ros(const PointCloudFrame& frame) {
     add("plant_id", instance_at, PF::UINT32);
     msg.point_step += 4;
   }
+  const std::uint32_t rgb_at = msg.point_step;
+  if (frame.has_rgb()) {
+    add("rgb", rgb_at, PF::FLOAT32);  // PCL's packed 0x00RRGGBB, as RViz and PCL read it
+    msg.point_step += 4;
+  }
   msg.height = 1;
   msg.width = static_cast<std::uint32_t>(n);
   msg.row_step = msg.point_step * msg.width;
@@ -302,6 +319,7 @@ sensor_msgs::PointCloud2 to_ros(const PointCloudFrame& frame) {
     std::memcpy(d + 18, &p.time, 4);
     if (labels) d[label_at] = frame.labels[i];
     if (instances) std::memcpy(d + instance_at, &frame.instances[i], 4);
+    if (frame.has_rgb()) pack_colour(frame.rgb[i], d + rgb_at);
   }
   return msg;
 }

@@ -25,7 +25,9 @@ LaserScan from_ros(const sensor_msgs::LaserScan& msg, std::size_t* nonfinite);
 // Any field layout with x y z (float32/float64/ints); intensity (or reflectance), ring (or
 // laser_id), time / t [ns when integer] / time_sec + time_nsec become the point's fields, time
 // relative to the earliest point; `label` and `plant_id` (or `instance`) fill the frame's
-// labels and instances. Non-finite points are dropped and counted in `dropped`.
+// labels and instances; a packed `rgb` / `rgba` field (PCL's 0x00RRGGBB in FLOAT32, UINT32 or
+// INT32, count 1) fills rgb, and a field of either name in another layout is an error.
+// Non-finite points are dropped, with their labels and colour, and counted in `dropped`.
 Expected<PointCloudFrame> from_ros(const sensor_msgs::PointCloud2& msg, std::size_t* dropped);
 Odometry from_ros(const nav_msgs::Odometry& msg);
 Imu from_ros(const sensor_msgs::Imu& msg);
@@ -34,7 +36,8 @@ StampedTransform from_ros(const geometry_msgs::TransformStamped& msg);
 
 sensor_msgs::LaserScan to_ros(const LaserScan& scan);
 // Fields x y z intensity ring time (float32, uint16 ring) in the order of PointXYZIRT, then
-// `label` (uint8) and `plant_id` (uint32) when the frame has one of them per point.
+// `label` (uint8) and `plant_id` (uint32) when the frame has one of them per point, then
+// `rgb` (float32 holding 0x00RRGGBB) when it has colour (has_rgb()).
 sensor_msgs::PointCloud2 to_ros(const PointCloudFrame& frame);
 nav_msgs::Odometry to_ros(const Odometry& odometry);
 geometry_msgs::TransformStamped to_ros(const StampedTransform& transform);

@@ -63,6 +63,9 @@ Ros1BagContent sample_content() {
     cloud->push_back(p);
   }
   c.clouds["/points"].push_back({100.05, "lidar", cloud, {"x", "y", "z"}});
+  for (int i = 0; i < 10; ++i) {
+    c.clouds["/points"].back().rgb.push_back({static_cast<std::uint8_t>(250 - i), 0, 9});
+  }
   StampedTransform a{100.0, "odom", "base_link", Eigen::Isometry3d::Identity()};
   StampedTransform b = a;
   b.stamp = 101.0;
@@ -94,6 +97,7 @@ TEST_P(RosBagWrite, PythonRosbagReadsWhatWeWriteAndSoDoWe) {
   ASSERT_TRUE(cloud.ok()) << cloud.error();
   EXPECT_EQ(cloud->get<PointCloudFrame>()->cloud->size(), 10u);
   EXPECT_EQ((*cloud->get<PointCloudFrame>()->cloud)[3].ring, 3);
+  EXPECT_EQ(cloud->get<PointCloudFrame>()->rgb, sample_content().clouds.at("/points")[0].rgb);
   auto tf = (*ds)->read("/tf", 0, ctx);
   ASSERT_TRUE(tf.ok()) << tf.error();
   auto T = tf->get<TransformTree>()->lookup("odom", "laser", 100.5);
@@ -103,13 +107,16 @@ TEST_P(RosBagWrite, PythonRosbagReadsWhatWeWriteAndSoDoWe) {
   // Python's.
   if (!have_python_rosbag()) GTEST_SKIP() << "python3-rosbag is not installed";
   const std::string out = run_python(dir, R"(
-import json, math, rosbag
+import json, math, rosbag, struct
 b = rosbag.Bag(')" + path + R"(')
 info = b.get_type_and_topic_info().topics
 res = {t: [v.msg_type, v.message_count] for t, v in info.items()}
 for topic, m, t in b.read_messages():
     if topic == '/scan': res['range0'] = m.ranges[0]; res['inf'] = math.isinf(m.ranges[1])
-    if topic == '/points': res['width'] = m.width; res['fields'] = [f.name for f in m.fields]
+    if topic == '/points':
+        res['width'] = m.width; res['fields'] = [f.name for f in m.fields]
+        at = [f.offset for f in m.fields if f.name == 'rgb'][0]
+        res['rgb3'] = struct.unpack_from('<I', m.data, 3 * m.point_step + at)[0]
     if topic == '/odom': res['odom_x'] = m.pose.pose.position.x
     if topic == '/tf_static': res['static'] = m.transforms[0].child_frame_id
 print(json.dumps(res))
@@ -125,7 +132,8 @@ print(json.dumps(res))
   EXPECT_DOUBLE_EQ(j["range0"].get<double>(), 3.0);
   EXPECT_TRUE(j["inf"].get<bool>());
   EXPECT_EQ(j["width"], 10);
-  EXPECT_EQ(j["fields"].size(), 6u);
+  EXPECT_EQ(j["fields"].size(), 7u);        // x y z intensity ring time rgb
+  EXPECT_EQ(j["rgb3"], (247u << 16) | 9u);  // point 3's colour (247, 0, 9), packed 0x00RRGGBB
   EXPECT_DOUBLE_EQ(j["odom_x"].get<double>(), 1.0);
   EXPECT_EQ(j["static"], "laser");
   std::filesystem::remove_all(dir);

@@ -20,9 +20,11 @@ struct PointCloudFrame {
   // semantic class (PointCloud2 field `label`) and object / plant id (field `plant_id`).
   std::vector<std::uint8_t> labels;
   std::vector<std::uint32_t> instances;
-  // Optional per-point colour as 8-bit sRGB (LAS, PCD `rgb`/`rgba`, PLY red green blue), one
-  // entry per point of `cloud` or empty when the source has none. A step that keeps the
-  // frame but drops or reorders points leaves it stale: readers of it check has_rgb().
+  // Optional per-point colour as 8-bit sRGB (LAS, PCD `rgb`/`rgba`, PLY red green blue,
+  // PointCloud2 packed `rgb`/`rgba`), one entry per point of `cloud` or empty when absent.
+  // A step that drops, merges or reorders points must carry labels, instances and rgb along
+  // with them (or clear those it cannot), never leave them stale; readers still check
+  // has_rgb() (and the sizes of labels / instances) before indexing.
   std::vector<std::array<std::uint8_t, 3>> rgb;
   bool has_field(const std::string& name) const;
   bool has_rgb() const { return cloud && !rgb.empty() && rgb.size() == cloud->size(); }

@@ -34,9 +34,19 @@ OdometryTrack odometry_of(const StepIO& io) {
   return OdometryTrack(std::move(msgs));
 }
 
+// ROI and deskew keep the input order and drop points only (deskew drops none): with the
+// same count the per-point vectors still match, otherwise they are cleared, as the SLAM uses
+// neither colour nor ground truth and the ROI does not say which points it kept.
 PointCloudFrame with_cloud(const PointCloudFrame& in, Cloud cloud, const std::string& frame) {
   PointCloudFrame out = in;
   out.frame_id = frame;
+  const bool same_points = cloud.size() == in.cloud->size();
+  auto keep_if_matching = [&](auto& v) {
+    if (!same_points || v.size() != cloud.size()) v.clear();
+  };
+  keep_if_matching(out.labels);
+  keep_if_matching(out.instances);
+  keep_if_matching(out.rgb);
   out.cloud = std::make_shared<const Cloud>(std::move(cloud));
   return out;
 }

@@ -84,12 +84,6 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table() {
 
 namespace {
 
-PointCloudFrame with_cloud(const PointCloudFrame& in, Cloud cloud) {
-  PointCloudFrame out = in;
-  out.cloud = std::make_shared<const Cloud>(std::move(cloud));
-  return out;
-}
-
 std::string counts(std::size_t before, std::size_t after) {
   return std::to_string(before) + " -> " + std::to_string(after) + " points";
 }
@@ -110,19 +104,19 @@ std::shared_ptr<const pipeline::PipelineDef> make_pipeline() {
              io.output("cropped", in);
              return {};
            }
-           Cloud out = crop_roi(*in.cloud, c.roi);
-           ctx.info("crop: " + counts(in.cloud->size(), out.size()));
-           if (out.empty() && !in.cloud->empty()) ctx.warn("the ROI contains no points");
-           io.output("cropped", with_cloud(in, std::move(out)));
+           PointCloudFrame out = select_points(in, crop_indices(*in.cloud, c.roi));
+           ctx.info("crop: " + counts(in.cloud->size(), out.cloud->size()));
+           if (out.cloud->empty() && !in.cloud->empty()) ctx.warn("the ROI contains no points");
+           io.output("cropped", std::move(out));
            return {};
          });
   b.step({"voxel", "Voxel downsampling", 1, StepKind::kPerFrame, {"cropped"}, {"downsampled"}},
          [](const Config& c, pipeline::StepIO& io, pipeline::Context& ctx) -> std::string {
            const auto& in = io.require<PointCloudFrame>("cropped");
-           auto out = voxel_downsample(*in.cloud, c.voxel_size);
+           auto out = voxel_downsample(in, c.voxel_size);
            if (!out.ok()) return out.error();
-           ctx.info("voxel: " + counts(in.cloud->size(), out->size()));
-           io.output("downsampled", with_cloud(in, std::move(*out)));
+           ctx.info("voxel: " + counts(in.cloud->size(), out->cloud->size()));
+           io.output("downsampled", std::move(*out));
            return {};
          });
   b.step({"outliers", "Outlier removal", 1, StepKind::kPerFrame, {"downsampled"}, {"filtered"}},
@@ -132,9 +126,10 @@ std::shared_ptr<const pipeline::PipelineDef> make_pipeline() {
              io.output("filtered", in);
              return {};
            }
-           Cloud out = remove_outliers(*in.cloud, c.outlier_neighbours, c.outlier_std_ratio);
-           ctx.info("outliers: " + counts(in.cloud->size(), out.size()));
-           io.output("filtered", with_cloud(in, std::move(out)));
+           PointCloudFrame out = select_points(
+               in, outlier_inliers(*in.cloud, c.outlier_neighbours, c.outlier_std_ratio));
+           ctx.info("outliers: " + counts(in.cloud->size(), out.cloud->size()));
+           io.output("filtered", std::move(out));
            return {};
          });
   return b.build();

@@ -1,23 +1,38 @@
 // Cloud preprocessing: ROI crop, voxel downsampling and statistical outlier removal on
-// agrimap's sensor point type. Plain functions on clouds, no pipeline types, testable alone.
+// agrimap's sensor point type. Plain functions on clouds and frames, no pipeline types,
+// testable alone. The frame versions keep the per-point vectors of PointCloudFrame (labels,
+// instances, rgb) in step with the points that survive.
 #pragma once
 
+#include <pcl/types.h>
+
+#include "model/cloud.h"
 #include "model/expected.h"
 #include "model/point_types.h"
 #include "model/roi.h"
 
 namespace agrimap::preprocess {
 
-// Keeps the points inside the box and the horizontal range band of `roi` (points in the
-// ROI's frame, [m]). No single PCL filter combines a box with range limits.
+// Indices of the points inside the box and the horizontal range band of `roi` (points in
+// the ROI's frame, [m]), in input order. No single PCL filter combines a box with range limits.
+pcl::Indices crop_indices(const Cloud& in, const Roi& roi);
 Cloud crop_roi(const Cloud& in, const Roi& roi);
 
 // One centroid per occupied voxel of edge `leaf` [m] (pcl::VoxelGrid). Refuses, instead of
 // silently returning the input as PCL does, when the voxel count would overflow its indices.
 Expected<Cloud> voxel_downsample(const Cloud& in, double leaf);
+// The same centroids, each with the mean colour of its voxel's points (per channel, rounded
+// down: pcl::VoxelGrid's rule for PointXYZRGB) and the most frequent label (ties: smallest).
+// Instances are cleared: a centroid merges points of several plants into none of them.
+Expected<PointCloudFrame> voxel_downsample(const PointCloudFrame& in, double leaf);
 
-// Drops points whose mean distance to their `k` nearest neighbours exceeds the cloud's mean
-// by more than `std_ratio` standard deviations (pcl::StatisticalOutlierRemoval).
+// Indices of the points whose mean distance to their `k` nearest neighbours is within the
+// cloud's mean plus `std_ratio` standard deviations (pcl::StatisticalOutlierRemoval).
+pcl::Indices outlier_inliers(const Cloud& in, int k, double std_ratio);
 Cloud remove_outliers(const Cloud& in, int k, double std_ratio);
+
+// The frame reduced to the points `kept` (indices into its cloud, in output order), with
+// labels, instances and rgb selected alike; a vector that did not match the cloud is cleared.
+PointCloudFrame select_points(const PointCloudFrame& in, const pcl::Indices& kept);
 
 }  // namespace agrimap::preprocess

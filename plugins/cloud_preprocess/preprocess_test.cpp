@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <memory>
+
 namespace agrimap::preprocess {
 namespace {
 
@@ -62,6 +65,115 @@ TEST(Preprocess, OutlierRemovalDropsAnIsolatedPoint) {
   Cloud out = remove_outliers(c, 8, 1.0);
   EXPECT_LT(out.size(), c.size());
   for (const auto& p : out.points) EXPECT_LT(p.x, 2.0f);
+}
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+// The lattice as a frame whose colour, label and instance encode each point's lattice index,
+// so that any point can be checked against the colour it started with.
+Rgb colour_of(const PointXYZIRT& p) {
+  const auto cell = [](float v) {
+    return static_cast<std::uint8_t>(std::lround((v - 0.05f) * 10));
+  };
+  return {cell(p.x), static_cast<std::uint8_t>(100 + cell(p.y)),
+          static_cast<std::uint8_t>(200 + cell(p.z))};
+}
+PointCloudFrame coloured_lattice() {
+  PointCloudFrame f;
+  auto c = std::make_shared<Cloud>(lattice());
+  for (const auto& p : c->points) {
+    f.rgb.push_back(colour_of(p));
+    f.labels.push_back(colour_of(p)[0]);
+    f.instances.push_back(1000u + colour_of(p)[1]);
+  }
+  f.cloud = c;
+  return f;
+}
+
+TEST(Preprocess, CropKeepsEachSurvivorsColourLabelAndInstance) {
+  Roi roi;
+  roi.min_x = 0.3, roi.max_y = 0.5, roi.range_max = 1.0;
+  const PointCloudFrame in = coloured_lattice();
+  const PointCloudFrame out = select_points(in, crop_indices(*in.cloud, roi));
+  EXPECT_EQ(out.cloud->size(), crop_roi(*in.cloud, roi).size());
+  ASSERT_TRUE(out.has_rgb());
+  ASSERT_EQ(out.labels.size(), out.cloud->size());
+  ASSERT_EQ(out.instances.size(), out.cloud->size());
+  for (std::size_t i = 0; i < out.cloud->size(); ++i) {
+    const auto& p = (*out.cloud)[i];
+    EXPECT_EQ(out.rgb[i], colour_of(p)) << i;
+    EXPECT_EQ(out.labels[i], colour_of(p)[0]) << i;
+    EXPECT_EQ(out.instances[i], 1000u + colour_of(p)[1]) << i;
+  }
+}
+
+TEST(Preprocess, SelectionFollowsTheIndexOrderAndClearsMismatchedVectors) {
+  PointCloudFrame in = coloured_lattice();
+  in.labels.pop_back();  // stale: one entry short
+  const PointCloudFrame out = select_points(in, {999, 0, 555});
+  ASSERT_EQ(out.cloud->size(), 3u);
+  EXPECT_EQ(out.rgb, (std::vector<Rgb>{{9, 109, 209}, {0, 100, 200}, {5, 105, 205}}));
+  EXPECT_EQ(out.instances, (std::vector<std::uint32_t>{1109, 1100, 1105}));
+  EXPECT_TRUE(out.labels.empty()) << "a vector that did not match the cloud must be cleared";
+}
+
+TEST(Preprocess, VoxelGridGivesEachCentroidTheMeanColourOfItsVoxel) {
+  PointCloudFrame in = coloured_lattice();
+  // 2 x 2 x 2 points per voxel; blue gets +0..+7 inside a voxel so its mean is +3.5 -> 3.
+  for (std::size_t i = 0; i < in.cloud->size(); ++i) {
+    const auto& p = (*in.cloud)[i];
+    const int z = colour_of(p)[2] - 200;
+    const int bit = (colour_of(p)[0] % 2) + 2 * (colour_of(p)[1] % 2) + 4 * (z % 2);
+    in.rgb[i][2] = static_cast<std::uint8_t>(10 * (z / 2) + bit);
+  }
+  in.labels[1] = 1;  // point (0, 0, 1) votes 1: voxel (0, 0, 0) has five votes for 1
+  auto out = voxel_downsample(in, 0.2);
+  ASSERT_TRUE(out.ok()) << out.error();
+  ASSERT_EQ(out->cloud->size(), 125u);
+  ASSERT_TRUE(out->has_rgb());
+  ASSERT_EQ(out->labels.size(), 125u);
+  EXPECT_TRUE(out->instances.empty()) << "a centroid belongs to no single plant";
+  for (std::size_t i = 0; i < out->cloud->size(); ++i) {
+    const auto& p = (*out->cloud)[i];
+    // Centroids at 0.1, 0.3, ...: voxel index v holds lattice cells 2v and 2v + 1.
+    const auto v = [](float c) { return static_cast<int>(std::lround((c - 0.1f) / 0.2f)); };
+    // Mean of cells 2v and 2v + 1 is 2v + 0.5, rounded down by PCL to 2v.
+    const Rgb expected{static_cast<std::uint8_t>(2 * v(p.x)),
+                       static_cast<std::uint8_t>(100 + 2 * v(p.y)),
+                       static_cast<std::uint8_t>(10 * v(p.z) + 3)};
+    EXPECT_EQ(out->rgb[i], expected) << p.x << " " << p.y << " " << p.z;
+    const int label = v(p.x) == 0 && v(p.y) == 0 && v(p.z) == 0 ? 1 : 2 * v(p.x);
+    EXPECT_EQ(out->labels[i], label) << "majority, ties to the smaller label";
+  }
+  // Without colour or labels the frame path matches the plain cloud path.
+  PointCloudFrame plain;
+  plain.cloud = in.cloud;
+  plain.rgb.resize(3);  // stale
+  auto bare = voxel_downsample(plain, 0.2);
+  ASSERT_TRUE(bare.ok());
+  EXPECT_EQ(bare->cloud->size(), 125u);
+  EXPECT_TRUE(bare->rgb.empty());
+}
+
+TEST(Preprocess, OutlierRemovalDropsTheOutliersColourWithIt) {
+  PointCloudFrame in = coloured_lattice();
+  auto c = std::make_shared<Cloud>(*in.cloud);
+  PointXYZIRT far{};
+  far.x = 50, far.y = 50, far.z = 50;
+  c->push_back(far);
+  in.cloud = c;
+  in.rgb.push_back({255, 0, 255});
+  in.labels.push_back(250);
+  in.instances.push_back(9);
+  const PointCloudFrame out = select_points(in, outlier_inliers(*c, 8, 1.0));
+  ASSERT_LT(out.cloud->size(), c->size());
+  ASSERT_TRUE(out.has_rgb());
+  ASSERT_EQ(out.labels.size(), out.cloud->size());
+  for (std::size_t i = 0; i < out.cloud->size(); ++i) {
+    ASSERT_LT((*out.cloud)[i].x, 2.0f) << "the isolated point survived";
+    EXPECT_EQ(out.rgb[i], colour_of((*out.cloud)[i])) << i;
+    EXPECT_NE(out.instances[i], 9u);
+  }
 }
 
 }  // namespace
