@@ -23,6 +23,8 @@ Cloud crop_roi(const Cloud& in, const Roi& roi);
 Expected<Cloud> voxel_downsample(const Cloud& in, double leaf);
 // The same centroids, each with the mean colour of its voxel's points (per channel, rounded
 // down: pcl::VoxelGrid's rule for PointXYZRGB) and the most frequent label (ties: smallest).
+// Mean rather than one kept point's colour because the centroid is no input point either:
+// it stands for the whole voxel, and a PCD of PointXYZRGB downsampled by PCL matches it.
 // Instances are cleared: a centroid merges points of several plants into none of them.
 Expected<PointCloudFrame> voxel_downsample(const PointCloudFrame& in, double leaf);
 
