@@ -90,7 +90,7 @@ TEST(Degeneracy, LocalSlamInACorridorHasOnlyThePredictionAlongIt) {
     for (const auto& scan : scans) {
       up = add_scan(st, scan, track, o);
       st = up.state;
-      EXPECT_LT(up.weak_share, 0.01);
+      EXPECT_LT(scan_degeneracy(range_data_from_scan(scan, o).returns).weak_share, 0.01);
     }
     return up.pose.x;
   };

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <unordered_set>
 
-#include "degeneracy.h"
 #include "fast_correlative_matcher.h"
 #include "geometry2d.h"
 #include "score_field.h"
@@ -95,7 +94,6 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
   if (odom_now) next->last_odometry = odom_now;
 
   up.pose = predicted;
-  up.weak_share = scan_degeneracy(rd->returns).weak_share;
   if (!next->active.empty() && !pts->empty()) {
     const Submap& target = *next->submaps[static_cast<std::size_t>(next->active.front())];
     std::optional<ScoreField> field;
@@ -145,7 +143,7 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
       next->submaps.push_back(fresh);
       next->active.push_back(static_cast<int>(next->submaps.size()) - 1);
     }
-    Node node{scan.stamp, up.pose, rd, pts, {}, up.weak_share};
+    Node node{scan.stamp, up.pose, rd, pts, {}};
     std::vector<int> still_active;
     for (int i : next->active) {
       auto copy = std::make_shared<Submap>(*next->submaps[static_cast<std::size_t>(i)]);

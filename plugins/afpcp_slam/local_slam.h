@@ -32,7 +32,6 @@ struct Node {
   std::shared_ptr<const RangeData> range_data;                       // in the base frame
   std::shared_ptr<const std::vector<Eigen::Vector2d>> match_points;  // sparser, base frame
   std::vector<int> submaps;  // indices of the submaps it went into
-  double weak_share = 0.5;   // of its scan's translation constraint (degeneracy.h)
 };
 
 // The pose of every frame, with the last node at or before it.
@@ -82,11 +81,10 @@ struct LocalSlamOptions {
 // What add_scan did.
 struct LocalSlamUpdate {
   std::shared_ptr<const LocalSlamState> state;
-  Pose2 pose;               // T_local_base of this scan
-  bool inserted = false;    // the motion filter let it into the submaps
-  bool matched = false;     // matched against a submap
-  MatchResult match;        // of the Ceres matcher
-  double weak_share = 0.5;  // of the scan's translation constraint (degeneracy.h)
+  Pose2 pose;             // T_local_base of this scan
+  bool inserted = false;  // the motion filter let it into the submaps
+  bool matched = false;   // matched against a submap
+  MatchResult match;      // of the Ceres matcher
   bool odometry_used = false;
   std::vector<Eigen::Vector2d> returns_local;  // this scan's returns in the local frame [m]
 };

@@ -136,7 +136,9 @@ std::string run_global_slam(const Config& c, StepIO& io, Context& ctx) {
            std::to_string(state->submaps.size()) + " submaps, " + std::to_string(g.loop_closures) +
            " loop closures");
   std::vector<double> shares;
-  for (const auto& n : state->nodes) shares.push_back(n.weak_share);
+  for (const auto& n : state->nodes) {
+    shares.push_back(scan_degeneracy(n.range_data->returns).weak_share);
+  }
   if (const std::string w = degeneracy_warning(shares); !w.empty()) ctx.warn(w);
   io.output("trajectory", assemble_trajectory(*state, g));
   io.output("pose_graph", std::move(g));
