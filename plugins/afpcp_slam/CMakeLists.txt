@@ -8,7 +8,7 @@ agrimap_add_plugin(afpcp_slam
                   fast_correlative_matcher.cpp pose_graph.cpp pipelines.cpp score_field.cpp
                   degeneracy.cpp
   LIBS Ceres::ceres opencv_core opencv_imgproc
-  TESTS cloud_stages_test.cpp deskew_test.cpp matcher_test.cpp score_field_test.cpp pipelines_test.cpp pose_graph_test.cpp
+  TESTS cloud_stages_test.cpp deskew_test.cpp fast_correlative_matcher_test.cpp matcher_test.cpp score_field_test.cpp pipelines_test.cpp pose_graph_test.cpp
         degeneracy_test.cpp
         greenhouse_e2e_test.cpp)
 foreach(t afpcp_slam_greenhouse_e2e_test afpcp_slam_deskew_test)

@@ -108,12 +108,17 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
       const int cells = static_cast<int>(std::ceil(o.correlative.linear_window / o.resolution));
       const int depth =
           std::clamp(1 + static_cast<int>(std::ceil(std::log2(std::max(1, cells)))), 1, 8);
-      const PrecomputedGrids grids =
-          field ? PrecomputedGrids(*field, depth) : PrecomputedGrids(target.grid, depth);
-      const MatchResult r =
-          match_branch_and_bound(grids, *pts, predicted,
-                                 {o.correlative.linear_window, o.correlative.angular_window, 0.0,
-                                  o.correlative.translation_cost, o.correlative.rotation_cost});
+      const BranchAndBoundOptions window{o.correlative.linear_window, o.correlative.angular_window,
+                                         0.0, o.correlative.translation_cost,
+                                         o.correlative.rotation_cost};
+      std::optional<ScoreField> probabilities;
+      const ScoreField& scores =
+          field ? *field : probabilities.emplace(ScoreField::probability(target.grid));
+      // Levels only where this search can look, not over the whole submap, in storage kept
+      // from the previous scan of this thread (one search region's worth, until it ends).
+      thread_local PrecomputedGrids grids;
+      grids.assign(scores, depth, search_region(scores, *pts, predicted, window, depth));
+      const MatchResult r = match_branch_and_bound(grids, *pts, predicted, window);
       if (r.converged) initial = ceres_target = r.pose;
     } else if (o.online_correlative) {
       initial = (field ? match_correlative(*field, *pts, predicted, o.correlative)
