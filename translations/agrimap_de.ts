@@ -416,6 +416,10 @@
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
+    <message>
+        <source>Log (warnings %1, errors %2)</source>
+        <translation>Protokoll (Warnungen %1, Fehler %2)</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::MainWindow</name>

@@ -416,6 +416,10 @@
         <source>Log</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Log (warnings %1, errors %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::MainWindow</name>

@@ -415,6 +415,10 @@
         <source>Log</source>
         <translation>日志</translation>
     </message>
+    <message>
+        <source>Log (warnings %1, errors %2)</source>
+        <translation>日志（警告 %1，错误 %2）</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::MainWindow</name>

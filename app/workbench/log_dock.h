@@ -1,6 +1,9 @@
 // The Log dock: messages from the session's Context (any thread) and from the workbench.
+// Warnings are amber and errors red, and the dock's title counts them, so a warning such as
+// global SLAM's corridor (degeneracy) warning is not lost among the info lines of a run.
 #pragma once
 
+#include <QColor>
 #include <QDockWidget>
 
 class QPlainTextEdit;
@@ -17,10 +20,16 @@ class LogDock : public QDockWidget {
   void append(int level, const QString& source, const QString& message);
   void set_verbose(bool verbose) { verbose_ = verbose; }
   QString text() const;  // (tests)
+  int warnings() const { return warnings_; }
+  int errors() const { return errors_; }
+  QColor line_colour(int line) const;  // of the line's text (tests); invalid without it
 
  private:
+  QColor colour(int level) const;
+
   QPlainTextEdit* text_;
   bool verbose_ = false;
+  int warnings_ = 0, errors_ = 0;
 };
 
 }  // namespace agrimap::workbench

@@ -1,6 +1,7 @@
 #include "pipelines.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "cloud_stages.h"
 #include "degeneracy.h"
@@ -151,10 +152,11 @@ std::string run_map(const Config& c, StepIO& io, Context& ctx) {
   const auto& trajectory = io.require<Trajectory>("trajectory");
   OccupancyGrid map = assemble_map(*state, graph, c.map_resolution, c.map_hit_probability,
                                    c.map_miss_probability, ctx);
+  char path[32];
+  std::snprintf(path, sizeof path, "%.2f", trajectory.path_length());
   ctx.info(std::to_string(state->frames.size()) + " frames, " +
            std::to_string(graph.loop_closures) + " loop closures, optimiser " +
-           (graph.converged ? "converged" : "did not converge") + ", path " +
-           std::to_string(trajectory.path_length()) + " m");
+           (graph.converged ? "converged" : "did not converge") + ", path " + path + " m");
   io.output("map", std::move(map));
   return {};
 }

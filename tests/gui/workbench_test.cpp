@@ -91,6 +91,26 @@ class WorkbenchTest : public QObject {
     QVERIFY(window_->log_dock()->text().contains("field.pcd"));
   }
 
+  void log_warnings_stand_out_and_are_counted() {
+    workbench::LogDock dock;
+    const QColor plain = dock.palette().color(QPalette::Text);
+    dock.append(static_cast<int>(pipeline::LogLevel::kInfo), "global_slam", "909 nodes");
+    QCOMPARE(dock.windowTitle(), QString("Log"));
+    dock.append(static_cast<int>(pipeline::LogLevel::kWarning), "global_slam", "57 of 909 scans");
+    dock.append(static_cast<int>(pipeline::LogLevel::kInfo), "map", "path 81.2 m");
+    dock.append(static_cast<int>(pipeline::LogLevel::kError), "export", "disk full");
+    dock.append(static_cast<int>(pipeline::LogLevel::kDebug), "map", "hidden");
+    QCOMPARE(dock.text().count('\n'), 3);  // four lines, the debug one kept out
+    QVERIFY(dock.text().contains("57 of 909 scans"));
+    QCOMPARE(dock.line_colour(0), plain);
+    QCOMPARE(dock.line_colour(1), QColor(0xb2, 0x6a, 0x00));
+    QCOMPARE(dock.line_colour(2), plain);  // not amber: the colour does not run on
+    QCOMPARE(dock.line_colour(3), QColor(0xd3, 0x2f, 0x2f));
+    QCOMPARE(dock.warnings(), 1);
+    QCOMPARE(dock.errors(), 1);
+    QCOMPARE(dock.windowTitle(), QString("Log (warnings 1, errors 1)"));
+  }
+
   void parameter_panel_is_generated_from_the_table() {
     auto* dock = window_->pipeline_dock();
     QVERIFY(dock->select_pipeline("gui_test"));
