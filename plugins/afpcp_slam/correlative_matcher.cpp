@@ -21,10 +21,12 @@ double match_score(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2
 
 namespace {
 
-template <typename Grid>
+// Every candidate's sum is accumulated point by point (the points in their order, so the sums
+// are those of a loop over the points per candidate), reading each point's (2n+1)^2 block of
+// cells at once: the block stays in cache, the whole scan per candidate did not.
+template <typename Grid, typename At>
 MatchResult search(const Grid& grid, const std::vector<Eigen::Vector2d>& points,
-                   const Pose2& initial, const CorrelativeOptions& o,
-                   float (Grid::*at)(int, int) const) {
+                   const Pose2& initial, const CorrelativeOptions& o, At at) {
   MatchResult best;
   best.pose = initial;
   if (points.empty() || grid.empty()) return best;
@@ -32,21 +34,27 @@ MatchResult search(const Grid& grid, const std::vector<Eigen::Vector2d>& points,
   const double step = angular_search_step(r, points);
   const int n_angles = static_cast<int>(std::ceil(o.angular_window / step));
   const int n_cells = static_cast<int>(std::ceil(o.linear_window / r));
+  const int side = 2 * n_cells + 1;
   const double inv = 1.0 / static_cast<double>(points.size());
-  std::vector<Eigen::Vector2i> cells(points.size());
+  std::vector<double> sums(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));
   best.score = -1.0;
   for (int a = -n_angles; a <= n_angles; ++a) {
     const double dyaw = a * step;
     const Pose2 rotated{initial.x, initial.y, wrap_angle(initial.yaw + dyaw)};
-    for (std::size_t i = 0; i < points.size(); ++i)
-      cells[i] = grid.cell(transform(rotated, points[i]));
+    std::fill(sums.begin(), sums.end(), 0.0);
+    for (const auto& p : points) {
+      const Eigen::Vector2i c = grid.cell(transform(rotated, p));
+      double* sum = sums.data();
+      for (int dy = -n_cells; dy <= n_cells; ++dy) {
+        for (int dx = -n_cells; dx <= n_cells; ++dx) *sum++ += at(c.x() + dx, c.y() + dy);
+      }
+    }
+    const double* sum = sums.data();
     for (int dy = -n_cells; dy <= n_cells; ++dy) {
       for (int dx = -n_cells; dx <= n_cells; ++dx) {
-        double sum = 0.0;
-        for (const auto& c : cells) sum += (grid.*at)(c.x() + dx, c.y() + dy);
         const double penalty =
             std::hypot(dx * r, dy * r) * o.translation_cost + std::abs(dyaw) * o.rotation_cost;
-        const double score = sum * inv * std::exp(-penalty * penalty);
+        const double score = *sum++ * inv * std::exp(-penalty * penalty);
         if (score > best.score) {
           best.score = score;
           best.pose = Pose2{initial.x + dx * r, initial.y + dy * r, rotated.yaw};
@@ -63,12 +71,12 @@ MatchResult search(const Grid& grid, const std::vector<Eigen::Vector2d>& points,
 MatchResult match_correlative(const ProbabilityGrid& grid,
                               const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
                               const CorrelativeOptions& o) {
-  return search(grid, points, initial, o, &ProbabilityGrid::probability);
+  return search(grid, points, initial, o, [&](int x, int y) { return grid.probability(x, y); });
 }
 
 MatchResult match_correlative(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
                               const Pose2& initial, const CorrelativeOptions& o) {
-  return search(field, points, initial, o, &ScoreField::value);
+  return search(field, points, initial, o, [&](int x, int y) { return field.value(x, y); });
 }
 
 }  // namespace agrimap::afpcp
