@@ -2,7 +2,7 @@
 # The AF-PCP SLAM benchmark (issue 6): simulates the agrisim greenhouse scenes, runs AF-PCP,
 # the control group (cartographer2d) and the wheel odometry against ground truth, runs the real
 # 2D laser logs, times `agrimap-cli run` on one core, and writes docs/benchmarks/afpcp.md with
-# its map images in docs/benchmarks/img/. About 30 minutes on two cores (the scan-only Freiburg log alone ~16); not part of CI.
+# its map images in docs/benchmarks/img/. About 10 minutes on two cores (the real-data part ~9 of them, beside the rest); not part of CI.
 # Usage: scripts/bench-afpcp.sh [--quick]   (--quick: short scenes, a smoke run only)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

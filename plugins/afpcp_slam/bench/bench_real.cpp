@@ -69,8 +69,11 @@ std::string real_data_section(const BenchOptions& o) {
   md << "## (c) Real 2D laser data\n\n"
      << "`cartographer2d_scan` (the same local and global SLAM, no cloud stages). The CARMEN "
         "logs' corrected poses are the reference: they sit in the `reference_pose` stream, "
-        "which the pipeline does not read (its inputs are `scan` and the optional `odom`, and "
-        "these logs have no odometry). APE after SE(2) alignment [m].\n\n"
+        "which the pipeline does not read (its inputs are `scan` and the optional `odom`). "
+        "Their ODOM lines are not independent odometry: past the first seconds they follow "
+        "the corrected poses within 6 cm on average (Intel; Freiburg 6 cm, max 1.2 m) "
+        "without drifting, so these runs switch odometry off (`use_odometry` false) and are "
+        "scan-only. APE after SE(2) alignment [m].\n\n"
      << "| data | input | scans | poses | wall [s] | data [s] | APE RMSE | APE mean | APE max "
         "| map |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& r : runs) {
