@@ -12,7 +12,7 @@ PrecomputedGrids::PrecomputedGrids(const ProbabilityGrid& grid, int depth)
     : PrecomputedGrids(ScoreField::probability(grid), depth) {}
 
 PrecomputedGrids::PrecomputedGrids(const ScoreField& field, int depth)
-    : PrecomputedGrids(field, depth, {0, 0, field.width(), field.height()}) {}
+    : PrecomputedGrids(field, depth, field.cells()) {}
 
 PrecomputedGrids::PrecomputedGrids(const ScoreField& field, int depth, const CellBox& region) {
   assign(field, depth, region);
@@ -125,13 +125,12 @@ RotatedScans rotate_scans(double resolution, const std::vector<Eigen::Vector2d>&
   return out;
 }
 
-}  // namespace
-
-CellBox search_region(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
-                      const Pose2& initial, const BranchAndBoundOptions& o, int depth) {
+template <typename Lattice>
+CellBox region_of(const Lattice& lattice, const std::vector<Eigen::Vector2d>& points,
+                  const Pose2& initial, const BranchAndBoundOptions& o, int depth) {
   if (points.empty() || depth < 1) return {};
-  const RotatedScans rs = rotate_scans(field.resolution(), points, initial, o,
-                                       [&](const Eigen::Vector2d& p) { return field.cell(p); });
+  const RotatedScans rs = rotate_scans(lattice.resolution(), points, initial, o,
+                                       [&](const Eigen::Vector2d& p) { return lattice.cell(p); });
   Eigen::Vector2i lo = rs.cells.front().front(), hi = lo;
   for (const auto& scan : rs.cells) {
     for (const auto& c : scan) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
@@ -140,6 +139,18 @@ CellBox search_region(const ScoreField& field, const std::vector<Eigen::Vector2d
   // from its offset on.
   const int below = rs.n_cells, above = rs.n_cells + (1 << (depth - 1));
   return {lo.x() - below, lo.y() - below, hi.x() + above, hi.y() + above};
+}
+
+}  // namespace
+
+CellBox search_region(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
+                      const Pose2& initial, const BranchAndBoundOptions& o, int depth) {
+  return region_of(field, points, initial, o, depth);
+}
+
+CellBox search_region(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2d>& points,
+                      const Pose2& initial, const BranchAndBoundOptions& o, int depth) {
+  return region_of(grid, points, initial, o, depth);
 }
 
 MatchResult match_branch_and_bound(const PrecomputedGrids& grids,

@@ -20,11 +20,6 @@ struct BranchAndBoundOptions {
   double rotation_cost = 0.0;     // [1/rad]
 };
 
-// Cells [x0, x1) x [y0, y1) of a field.
-struct CellBox {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-};
-
 // Level k holds, at cell c, the maximum score over the 2^k x 2^k cells [c, c + 2^k):
 // an upper bound of the score of every translation a level-k candidate covers. The levels
 // may cover only a region of the field: local SLAM builds them for every scan, and on a
@@ -75,7 +70,10 @@ class PrecomputedGrids {
 
 // The field cells match_branch_and_bound(grids of `depth` levels, points, initial, options)
 // can read: build the grids over this region and the search is the same as over the field.
+// The same for a field still to be built from `grid` (same cell lattice).
 CellBox search_region(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
+                      const Pose2& initial, const BranchAndBoundOptions& options, int depth);
+CellBox search_region(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2d>& points,
                       const Pose2& initial, const BranchAndBoundOptions& options, int depth);
 
 // Best pose within the window by mean level-0 score * exp(-(|t| c_t + |yaw| c_r)^2), the

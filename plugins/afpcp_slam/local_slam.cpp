@@ -96,28 +96,38 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
   up.pose = predicted;
   if (!next->active.empty() && !pts->empty()) {
     const Submap& target = *next->submaps[static_cast<std::size_t>(next->active.front())];
+    // Wide windows (scan-only logs with keyframes ~1 m apart): the exact branch-and-bound
+    // search of the loop closer instead of the exhaustive one, and its result, not the poor
+    // prediction, is what the Ceres translation term holds on to.
+    const bool wide = o.online_correlative && o.correlative_branch_and_bound;
+    const int cells = static_cast<int>(std::ceil(o.correlative.linear_window / o.resolution));
+    const int depth =
+        std::clamp(1 + static_cast<int>(std::ceil(std::log2(std::max(1, cells)))), 1, 8);
+    const BranchAndBoundOptions window{o.correlative.linear_window, o.correlative.angular_window,
+                                       0.0, o.correlative.translation_cost,
+                                       o.correlative.rotation_cost};
+    // The cells that search can read; the likelihood field is built over them plus room for
+    // the Ceres refinement that follows (it starts at the search's result).
+    const CellBox region =
+        wide ? search_region(target.grid, *pts, predicted, window, depth) : CellBox{};
+    constexpr int kCeresRoom = 10;  // [cells]
+    const CellBox reach{region.x0 - kCeresRoom, region.y0 - kCeresRoom, region.x1 + kCeresRoom,
+                        region.y1 + kCeresRoom};
     std::optional<ScoreField> field;
-    if (o.likelihood_field)
-      field = ScoreField::likelihood(target.grid, o.likelihood_sigma, o.likelihood_unknown);
+    if (o.likelihood_field) {
+      field = ScoreField::likelihood(target.grid, o.likelihood_sigma, o.likelihood_unknown,
+                                     wide ? &reach : nullptr);
+    }
     Pose2 initial = predicted;
     Pose2 ceres_target = predicted;
-    if (o.online_correlative && o.correlative_branch_and_bound) {
-      // Wide windows (scan-only logs with keyframes ~1 m apart): the exact branch-and-bound
-      // search of the loop closer instead of the exhaustive one, and its result, not the poor
-      // prediction, is what the Ceres translation term holds on to.
-      const int cells = static_cast<int>(std::ceil(o.correlative.linear_window / o.resolution));
-      const int depth =
-          std::clamp(1 + static_cast<int>(std::ceil(std::log2(std::max(1, cells)))), 1, 8);
-      const BranchAndBoundOptions window{o.correlative.linear_window, o.correlative.angular_window,
-                                         0.0, o.correlative.translation_cost,
-                                         o.correlative.rotation_cost};
+    if (wide) {
       std::optional<ScoreField> probabilities;
       const ScoreField& scores =
           field ? *field : probabilities.emplace(ScoreField::probability(target.grid));
       // Levels only where this search can look, not over the whole submap, in storage kept
       // from the previous scan of this thread (one search region's worth, until it ends).
       thread_local PrecomputedGrids grids;
-      grids.assign(scores, depth, search_region(scores, *pts, predicted, window, depth));
+      grids.assign(scores, depth, region);
       const MatchResult r = match_branch_and_bound(grids, *pts, predicted, window);
       if (r.converged) initial = ceres_target = r.pose;
     } else if (o.online_correlative) {

@@ -18,6 +18,11 @@
 
 namespace agrimap::afpcp {
 
+// Cells [x0, x1) x [y0, y1) of a grid.
+struct CellBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 class ScoreField {
  public:
   // Probability scores: the cell's probability, unknown and outside cells kMinProbability.
@@ -28,27 +33,34 @@ class ScoreField {
   // point that falls into space the submap has seen through then scores less than one that
   // falls into space not seen yet: this is what stops a scan being pulled back into the
   // mapped area when its new part has nothing to match.
+  // With `region`, only the grid's cells inside it are computed (a scan-to-submap search
+  // reads no others) and the rest read as the outside value; the distances are measured over
+  // the region widened by the 4 sigma cut, so the values inside it are those of the whole field.
   static ScoreField likelihood(const ProbabilityGrid& grid, double sigma,
-                               double unknown_score = 0.0);
+                               double unknown_score = 0.0, const CellBox* region = nullptr);
 
   double resolution() const { return resolution_; }
   const Eigen::Vector2d& origin() const { return origin_; }
+  // The cells that hold values, in the grid's cell coordinates (the whole grid unless the
+  // field was built over a region), and their count along x and y.
+  CellBox cells() const { return {x0_, y0_, x0_ + width_, y0_ + height_}; }
   int width() const { return width_; }
   int height() const { return height_; }
-  bool empty() const { return width_ == 0; }
+  bool empty() const { return width_ == 0 || height_ == 0; }
   Eigen::Vector2i cell(const Eigen::Vector2d& p) const;
   float outside() const { return outside_; }
   float value(int cx, int cy) const {
-    if (cx < 0 || cy < 0 || cx >= width_ || cy >= height_) return outside_;
-    return values_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) +
-                   static_cast<std::size_t>(cx)];
+    const int x = cx - x0_, y = cy - y0_;
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return outside_;
+    return values_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                   static_cast<std::size_t>(x)];
   }
 
  private:
-  explicit ScoreField(const ProbabilityGrid& grid);
+  ScoreField(const ProbabilityGrid& grid, const CellBox& cells);
   double resolution_;
   Eigen::Vector2d origin_;
-  int width_, height_;
+  int x0_, y0_, width_, height_;
   float outside_ = 0.0f;
   std::vector<float> values_;
 };

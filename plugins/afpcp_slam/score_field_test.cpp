@@ -54,6 +54,36 @@ TEST(ScoreField, LikelihoodFallsWithDistanceToOccupiedAndSeparatesFreeFromUnknow
   EXPECT_FLOAT_EQ(p.value(-100, -100), kMinProbability);
 }
 
+// Local SLAM builds the field only over what its search and refinement can read: there it
+// must equal the whole field (the distances reach beyond the region), elsewhere it reads as
+// the outside value.
+TEST(ScoreField, LikelihoodOverARegionEqualsTheWholeFieldInsideIt) {
+  const LocalSlamOptions o;
+  const ProbabilityGrid grid = one_scan_submap(o);
+  const ScoreField whole = ScoreField::likelihood(grid, 0.05, 0.3);
+  // The region ends 2 cells short of the pillar's face at x = 1.25 m (so some of its values
+  // depend on a wall outside it) and runs past the grid's top edge.
+  const Eigen::Vector2i c = grid.cell({1.2, 1.5});
+  const CellBox region{c.x() - 30, c.y() - 12, c.x(), c.y() + 400};
+  const ScoreField part = ScoreField::likelihood(grid, 0.05, 0.3, &region);
+  const CellBox held = part.cells();
+  EXPECT_EQ(held.x0, region.x0);
+  EXPECT_EQ(held.y1, grid.height());  // clipped to the grid
+  int walls = 0;
+  for (int y = held.y0 - 5; y < held.y1 + 5; ++y) {
+    for (int x = held.x0 - 5; x < held.x1 + 5; ++x) {
+      const bool inside = x >= held.x0 && x < held.x1 && y >= held.y0 && y < held.y1;
+      ASSERT_FLOAT_EQ(part.value(x, y), inside ? whole.value(x, y) : part.outside())
+          << x << " " << y;
+      walls += inside && whole.value(x, y) == 1.0f ? 1 : 0;
+    }
+  }
+  EXPECT_GT(walls, 5);                                // the room's top wall
+  EXPECT_GT(part.value(region.x1 - 1, c.y()), 0.1f);  // near the pillar outside the region
+  const CellBox nowhere{-50, -50, -40, -40};
+  EXPECT_TRUE(ScoreField::likelihood(grid, 0.05, 0.3, &nowhere).empty());
+}
+
 TEST(ScoreField, BranchAndBoundWithAPriorEqualsTheExhaustiveSearch) {
   const LocalSlamOptions o;
   const ScoreField f = ScoreField::likelihood(one_scan_submap(o), 0.05, 0.3);
