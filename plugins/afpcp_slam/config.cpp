@@ -114,13 +114,28 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
                local},
               &Config::match_score, "probability", {"probability", "likelihood"});
   t->add_double(spec("likelihood_sigma", "Likelihood sigma", 0.001, 1.0, "m",
-                     "Standard deviation of the likelihood field around occupied cells.", local),
+                     "Standard deviation of the likelihood field around occupied cells. About "
+                     "the gap between neighbouring beams 9 m away (0.15 m for 1 deg beams, "
+                     "0.075 m for 0.5 deg): a wall seen at a glancing angle is a row of "
+                     "isolated hits, and a narrower field leaves the gaps scoring nothing.",
+                     local),
                 &Config::likelihood_sigma, 0.05);
   t->add_double(spec("likelihood_unknown", "Likelihood unknown score", 0.0, 1.0, "",
                      "Score of a point in space the submap has not seen as free (free space "
                      "scores 0): keeps scans from being pulled back into the mapped area.",
                      local),
                 &Config::likelihood_unknown, 0.3);
+  t->add_double(spec("csm_conflict_share", "Beam conflict share", 0.0, 1.0, "",
+                     "With branch and bound: when more than this share of a matched scan's "
+                     "beams would pass through walls of the submap, search for other poses and "
+                     "keep the one with the best score times free share; 1 turns it off.",
+                     local),
+                &Config::csm_conflict_share, 0.4);
+  t->add_int(spec("csm_conflict_alternatives", "Conflict alternatives", 0, 8, "",
+                  "How many other poses that search tries (each outside 0.3 m / 10 deg of the "
+                  "ones before).",
+                  local),
+             &Config::csm_conflict_alternatives, 2);
   t->add_double(spec("csm_linear_window", "CSM linear window", 0.0, 5.0, "m",
                      "Half size of the correlative search in x and y.", local),
                 &Config::csm_linear_window, 0.1);

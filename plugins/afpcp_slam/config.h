@@ -40,6 +40,8 @@ struct Config {
   std::string match_score;          // "probability" (Cartographer) or "likelihood" field
   double likelihood_sigma;          // [m] of the likelihood field
   double likelihood_unknown;        // its score in space not seen as free
+  double csm_conflict_share;        // beams through walls that trigger another search
+  int csm_conflict_alternatives;    // poses that search tries
   double csm_linear_window;         // [m] +- search in x and y
   double csm_angular_window;        // [deg] +- search in yaw
   double csm_translation_cost;      // score penalty per m of offset from the prediction

@@ -155,7 +155,7 @@ CellBox search_region(const ProbabilityGrid& grid, const std::vector<Eigen::Vect
 
 MatchResult match_branch_and_bound(const PrecomputedGrids& grids,
                                    const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
-                                   const BranchAndBoundOptions& o) {
+                                   const BranchAndBoundOptions& o, const Exclusion* excluded) {
   MatchResult best;
   best.pose = initial;
   if (points.empty() || grids.empty() || grids.depth() < 1) return best;
@@ -197,6 +197,15 @@ MatchResult match_branch_and_bound(const PrecomputedGrids& grids,
       }
     }
   }
+  auto allowed = [&](const Candidate& c) {
+    if (!excluded) return true;
+    const double x = initial.x + c.dx * r, y = initial.y + c.dy * r;
+    const double yaw = yaws[static_cast<std::size_t>(c.angle)];
+    return std::none_of(excluded->poses.begin(), excluded->poses.end(), [&](const Pose2& e) {
+      return std::hypot(x - e.x, y - e.y) < excluded->radius &&
+             std::abs(angle_difference(yaw, e.yaw)) < excluded->angle;
+    });
+  };
   double best_score = o.min_score;
   bool found = false;
   Candidate winner{};
@@ -207,6 +216,7 @@ MatchResult match_branch_and_bound(const PrecomputedGrids& grids,
     for (const Candidate& c : cands) {
       if (c.score <= best_score) break;  // sorted: no later candidate can win either
       if (k == 0) {
+        if (!allowed(c)) continue;
         best_score = c.score, winner = c, found = true;
         continue;
       }

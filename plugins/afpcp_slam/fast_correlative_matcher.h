@@ -76,11 +76,23 @@ CellBox search_region(const ScoreField& field, const std::vector<Eigen::Vector2d
 CellBox search_region(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2d>& points,
                       const Pose2& initial, const BranchAndBoundOptions& options, int depth);
 
+// Neighbourhoods a search must not return: the poses within `radius` [m] and `angle` [rad]
+// of any of `poses`. Local SLAM asks for the best pose elsewhere when the first one sends the
+// scan's beams through the submap's walls.
+struct Exclusion {
+  std::vector<Pose2> poses;
+  double radius = 0.3;  // [m]
+  double angle = 0.17;  // [rad]
+};
+
 // Best pose within the window by mean level-0 score * exp(-(|t| c_t + |yaw| c_r)^2), the
 // exhaustive search's criterion; converged = false when none reaches min_score. Exact: the
 // bound of a candidate is its level's max score times the penalty of its nearest offset.
+// With `excluded`, the best pose outside those neighbourhoods (still exact: an excluded
+// candidate is skipped only where it would have won, bounds are unchanged).
 MatchResult match_branch_and_bound(const PrecomputedGrids& grids,
                                    const std::vector<Eigen::Vector2d>& points, const Pose2& initial,
-                                   const BranchAndBoundOptions& options);
+                                   const BranchAndBoundOptions& options,
+                                   const Exclusion* excluded = nullptr);
 
 }  // namespace agrimap::afpcp

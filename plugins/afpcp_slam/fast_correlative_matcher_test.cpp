@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry2d.h"
 #include "local_slam.h"
 #include "test_scenes.h"
 
@@ -90,6 +91,38 @@ TEST(PrecomputedGrids, SearchOverItsRegionEqualsTheSearchOverTheWholeField) {
   const ScoreField empty = ScoreField::probability(ProbabilityGrid(0.05));
   EXPECT_FALSE(
       match_branch_and_bound(PrecomputedGrids(empty, 3), points, {}, {0.2, 0.1, 0.0}).converged);
+}
+
+// An exclusion returns the best pose outside the excluded neighbourhoods: never inside one,
+// never better than the unrestricted best, at least as good as any allowed pose we try.
+TEST(BranchAndBound, ExclusionReturnsTheBestPoseOutsideTheExcludedNeighbourhoods) {
+  const ScoreField f = room_field();
+  const LocalSlamOptions o;
+  const auto points = voxel_filter(
+      range_data_from_scan(testing::scan_of_room({0.2, -0.1, 3 * kDeg}, 1.0), o).returns, 0.1);
+  const BranchAndBoundOptions w{1.0, 10 * kDeg, 0.0};
+  const PrecomputedGrids grids(f, 6);
+  const MatchResult first = match_branch_and_bound(grids, points, {}, w);
+  ASSERT_TRUE(first.converged);
+  EXPECT_NEAR(first.pose.x, 0.2, 0.05);
+  EXPECT_NEAR(first.pose.y, -0.1, 0.05);
+  const Exclusion excluded{{first.pose}, 0.3, 0.17};
+  const MatchResult second = match_branch_and_bound(grids, points, {}, w, &excluded);
+  ASSERT_TRUE(second.converged);
+  const bool inside = distance(second.pose, first.pose) < 0.3 &&
+                      std::abs(angle_difference(second.pose.yaw, first.pose.yaw)) < 0.17;
+  EXPECT_FALSE(inside);
+  EXPECT_LE(second.score, first.score);
+  EXPECT_LT(second.score, first.score - 0.05);  // the room has one right answer
+  // Allowed lattice poses just outside the neighbourhood score no more than the answer.
+  for (const Eigen::Vector2d& d : {Eigen::Vector2d(0.35, 0.0), Eigen::Vector2d(-0.35, 0.0),
+                                   Eigen::Vector2d(0.0, 0.35), Eigen::Vector2d(0.0, -0.35)}) {
+    const Pose2 allowed{first.pose.x + d.x(), first.pose.y + d.y(), first.pose.yaw};
+    EXPECT_GE(second.score + 1e-9, field_score(f, points, allowed)) << d.transpose();
+  }
+  // Excluding the whole window leaves nothing.
+  const Exclusion all{{first.pose}, 10.0, M_PI};
+  EXPECT_FALSE(match_branch_and_bound(grids, points, {}, w, &all).converged);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "fast_correlative_matcher.h"
+#include "free_space.h"
 #include "geometry2d.h"
 #include "score_field.h"
 
@@ -12,6 +13,7 @@ namespace agrimap::afpcp {
 namespace {
 
 constexpr std::size_t kMaxMatchPoints = 400;  // matching cost bound (Cartographer: adaptive)
+constexpr double kConflictMargin = 3.0;       // [cells] a return may sit behind its wall
 
 // Coarser voxels until at most kMaxMatchPoints remain.
 std::vector<Eigen::Vector2d> match_points_of(const std::vector<Eigen::Vector2d>& returns,
@@ -21,6 +23,40 @@ std::vector<Eigen::Vector2d> match_points_of(const std::vector<Eigen::Vector2d>&
   while (out.size() > kMaxMatchPoints && size < 2.0) {
     size *= 1.5;
     out = voxel_filter(returns, size);
+  }
+  return out;
+}
+
+// `first` (the refined branch-and-bound match), or when it sends more than conflict_share of
+// the scan's beams through the submap's walls, the best by score * (1 - share) of it and up
+// to conflict_alternatives poses searched outside the neighbourhoods of those before.
+struct Checked {
+  MatchResult match;
+  double first_share = 0.0;  // of the first match's beams crossing walls
+  bool replaced = false;     // another pose won
+};
+
+template <typename Refine>
+Checked free_space_consistent(const MatchResult& first, const Pose2& first_search,
+                              const PrecomputedGrids& grids, const RangeData& rd,
+                              const std::vector<Eigen::Vector2d>& pts, const ProbabilityGrid& grid,
+                              const Pose2& predicted, const BranchAndBoundOptions& window,
+                              const LocalSlamOptions& o, const Refine& refine) {
+  const double margin = kConflictMargin * grid.resolution();
+  const double share = beam_conflict_share(grid, rd.returns, first.pose, margin);
+  Checked out{first, share, false};
+  if (share <= o.conflict_share) return out;
+  double best_value = first.score * (1.0 - share);
+  Exclusion excluded{{first_search, first.pose}};
+  for (int i = 0; i < o.conflict_alternatives; ++i) {
+    const MatchResult other = match_branch_and_bound(grids, pts, predicted, window, &excluded);
+    if (!other.converged) break;
+    const MatchResult refined = refine(other.pose);
+    const double value =
+        refined.score * (1.0 - beam_conflict_share(grid, rd.returns, refined.pose, margin));
+    if (value > best_value) out.match = refined, out.replaced = true, best_value = value;
+    excluded.poses.push_back(other.pose);
+    excluded.poses.push_back(refined.pose);
   }
   return out;
 }
@@ -118,8 +154,10 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
       field = ScoreField::likelihood(target.grid, o.likelihood_sigma, o.likelihood_unknown,
                                      wide ? &reach : nullptr);
     }
-    Pose2 initial = predicted;
-    Pose2 ceres_target = predicted;
+    auto refine = [&](const Pose2& ceres_target, const Pose2& initial) {
+      return field ? match_ceres(*field, *pts, ceres_target, initial, o.ceres)
+                   : match_ceres(target.grid, *pts, ceres_target, initial, o.ceres);
+    };
     if (wide) {
       std::optional<ScoreField> probabilities;
       const ScoreField& scores =
@@ -129,14 +167,25 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
       thread_local PrecomputedGrids grids;
       grids.assign(scores, depth, region);
       const MatchResult r = match_branch_and_bound(grids, *pts, predicted, window);
-      if (r.converged) initial = ceres_target = r.pose;
-    } else if (o.online_correlative) {
-      initial = (field ? match_correlative(*field, *pts, predicted, o.correlative)
+      if (r.converged) {
+        const Checked c = free_space_consistent(refine(r.pose, r.pose), r.pose, grids, *rd, *pts,
+                                                target.grid, predicted, window, o,
+                                                [&](const Pose2& p) { return refine(p, p); });
+        up.match = c.match;
+        up.conflict_share = c.first_share;
+        up.conflict_replaced = c.replaced;
+      } else {
+        up.match = refine(predicted, predicted);
+      }
+    } else {
+      const Pose2 initial =
+          !o.online_correlative
+              ? predicted
+              : (field ? match_correlative(*field, *pts, predicted, o.correlative)
                        : match_correlative(target.grid, *pts, predicted, o.correlative))
                     .pose;
+      up.match = refine(predicted, initial);
     }
-    up.match = field ? match_ceres(*field, *pts, ceres_target, initial, o.ceres)
-                     : match_ceres(target.grid, *pts, ceres_target, initial, o.ceres);
     up.pose = up.match.pose;
     up.matched = true;
     next->last_score = up.match.score;

@@ -71,6 +71,11 @@ struct LocalSlamOptions {
   bool likelihood_field = false;    // match on the submap's likelihood field (score_field.h)
   double likelihood_sigma = 0.05;   // [m]
   double likelihood_unknown = 0.3;  // score of a point in a cell not known to be free
+  // Branch and bound only: when more than conflict_share of the matched scan's beams cross
+  // occupied cells of the submap (free_space.h), up to conflict_alternatives other poses are
+  // searched and the best score * (1 - share) is kept; a share of 1 or more turns it off.
+  double conflict_share = 0.4;
+  int conflict_alternatives = 2;
   CorrelativeOptions correlative;
   CeresMatchOptions ceres;
   double motion_filter_distance = 0.2;  // [m]
@@ -86,6 +91,8 @@ struct LocalSlamUpdate {
   bool matched = false;   // matched against a submap
   MatchResult match;      // of the Ceres matcher
   bool odometry_used = false;
+  double conflict_share = 0.0;     // beams of the first branch-and-bound match crossing walls
+  bool conflict_replaced = false;  // the beam-conflict check kept another pose
   std::vector<Eigen::Vector2d> returns_local;  // this scan's returns in the local frame [m]
 };
 

@@ -102,6 +102,11 @@ std::string run_local_slam(const Config& c, StepIO& io, Context& ctx) {
   if (up.matched && !up.match.converged && up.match.iterations >= c.ceres_iterations) {
     ctx.debug("Ceres scan matcher stopped at its iteration limit");
   }
+  if (up.conflict_replaced) {
+    ctx.info("beam-conflict check: the first match sent " +
+             std::to_string(static_cast<int>(std::lround(100.0 * up.conflict_share))) +
+             " % of the scan's beams through walls; another pose kept");
+  }
   if (up.matched && up.match.score < 0.2) {
     ctx.warn("weak scan match (score " + std::to_string(up.match.score) + ")");
   }
@@ -252,6 +257,24 @@ std::shared_ptr<const pipeline::PipelineDef> make_cloud_pipeline(Variant v) {
 
 }  // namespace
 
+pipeline::ParamValues scan_only_keyframe_params(double range_max, double sigma,
+                                                double angular_window) {
+  return {{"use_odometry", false},
+          {"csm_branch_and_bound", true},
+          {"match_score", std::string("likelihood")},
+          {"likelihood_sigma", sigma},
+          {"csm_conflict_share", 0.4},
+          {"csm_linear_window", 1.5},
+          {"csm_angular_window", angular_window},
+          {"range_max", range_max},
+          {"scans_per_submap", 20},
+          {"loop_rounds", 5},
+          {"loop_linear_window", 4.0},
+          {"loop_angular_window", 30.0},
+          {"loop_max_distance", 15.0},
+          {"loop_huber_scale", 3.0}};
+}
+
 LocalSlamOptions local_options(const Config& c) {
   LocalSlamOptions o;
   o.resolution = c.resolution;
@@ -268,6 +291,8 @@ LocalSlamOptions local_options(const Config& c) {
   o.likelihood_field = c.match_score == "likelihood";
   o.likelihood_sigma = c.likelihood_sigma;
   o.likelihood_unknown = c.likelihood_unknown;
+  o.conflict_share = c.csm_conflict_share;
+  o.conflict_alternatives = c.csm_conflict_alternatives;
   o.correlative = {c.csm_linear_window, c.csm_angular_window * kDegree, c.csm_translation_cost,
                    c.csm_rotation_cost};
   o.ceres = {c.ceres_occupied_weight, c.ceres_translation_weight, c.ceres_rotation_weight,

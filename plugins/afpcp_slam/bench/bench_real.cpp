@@ -23,25 +23,6 @@ std::string fmt(const char* f, double v) {
 
 void log(const std::string& s) { std::cerr << "afpcp_bench: " << s << std::endl; }
 
-// Scan-only settings for logs whose keyframes are ~0.7-1 m and ~20-30 deg apart: no odometry
-// (constant-velocity prediction), a 1.5 m / 45 deg real-time window searched by branch and
-// bound on the submap's likelihood field, smaller submaps, and loop closure searched in five
-// rounds from the optimised poses with a 4 m / 30 deg window.
-pipeline::ParamValues scan_only(double range_max) {
-  return {{"use_odometry", false},
-          {"csm_branch_and_bound", true},
-          {"match_score", std::string("likelihood")},
-          {"csm_linear_window", 1.5},
-          {"csm_angular_window", 45.0},
-          {"range_max", range_max},
-          {"scans_per_submap", 20},
-          {"loop_rounds", 5},
-          {"loop_linear_window", 4.0},
-          {"loop_angular_window", 30.0},
-          {"loop_max_distance", 15.0},
-          {"loop_huber_scale", 100.0}};
-}
-
 struct RealRun {
   const char* name;
   const char* file;  // under the data folder
@@ -54,10 +35,15 @@ struct RealRun {
 
 std::string real_data_section(const BenchOptions& o) {
   const RealRun runs[] = {
-      {"intel", "laser2d/carmen/intel-corrected.log.gz", scan_only(30.0), "reference_pose",
-       "CARMEN, scan-only, likelihood field, B&B 1.5 m / 45°, range 30 m"},
-      {"freiburg_campus", "laser2d/carmen/freiburg-campus-corrected.log.gz", scan_only(50.0),
-       "reference_pose", "CARMEN, scan-only, likelihood field, B&B 1.5 m / 45°, range 50 m"},
+      {"intel", "laser2d/carmen/intel-corrected.log.gz",
+       scan_only_keyframe_params(30.0, 0.15, 45.0), "reference_pose",
+       "CARMEN, scan-only, likelihood σ 0.15 m, B&B 1.5 m / 45°, range 30 m"},
+      {"freiburg_campus", "laser2d/carmen/freiburg-campus-corrected.log.gz",
+       scan_only_keyframe_params(50.0, 0.075, 45.0), "reference_pose",
+       "CARMEN, scan-only, likelihood σ 0.075 m, B&B 1.5 m / 45°, range 50 m"},
+      {"csail", "laser2d/carmen/csail-corrected.log.gz",
+       scan_only_keyframe_params(30.0, 0.075, 90.0), "reference_pose",
+       "CARMEN, scan-only, likelihood σ 0.075 m, B&B 1.5 m / 90°, range 30 m"},
       {"breezyslam_exp1", "laser2d/breezyslam/exp1.dat", {}, nullptr, "wheel odometry"},
       {"ccny",
        "bags/ccny_laser_scan_matcher_demo.bag",
