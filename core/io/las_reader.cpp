@@ -192,11 +192,14 @@ Expected<LasData> read_las(const std::string& path, const LasHeader& hd) {
   if (is_laz_name(path)) return Error{laz_message(path)};
   std::error_code ec;
   const auto file_size = std::filesystem::file_size(path, ec);
-  const std::uint64_t needed = hd.point_offset + hd.point_count * hd.record_length;
-  if (ec || file_size < needed) {
+  // The points the file can hold, compared without forming point_count * record_length (a
+  // 64-bit LAS 1.4 count can overflow it and pass a byte comparison).
+  const std::uint64_t room = ec || file_size < hd.point_offset ? 0 : file_size - hd.point_offset;
+  if (ec || hd.record_length == 0 || hd.point_count > room / hd.record_length) {
     return Error{path + ": truncated: the header promises " + std::to_string(hd.point_count) +
-                 " points (" + std::to_string(needed) + " bytes), the file has " +
-                 std::to_string(file_size) + " bytes"};
+                 " points of " + std::to_string(hd.record_length) + " bytes after byte " +
+                 std::to_string(hd.point_offset) + ", the file has " + std::to_string(file_size) +
+                 " bytes"};
   }
   LasData out;
   out.header = hd;
@@ -216,10 +219,13 @@ Expected<LasData> read_las(const std::string& path, const LasHeader& hd) {
   cloud->resize(n);
   std::ifstream in(path, std::ios::binary);
   in.seekg(hd.point_offset);
-  constexpr std::size_t kChunk = 65536;
-  std::vector<char> buf(kChunk * hd.record_length);
-  for (std::size_t first = 0; first < n; first += kChunk) {
-    const std::size_t m = std::min(kChunk, n - first);
+  // Up to 4 MB of records at a time (a record may be 64 KB long: extra bytes).
+  constexpr std::size_t kBufferBytes = std::size_t{1} << 22;
+  const std::size_t chunk =
+      std::max<std::size_t>(1, std::min<std::size_t>(n, kBufferBytes / hd.record_length));
+  std::vector<char> buf(chunk * hd.record_length);
+  for (std::size_t first = 0; first < n; first += chunk) {
+    const std::size_t m = std::min(chunk, n - first);
     in.read(buf.data(), static_cast<std::streamsize>(m * hd.record_length));
     if (static_cast<std::size_t>(in.gcount()) != m * hd.record_length) {
       return Error{path + ": read error at point " + std::to_string(first)};

@@ -247,6 +247,37 @@ std::string descriptor(const std::string& name, std::uint8_t type, std::uint8_t 
   return d;
 }
 
+// Found by the LAS fuzzer: a 64 KB record once sized the read buffer at 65536 records (3 GB),
+// and a LAS 1.4 count times the record length could overflow past the size check.
+TEST(Las, LongRecordsAndHugeCountsNeitherExhaustMemoryNorPassTheSizeCheck) {
+  const std::string dir = test::temp_dir("las_big");
+  auto put = [](std::string& s, std::size_t at, auto v) { std::memcpy(&s[at], &v, sizeof(v)); };
+  std::vector<std::string> points(2, std::string(60000, '\0'));
+  put(points[0], 0, std::int32_t{150});  // x = 1.5 m
+  put(points[1], 0, std::int32_t{-250});
+  auto d = read_las(test::write_bytes(dir + "/long.las", las_file({}, 60000 - 20, points)));
+  ASSERT_TRUE(d.ok()) << d.error();
+  ASSERT_EQ(d->frame.cloud->size(), 2u);
+  EXPECT_NEAR((*d->frame.cloud)[1].x - (*d->frame.cloud)[0].x, -4.0, 1e-6);
+  // LAS 1.4 header promising 2^62 points of 20 bytes (2^62 * 20 wraps to 0 in 64 bits).
+  std::string h(375, '\0');
+  std::memcpy(&h[0], "LASF", 4);
+  h[24] = 1;
+  h[25] = 4;
+  put(h, 94, std::uint16_t{375});
+  put(h, 96, std::uint32_t{375});
+  put(h, 105, std::uint16_t{20});
+  for (int k = 0; k < 3; ++k) put(h, 131 + 8 * k, 0.01);
+  put(h, 247, std::uint64_t{1} << 62);
+  const auto path = test::write_bytes(dir + "/huge.las", h + std::string(40, '\0'));
+  auto e = read_las(path);
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error().find(path + ": truncated: the header promises 4611686018427387904 points"),
+            std::string::npos)
+      << e.error();
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Las, WktVlrAndExtraBytes) {
   // Extra bytes: uint16 height (scale 0.01, offset 1, no-data 65535), then float64 tree_id.
   const std::string eb = descriptor("height", 3, 0x01 | 0x08 | 0x10, 0.01, 1.0, 65535) +
