@@ -27,21 +27,23 @@ std::vector<Eigen::Vector2d> match_points_of(const std::vector<Eigen::Vector2d>&
   return out;
 }
 
-// `first` (the refined branch-and-bound match), or when it sends more than conflict_share of
-// the scan's beams through the submap's walls, the best by score * (1 - share) of it and up
-// to conflict_alternatives poses searched outside the neighbourhoods of those before.
+// What the beam-conflict check kept.
 struct Checked {
   MatchResult match;
   double first_share = 0.0;  // of the first match's beams crossing walls
   bool replaced = false;     // another pose won
 };
 
+// `first` (the refined branch-and-bound match), or when it sends more than conflict_share of
+// the scan's beams through the submap's walls, the best by score * (1 - share) of it and up
+// to conflict_alternatives poses searched outside the neighbourhoods of those before.
 template <typename Refine>
 Checked free_space_consistent(const MatchResult& first, const Pose2& first_search,
                               const PrecomputedGrids& grids, const RangeData& rd,
                               const std::vector<Eigen::Vector2d>& pts, const ProbabilityGrid& grid,
                               const Pose2& predicted, const BranchAndBoundOptions& window,
                               const LocalSlamOptions& o, const Refine& refine) {
+  if (o.conflict_share >= 1.0) return {first, 0.0, false};  // off: no ray walk per scan
   const double margin = kConflictMargin * grid.resolution();
   const double share = beam_conflict_share(grid, rd.returns, first.pose, margin);
   Checked out{first, share, false};
