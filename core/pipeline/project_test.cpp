@@ -11,16 +11,16 @@ namespace agrimap::pipeline {
 namespace {
 
 struct Cfg {
-  double voxel;
+  double voxel = 0.1;  // [m]
   Roi roi;
 };
 
 std::shared_ptr<const PipelineDef> def() {
   auto t = std::make_shared<ParamTable<Cfg>>();
-  t->add_double({"voxel", "Voxel", {}, {}, 0.0, 1.0, "m", "", {}, {"s"}}, &Cfg::voxel, 0.1);
-  t->add_roi({"roi", "ROI", {}, {}, {}, {}, "m", "", {}, {"s"}}, &Cfg::roi, Roi{});
+  t->param("voxel", "Voxel").range(0.0, 1.0).unit("m").bind(&Cfg::voxel);
+  t->param("roi", "ROI").unit("m").bind(&Cfg::roi);
   PipelineBuilder<Cfg> b("p", "P", t);
-  b.step({"s", "S"}, [](const Cfg&, StepIO&, Context&) { return std::string(); });
+  b.step(StepDef::per_frame("s", "S"), [](const Cfg&, StepIO&, Context&) { return Status(); });
   return b.build();
 }
 

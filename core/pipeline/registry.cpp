@@ -80,6 +80,14 @@ bool PluginRegistry::load_file(const std::string& path) {
     dlclose(h);
     return false;
   }
+  for (const auto& p : plugin->pipelines()) {
+    if (!p->declaration_errors.empty()) {
+      failures_.push_back({path, "pipeline '" + p->id + "': " + p->declaration_errors.front()});
+      plugin.reset();
+      dlclose(h);
+      return false;
+    }
+  }
   const std::string id = plugin->info().id;
   for (const auto& e : entries_) {
     if (e.info.id == id) {

@@ -204,19 +204,19 @@ RunOutcome Session::execute(std::size_t index, ProductMap& available) {
               next_frame_ < source_->size() ? source_->stamp(next_frame_) : 0.0);
     ctx_.set_source(step.id);
     const auto t0 = std::chrono::steady_clock::now();
-    std::string err;
+    Status status;
     try {
-      err = step.run(config_.get(), io, ctx_);
+      status = step.run(config_.get(), io, ctx_);
     } catch (const std::exception& e) {
-      err = e.what();
+      status = Error{e.what()};
     } catch (...) {
-      err = "unknown exception";
+      status = Error{"unknown exception"};
     }
     ctx_.set_source("session");
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (ctx_.cancelled()) return finish_stop(RunState::kCancelled);
-    if (!err.empty()) return {RunState::kFailed, where + ": " + err};
+    if (!status.ok()) return {RunState::kFailed, where + ": " + status.error()};
     for (const auto& name : step.outputs) {
       auto it = io.outputs().find(name);
       if (it == io.outputs().end()) {

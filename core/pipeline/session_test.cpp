@@ -10,51 +10,69 @@ namespace {
 // A four-step test pipeline: scale (reads `gain`) -> offset (reads `offset`) -> sum (stateful
 // accumulator, reads nothing) -> total (batch, reads `label`).
 struct Config {
-  double gain;
-  double offset;
-  std::string label;
-  int fail_at_frame;
+  struct Scale {
+    double gain = 2.0;
+    int fail_at_frame = -1;
+  } scale;
+  struct Offset {
+    double offset = 1.0;  // [m]
+  } offset;
+  struct Total {
+    std::string label = "a";
+  } total;
 };
 
 std::shared_ptr<const PipelineDef> make_pipeline() {
   auto table = std::make_shared<ParamTable<Config>>();
-  table->add_double({"gain", "Gain", {}, {}, 0.0, 10.0, "", "multiplier", {}, {"scale"}},
-                    &Config::gain, 2.0);
-  table->add_double({"offset", "Offset", {}, {}, {}, {}, "m", "added", {}, {"offset"}},
-                    &Config::offset, 1.0);
-  table->add_enum({"label", "Label", {}, {}, {}, {}, "", "", {}, {"total"}}, &Config::label, "a",
-                  {"a", "b"});
-  table->add_int({"fail_at_frame", "Fail", {}, {}, -1, 1000, "", "", {}, {"scale"}},
-                 &Config::fail_at_frame, -1);
+  table->param("gain", "Gain")
+      .range(0.0, 10.0)
+      .help("multiplier")
+      .bind(&Config::scale, &Config::Scale::gain);
+  table->param("offset", "Offset")
+      .unit("m")
+      .help("added")
+      .bind(&Config::offset, &Config::Offset::offset);
+  table->param("label", "Label").choices({"a", "b"}).bind(&Config::total, &Config::Total::label);
+  table->param("fail_at_frame", "Fail")
+      .range(-1, 1000)
+      .bind(&Config::scale, &Config::Scale::fail_at_frame);
   table->check([](const Config& c) -> std::vector<Issue> {
-    if (c.gain == 0.0 && c.offset == 0.0) return {{"offset", "gain and offset cannot both be 0"}};
+    if (c.scale.gain == 0.0 && c.offset.offset == 0.0) {
+      return {{"offset", "gain and offset cannot both be 0"}};
+    }
     return {};
   });
   PipelineBuilder<Config> b("test", "Test", table);
-  b.input({"value", "Number"});
-  b.step({"scale", "Scale", 1, StepKind::kPerFrame, {"value"}, {"scaled"}},
-         [](const Config& c, StepIO& io, Context&) -> std::string {
-           if (static_cast<int>(io.frame()) == c.fail_at_frame) throw std::runtime_error("boom");
-           io.output("scaled", io.require<double>("value") * c.gain);
-           return {};
-         });
-  b.step({"offset", "Offset", 1, StepKind::kPerFrame, {"scaled"}, {"shifted"}},
-         [](const Config& c, StepIO& io, Context&) -> std::string {
-           io.output("shifted", io.require<double>("scaled") + c.offset);
-           return {};
-         });
-  StepDef sum{"sum", "Sum", 1, StepKind::kPerFrame, {"shifted"}, {"sum"}};
-  sum.stateful = true;
-  b.step(sum, [](const Config&, StepIO& io, Context&) -> std::string {
-    const double* prev = io.state<double>("sum");
-    io.output("sum", (prev ? *prev : 0.0) + io.require<double>("shifted"));
-    return {};
-  });
-  b.step({"total", "Total", 1, StepKind::kBatch, {"sum"}, {"total"}},
-         [](const Config& c, StepIO& io, Context&) -> std::string {
-           io.output("total", c.label + ":" + std::to_string(io.require<double>("sum")));
-           return {};
-         });
+  b.input(InputSpec::stream("value", "Number"));
+  b.step(
+      StepDef::per_frame("scale", "Scale").reads({"value"}).writes({"scaled"}),
+      [](const Config::Scale& c, StepIO& io, Context&) -> Status {
+        if (static_cast<int>(io.frame()) == c.fail_at_frame) throw std::runtime_error("boom");
+        io.output("scaled", io.require<double>("value") * c.gain);
+        return {};
+      },
+      &Config::scale);
+  b.step(
+      StepDef::per_frame("offset", "Offset").reads({"scaled"}).writes({"shifted"}),
+      [](const Config::Offset& c, StepIO& io, Context&) -> Status {
+        io.output("shifted", io.require<double>("scaled") + c.offset);
+        return {};
+      },
+      &Config::offset);
+  b.step_without_params(
+      StepDef::per_frame("sum", "Sum").reads({"shifted"}).writes({"sum"}).keeps_state(),
+      [](StepIO& io, Context&) -> Status {
+        const double* prev = io.state<double>("sum");
+        io.output("sum", (prev ? *prev : 0.0) + io.require<double>("shifted"));
+        return {};
+      });
+  b.step(
+      StepDef::batch("total", "Total").reads({"sum"}).writes({"total"}),
+      [](const Config::Total& c, StepIO& io, Context&) -> Status {
+        io.output("total", c.label + ":" + std::to_string(io.require<double>("sum")));
+        return {};
+      },
+      &Config::total);
   return b.build();
 }
 
@@ -190,13 +208,15 @@ TEST(Session, CancelStopsWithinOneFrame) {
 TEST(Session, CancelFromAnotherThreadInterruptsALongStep) {
   auto table = std::make_shared<ParamTable<Config>>();
   PipelineBuilder<Config> b("slow", "Slow", table);
-  b.input({"value", "Number"});
-  b.step({"spin", "Spin", 1, StepKind::kPerFrame, {"value"}, {"out"}},
-         [](const Config&, StepIO& io, Context& ctx) -> std::string {
-           while (!ctx.cancelled()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-           io.output("out", 1);
-           return {};
-         });
+  b.input(InputSpec::stream("value", "Number"));
+  b.step_without_params(StepDef::per_frame("spin", "Spin").reads({"value"}).writes({"out"}),
+                        [](StepIO& io, Context& ctx) -> Status {
+                          while (!ctx.cancelled()) {
+                            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                          }
+                          io.output("out", 1);
+                          return {};
+                        });
   Session s(b.build(), make_source(3));
   std::thread t([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(30));

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/expected.h"
 #include "pipeline/context.h"
 #include "pipeline/product.h"
 
@@ -66,9 +67,10 @@ class StepIO {
   double stamp_;
 };
 
-// Returns an empty string on success, otherwise the failure message.
-using StepFn = std::function<std::string(const void* config, StepIO& io, Context& ctx)>;
+// Ok, or the failure message (the session names the step and frame).
+using StepFn = std::function<Status(const void* config, StepIO& io, Context& ctx)>;
 
+// Filled by name: `StepDef::per_frame("roi", "ROI filter").reads({"cloud"}).writes(...)`.
 struct StepDef {
   std::string id;     // unique within the pipeline, snake_case
   std::string label;  // human name
@@ -79,6 +81,45 @@ struct StepDef {
   bool stateful = false;             // reads its own previous outputs through StepIO::state
   std::string help;
   StepFn run;
+  // Where the step's config slice lies in the plugin's Config (PipelineBuilder::step); the
+  // parameters bound inside it are the ones the step reads.
+  std::size_t slice_offset = 0, slice_size = 0;
+
+  static StepDef per_frame(std::string id, std::string label) {
+    return make(std::move(id), std::move(label), StepKind::kPerFrame);
+  }
+  static StepDef batch(std::string id, std::string label) {
+    return make(std::move(id), std::move(label), StepKind::kBatch);
+  }
+  StepDef& reads(std::vector<std::string> products) {
+    inputs = std::move(products);
+    return *this;
+  }
+  StepDef& writes(std::vector<std::string> products) {
+    outputs = std::move(products);
+    return *this;
+  }
+  StepDef& keeps_state() {
+    stateful = true;
+    return *this;
+  }
+  StepDef& describe(std::string text) {
+    help = std::move(text);
+    return *this;
+  }
+  StepDef& revision(int v) {
+    version = v;
+    return *this;
+  }
+
+ private:
+  static StepDef make(std::string id, std::string label, StepKind kind) {
+    StepDef s;
+    s.id = std::move(id);
+    s.label = std::move(label);
+    s.kind = kind;
+    return s;
+  }
 };
 
 }  // namespace agrimap::pipeline

@@ -1,20 +1,19 @@
 // The cloud-preprocessing pipeline: crop -> voxel -> outliers, on any point cloud agrimap
-// opens. Its parameter table is the single declaration of its parameters.
+// opens. Its parameter table is the single declaration of its parameters; each step reads
+// its own stage's options.
 #pragma once
 
 #include <memory>
 
 #include "pipeline/pipeline.h"
+#include "preprocess.h"
 
 namespace agrimap::preprocess {
 
 struct Config {
-  bool crop_enabled;         // apply the ROI
-  Roi roi;                   // [m] box and horizontal range, in the cloud's frame
-  double voxel_size;         // [m] voxel edge; 0 disables downsampling
-  bool outliers_enabled;     // apply statistical outlier removal
-  int outlier_neighbours;    // k nearest neighbours for the mean distance
-  double outlier_std_ratio;  // threshold in standard deviations of the mean distance
+  CropOptions crop;
+  VoxelOptions voxel;
+  OutlierOptions outliers;
 };
 
 std::shared_ptr<const pipeline::ParamTable<Config>> param_table();

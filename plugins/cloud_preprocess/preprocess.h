@@ -13,6 +13,20 @@
 
 namespace agrimap::preprocess {
 
+// The options of each stage; their member initialisers are the pipeline's defaults.
+struct CropOptions {
+  bool enabled = true;  // apply the ROI
+  Roi roi;              // [m] box and horizontal range, in the cloud's frame (default: 1 km)
+};
+struct VoxelOptions {
+  double size = 0.05;  // [m] voxel edge; 0 disables downsampling
+};
+struct OutlierOptions {
+  bool enabled = true;     // apply statistical outlier removal
+  int neighbours = 20;     // k nearest neighbours for the mean distance
+  double std_ratio = 2.0;  // threshold in standard deviations of the mean distance
+};
+
 // Indices of the points inside the box and the horizontal range band of `roi` (points in
 // the ROI's frame, [m]), in input order. No single PCL filter combines a box with range limits.
 pcl::Indices crop_indices(const Cloud& in, const Roi& roi);

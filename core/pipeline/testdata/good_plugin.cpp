@@ -4,7 +4,7 @@
 namespace {
 
 struct Cfg {
-  double x;
+  double x = 0.5;  // [m]
 };
 
 class GoodPlugin : public agrimap::pipeline::Plugin {
@@ -14,10 +14,12 @@ class GoodPlugin : public agrimap::pipeline::Plugin {
   }
   std::vector<std::shared_ptr<const agrimap::pipeline::PipelineDef>> pipelines() const override {
     auto t = std::make_shared<agrimap::pipeline::ParamTable<Cfg>>();
-    t->add_double({"x", "X", {}, {}, 0.0, 1.0, "m", "a value", {}, {"only"}}, &Cfg::x, 0.5);
+    t->param("x", "X").range(0.0, 1.0).unit("m").help("a value").bind(&Cfg::x);
     agrimap::pipeline::PipelineBuilder<Cfg> b("test_good_pipeline", "Good", t);
-    b.step({"only", "Only"}, [](const Cfg&, agrimap::pipeline::StepIO&,
-                                agrimap::pipeline::Context&) { return std::string(); });
+    b.step(agrimap::pipeline::StepDef::per_frame("only", "Only"),
+           [](const Cfg&, agrimap::pipeline::StepIO&, agrimap::pipeline::Context&) {
+             return agrimap::Status();
+           });
     return {b.build()};
   }
 };
