@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,9 @@ struct PipelineDef {
   std::vector<std::string> exports;  // products `agrimap-cli run` writes at the end
   std::function<std::shared_ptr<const void>(const ParamValues&)> make_config;
   std::function<std::vector<Issue>(const ParamValues&)> cross_check;
+  // Where each parameter's bound members lie inside the plugin's Config; with the steps'
+  // slices this says which steps read it (`affects` is derived from it; tests check it).
+  std::map<std::string, std::vector<MemberRange>> param_members;
   // Mistakes in the plugin's parameter declarations (ParamTable::declaration_errors); the
   // registry refuses a pipeline that has any.
   std::vector<std::string> declaration_errors;
@@ -141,7 +145,9 @@ class PipelineBuilder {
         for (const auto& r : ranges[i]) reads = reads || (slice.size > 0 && r.inside(slice));
         if (reads) spec.affects.push_back(step.id);
       }
-      if (!spec.affects.empty()) def->params.push_back(std::move(spec));
+      if (spec.affects.empty()) continue;
+      def->param_members[spec.key] = ranges[i];
+      def->params.push_back(std::move(spec));
     }
     def->declaration_errors = table_->declaration_errors();
     auto table = table_;

@@ -4,6 +4,8 @@
 
 #include <thread>
 
+#include "pipeline/testing/param_rerun_check.h"
+
 namespace agrimap::pipeline {
 namespace {
 
@@ -258,6 +260,31 @@ TEST(Session, MissingInputIsAFailureNotACrash) {
   const RunOutcome o = s.run();
   EXPECT_EQ(o.state, RunState::kFailed);
   EXPECT_NE(o.error.find("input 'value' is missing"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace agrimap::pipeline
+
+namespace agrimap::pipeline {
+namespace {
+
+TEST(Session, EveryParameterReRunsExactlyItsStepsAndThoseDownstream) {
+  auto def = make_pipeline();
+  const ParamValues base{{"fail_at_frame", std::int64_t{100}}};
+  EXPECT_EQ(testing::param_rerun_mismatches(
+                def, [] { return make_source(4); }, base),
+            std::vector<std::string>{});
+  // The check fails when the engine's idea of a step's parameters is wrong: here `gain` is
+  // hashed for `offset` instead of `scale`, so changing it re-runs offset and sum only.
+  auto wrong = std::make_shared<PipelineDef>(*def);
+  for (auto& p : wrong->params) {
+    if (p.key == "gain") p.affects = {"offset"};
+  }
+  const auto found = testing::param_rerun_mismatches(
+      wrong, [] { return make_source(4); }, base);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0],
+            "test / gain: re-ran { offset sum total } instead of { offset scale sum total }");
 }
 
 }  // namespace
