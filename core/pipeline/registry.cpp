@@ -30,6 +30,7 @@ std::size_t PluginRegistry::load_directory(const std::string& dir) {
   std::sort(files.begin(), files.end());
   std::size_t n = 0;
   for (const auto& f : files) n += load_file(f) ? 1 : 0;
+  load_presets((fs::path(dir) / "presets").string(), false);
   return n;
 }
 

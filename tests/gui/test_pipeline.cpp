@@ -12,70 +12,56 @@ namespace {
 using namespace agrimap::pipeline;
 
 struct Config {
-  bool flag;
-  int a;
-  int b;
-  double delay;  // [s]
-  std::string mode;
+  bool flag = true;
+  int a = 2;
+  int b = 5;
+  double delay = 0.0;  // [s]
+  std::string mode = "fast";
   std::string note;
   std::string file;
   Roi roi;
 };
 
-ParamSpec spec(const std::string& key, const std::string& help, std::optional<double> min = {},
-               std::optional<double> max = {}, const std::string& unit = "") {
-  ParamSpec s;
-  s.key = key;
-  s.label = key;
-  s.help = help;
-  s.min = min;
-  s.max = max;
-  s.unit = unit;
-  s.affects = {"slow_copy"};
-  if (key == "file") s.file_filter = "*.pcd";
-  return s;
+Status slow_copy(const Config& c, StepIO& io, Context& ctx) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(c.delay);
+  while (std::chrono::steady_clock::now() < end && !ctx.cancelled()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const auto& in = io.require<PointCloudFrame>("cloud");
+  auto cloud = std::make_shared<Cloud>();
+  for (std::size_t i = 0; i < in.cloud->size(); i += 2) cloud->push_back((*in.cloud)[i]);
+  PointCloudFrame out = in;
+  out.cloud = cloud;
+  io.output("copy", out);
+  ctx.info("copied " + std::to_string(cloud->size()) + " points");
+  return {};
 }
 
 std::shared_ptr<const PipelineDef> make_pipeline() {
   auto t = std::make_shared<ParamTable<Config>>();
-  t->add_bool(spec("flag", "A switch."), &Config::flag, true)
-      .add_int(spec("a", "Lower count.", 0, 10), &Config::a, 2)
-      .add_int(spec("b", "Upper count; must exceed a.", 0, 10), &Config::b, 5)
-      .add_double(spec("delay", "Time the step takes.", 0, 30, "s"), &Config::delay, 0.0)
-      .add_enum(spec("mode", "A choice."), &Config::mode, "fast", {"fast", "exact"})
-      .add_string(spec("note", "Free text."), &Config::note, "")
-      .add_file(spec("file", "A file."), &Config::file, "")
-      .add_roi(spec("roi", "Region kept.", {}, {}, "m"), &Config::roi, Roi{})
-      .check([](const Config& c) {
-        std::vector<Issue> out;
-        if (c.b <= c.a) out.push_back({"b", "must be greater than a"});
-        return out;
-      });
-  StepDef def;
-  def.id = "slow_copy";
-  def.label = "Slow copy";
-  def.inputs = {"cloud"};
-  def.outputs = {"copy"};
+  t->param("flag", "flag").help("A switch.").bind(&Config::flag);
+  t->param("a", "a").range(0, 10).help("Lower count.").bind(&Config::a);
+  t->param("b", "b").range(0, 10).help("Upper count; must exceed a.").bind(&Config::b);
+  t->param("delay", "delay")
+      .range(0, 30)
+      .unit("s")
+      .help("Time the step takes.")
+      .bind(&Config::delay);
+  t->param("mode", "mode").choices({"fast", "exact"}).help("A choice.").bind(&Config::mode);
+  t->param("note", "note").help("Free text.").bind(&Config::note);
+  t->param("file", "file").file("*.pcd").help("A file.").bind(&Config::file);
+  t->param("roi", "roi").unit("m").help("Region kept.").bind(&Config::roi);
+  t->check([](const Config& c) {
+    std::vector<Issue> out;
+    if (c.b <= c.a) out.push_back({"b", "must be greater than a"});
+    return out;
+  });
+  // One step that reads the whole config.
   return PipelineBuilder<Config>("gui_test", "GUI test", t)
       .description("Copies every second point, slowly.")
-      .input({"cloud", "PointCloud2", false, "any cloud"})
-      .step(def,
-            [](const Config& c, StepIO& io, Context& ctx) -> std::string {
-              const auto end =
-                  std::chrono::steady_clock::now() + std::chrono::duration<double>(c.delay);
-              while (std::chrono::steady_clock::now() < end && !ctx.cancelled()) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(10));
-              }
-              const auto& in = io.require<PointCloudFrame>("cloud");
-              auto cloud = std::make_shared<Cloud>();
-              for (std::size_t i = 0; i < in.cloud->size(); i += 2)
-                cloud->push_back((*in.cloud)[i]);
-              PointCloudFrame out = in;
-              out.cloud = cloud;
-              io.output("copy", out);
-              ctx.info("copied " + std::to_string(cloud->size()) + " points");
-              return {};
-            })
+      .input(InputSpec::stream("cloud", "PointCloud2").describe("any cloud"))
+      .step(StepDef::per_frame("slow_copy", "Slow copy").reads({"cloud"}).writes({"copy"}),
+            slow_copy)
       .build();
 }
 
