@@ -36,12 +36,13 @@ function(agrimap_add_test name)
                        PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# agrimap_add_plugin(NAME SOURCES ... [LIBRARY_SOURCES ...] [LIBS ...] [TESTS ...])
+# agrimap_add_plugin(NAME SOURCES ... [LIBRARY_SOURCES ...] [LIBS ...] [TESTS ...] [PRESETS ...])
 # Builds the algorithm library agrimap_<NAME> (plain C++, testable alone) from
 # LIBRARY_SOURCES, the loadable module <NAME> from SOURCES (the thin registration layer)
-# into build/lib/agrimap/plugins, and one gtest per file in TESTS.
+# into build/lib/agrimap/plugins, and one gtest per file in TESTS. PRESETS (JSON parameter
+# sets, core/pipeline/preset.h) are copied beside the plugins into presets/ and installed.
 function(agrimap_add_plugin name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARY_SOURCES;LIBS;TESTS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARY_SOURCES;LIBS;TESTS;PRESETS" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "agrimap_add_plugin(${name}): SOURCES (registration) is required")
   endif()
@@ -67,6 +68,11 @@ function(agrimap_add_plugin name)
   agrimap_set_warnings(${module})
   install(TARGETS ${module} LIBRARY DESTINATION ${AGRIMAP_PLUGIN_INSTALL_DIR})
   set_property(GLOBAL APPEND PROPERTY AGRIMAP_PLUGINS ${module})
+  foreach(preset ${ARG_PRESETS})
+    get_filename_component(preset_name ${preset} NAME)
+    configure_file(${preset} ${AGRIMAP_PLUGIN_OUTPUT_DIR}/presets/${preset_name} COPYONLY)
+    install(FILES ${preset} DESTINATION ${AGRIMAP_PLUGIN_INSTALL_DIR}/presets)
+  endforeach()
   foreach(test_src ${ARG_TESTS})
     get_filename_component(test_name ${test_src} NAME_WE)
     agrimap_add_test(${name}_${test_name} SOURCES ${test_src} LIBS ${lib})

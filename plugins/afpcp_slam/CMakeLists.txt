@@ -8,6 +8,7 @@ agrimap_add_plugin(afpcp_slam
                   fast_correlative_matcher.cpp pose_graph.cpp pipelines.cpp score_field.cpp
                   degeneracy.cpp free_space.cpp
   LIBS Ceres::ceres opencv_core opencv_imgproc
+  PRESETS presets/carmen-keyframes.json presets/carmen-keyframes-0.5deg.json
   TESTS cloud_stages_test.cpp deskew_test.cpp fast_correlative_matcher_test.cpp matcher_test.cpp score_field_test.cpp pipelines_test.cpp pose_graph_test.cpp
         degeneracy_test.cpp free_space_test.cpp carmen_scan_only_test.cpp
         greenhouse_e2e_test.cpp)
