@@ -12,10 +12,10 @@
 #include <iostream>
 #include <map>
 
-#include "io/geojson.h"
-#include "io/geotiff_reader.h"
-#include "io/grid_map_io.h"
-#include "io/las_reader.h"
+#include "io/geo/geojson.h"
+#include "io/grid/geotiff_reader.h"
+#include "io/grid/grid_map_io.h"
+#include "io/las/las_reader.h"
 #include "model/text_fields.h"
 #include "model/trajectory.h"
 

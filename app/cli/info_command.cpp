@@ -20,7 +20,7 @@
 
 #include "commands.h"
 #include "io/dataset.h"
-#include "io/las_dataset.h"
+#include "io/las/las_dataset.h"
 #include "model/cloud.h"
 
 namespace agrimap::cli {

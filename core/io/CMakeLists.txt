@@ -1,5 +1,5 @@
-# Readers and writers, one file pair per format. PCL's I/O headers stay inside cloud_io.cpp;
-# ROS headers stay inside the ros1_* and rosbag_* sources.
+# Readers and writers, one folder per format. PCL's I/O headers stay inside cloud/cloud_io.cpp;
+# ROS headers stay inside the ros1/ sources.
 find_package(rosbag_storage REQUIRED)  # catkin-style variables, no imported targets
 pkg_check_modules(ROS1 REQUIRED IMPORTED_TARGET rostime roscpp_serialization cpp_common)
 find_package(ZLIB REQUIRED)
@@ -8,12 +8,17 @@ find_package(GDAL 3.6 CONFIG REQUIRED)  # GeoTIFF export; headers stay in geotif
 pkg_check_modules(ROS2DEPS REQUIRED IMPORTED_TARGET sqlite3 libzstd)
 find_package(yaml-cpp REQUIRED)  # Nav2 map YAML reading; headers stay in grid_map_io.cpp
 
-add_library(agrimap_io SHARED cloud_dataset.cpp cloud_io.cpp dataset.cpp
-  export.cpp file_key.cpp read_ahead.cpp ros1_convert.cpp rosbag_dataset.cpp rosbag_writer.cpp
-  laser_log_dataset.cpp carmen_log.cpp breezyslam_dat.cpp las_reader.cpp las_dataset.cpp
-  provenance.cpp grid_map_io.cpp geotiff_writer.cpp trajectory_export.cpp
-  cdr_reader.cpp ros2_messages.cpp ros2_dataset.cpp rosbag2_sqlite.cpp mcap_records.cpp
-  mcap_dataset.cpp geotiff_reader.cpp geojson.cpp)
+# What every format shares stays at the top; each format has its own folder.
+add_library(agrimap_io SHARED dataset.cpp export.cpp file_key.cpp read_ahead.cpp provenance.cpp
+  trajectory_export.cpp
+  cloud/cloud_dataset.cpp cloud/cloud_io.cpp
+  ros1/ros1_convert.cpp ros1/rosbag_dataset.cpp ros1/rosbag_writer.cpp
+  ros2/cdr_reader.cpp ros2/ros2_messages.cpp ros2/ros2_dataset.cpp ros2/rosbag2_sqlite.cpp
+  ros2/mcap_records.cpp ros2/mcap_dataset.cpp
+  laser_logs/laser_log_dataset.cpp laser_logs/carmen_log.cpp laser_logs/breezyslam_dat.cpp
+  las/las_reader.cpp las/las_dataset.cpp
+  grid/grid_map_io.cpp grid/geotiff_writer.cpp grid/geotiff_reader.cpp
+  geo/geojson.cpp)
 target_include_directories(agrimap_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_include_directories(agrimap_io SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS})
 target_link_libraries(agrimap_io PUBLIC agrimap_model agrimap_pipeline PRIVATE ${PCL_IO_LIBRARIES}
@@ -22,23 +27,23 @@ target_link_libraries(agrimap_io PUBLIC agrimap_model agrimap_pipeline PRIVATE $
 agrimap_set_warnings(agrimap_io)
 install(TARGETS agrimap_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-agrimap_add_test(io_cloud_io_test SOURCES cloud_io_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_cloud_io_test SOURCES cloud/cloud_io_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_transform_tree_test SOURCES transform_tree_test.cpp LIBS agrimap_io)
-agrimap_add_test(io_rosbag_test SOURCES rosbag_test.cpp LIBS agrimap_io)
-agrimap_add_test(io_ros1_convert_test SOURCES ros1_convert_test.cpp LIBS agrimap_io PkgConfig::ROS1)
+agrimap_add_test(io_rosbag_test SOURCES ros1/rosbag_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_ros1_convert_test SOURCES ros1/ros1_convert_test.cpp LIBS agrimap_io PkgConfig::ROS1)
 if(TARGET io_ros1_convert_test)
   target_include_directories(io_ros1_convert_test SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS})
 endif()
 agrimap_add_test(io_read_ahead_test SOURCES read_ahead_test.cpp LIBS agrimap_io)
-agrimap_add_test(io_rosbag_write_test SOURCES rosbag_write_test.cpp LIBS agrimap_io)
-agrimap_add_test(io_las_test SOURCES las_test.cpp LIBS agrimap_io)
-agrimap_add_test(io_laser_log_test SOURCES laser_log_test.cpp LIBS agrimap_io ZLIB::ZLIB)
+agrimap_add_test(io_rosbag_write_test SOURCES ros1/rosbag_write_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_las_test SOURCES las/las_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_laser_log_test SOURCES laser_logs/laser_log_test.cpp LIBS agrimap_io ZLIB::ZLIB)
 agrimap_add_test(io_dataset_test SOURCES dataset_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_export_test SOURCES export_test.cpp LIBS agrimap_io GDAL::GDAL)
-agrimap_add_test(io_ros2_bag_test SOURCES ros2_bag_test.cpp LIBS agrimap_io PkgConfig::ROS2DEPS PkgConfig::LZ4 ZLIB::ZLIB)
-agrimap_add_test(io_cdr_test SOURCES cdr_test.cpp LIBS agrimap_io)
-agrimap_add_test(io_geojson_test SOURCES geojson_test.cpp LIBS agrimap_io)
-agrimap_add_test(io_map_read_test SOURCES grid_map_io_test.cpp geotiff_reader_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_ros2_bag_test SOURCES ros2/ros2_bag_test.cpp LIBS agrimap_io PkgConfig::ROS2DEPS PkgConfig::LZ4 ZLIB::ZLIB)
+agrimap_add_test(io_cdr_test SOURCES ros2/cdr_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_geojson_test SOURCES geo/geojson_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_map_read_test SOURCES grid/grid_map_io_test.cpp grid/geotiff_reader_test.cpp LIBS agrimap_io)
 
 # libFuzzer harnesses for the hand-written parsers (CDR, MCAP, LAS, CARMEN). Needs clang:
 #   CC=clang-14 CXX=clang++-14 cmake -B build-fuzz -DAGRIMAP_FUZZ=ON ... && ninja fuzz_short
@@ -73,10 +78,10 @@ if(AGRIMAP_FUZZ)
 endif()
 
 # LAS CRS (GeoTIFF keys, WKT VLR) through GDAL, and the extra-bytes descriptors.
-target_sources(agrimap_io PRIVATE las_vlr.cpp)
+target_sources(agrimap_io PRIVATE las/las_vlr.cpp)
 # MCAP writer (ROS 2 CDR messages, ros2msg schemas, zstd/lz4 chunks, summary).
-target_sources(agrimap_io PRIVATE ros2_encode.cpp mcap_writer.cpp)
-agrimap_add_test(io_mcap_write_test SOURCES mcap_write_test.cpp LIBS agrimap_io PkgConfig::ROS2DEPS)
+target_sources(agrimap_io PRIVATE ros2/ros2_encode.cpp ros2/mcap_writer.cpp)
+agrimap_add_test(io_mcap_write_test SOURCES ros2/mcap_write_test.cpp LIBS agrimap_io PkgConfig::ROS2DEPS)
 
 # Independent decoders (npm @mcap/core, @foxglove/rosmsg2-serialization; scripts/install-deps.sh
 # runs `npm ci` in tests/mcap_js) read an MCAP file written by write_mcap.
@@ -108,5 +113,5 @@ if(AGRIMAP_BUILD_BENCHMARKS)
 endif()
 
 # LAS 1.4 writer (agrisim's UAV scene), round-trip tested against las_reader.
-target_sources(agrimap_io PRIVATE las_writer.cpp)
-agrimap_add_test(io_las_writer_test SOURCES las_writer_test.cpp LIBS agrimap_io)
+target_sources(agrimap_io PRIVATE las/las_writer.cpp)
+agrimap_add_test(io_las_writer_test SOURCES las/las_writer_test.cpp LIBS agrimap_io)

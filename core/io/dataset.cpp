@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/cloud_dataset.h"
-#include "io/las_dataset.h"
-#include "io/laser_log_dataset.h"
-#include "io/ros2_dataset.h"
-#include "io/rosbag_dataset.h"
+#include "io/cloud/cloud_dataset.h"
+#include "io/las/las_dataset.h"
+#include "io/laser_logs/laser_log_dataset.h"
+#include "io/ros1/rosbag_dataset.h"
+#include "io/ros2/ros2_dataset.h"
 #include "pipeline/hash.h"
 
 namespace agrimap::io {

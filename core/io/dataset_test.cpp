@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "io/rosbag_writer.h"
+#include "io/ros1/rosbag_writer.h"
 
 namespace agrimap::io {
 namespace {

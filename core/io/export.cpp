@@ -3,12 +3,12 @@
 #include <filesystem>
 
 #include "io/atomic_file.h"
-#include "io/cloud_io.h"
-#include "io/geojson.h"
-#include "io/geotiff_writer.h"
-#include "io/grid_map_io.h"
-#include "io/las_writer.h"
-#include "io/rosbag_writer.h"
+#include "io/cloud/cloud_io.h"
+#include "io/geo/geojson.h"
+#include "io/grid/geotiff_writer.h"
+#include "io/grid/grid_map_io.h"
+#include "io/las/las_writer.h"
+#include "io/ros1/rosbag_writer.h"
 #include "io/trajectory_export.h"
 #include "model/cloud.h"
 #include "model/lane_graph.h"

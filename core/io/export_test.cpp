@@ -9,12 +9,12 @@
 #include <map>
 #include <sstream>
 
-#include "io/cloud_io.h"
-#include "io/geojson.h"
-#include "io/geotiff_writer.h"
-#include "io/grid_map_io.h"
+#include "io/cloud/cloud_io.h"
+#include "io/geo/geojson.h"
+#include "io/grid/geotiff_writer.h"
+#include "io/grid/grid_map_io.h"
 #include "io/io_test_util.h"
-#include "io/las_reader.h"
+#include "io/las/las_reader.h"
 #include "model/cloud.h"
 #include "model/occupancy_grid.h"
 #include "model/trajectory.h"

@@ -6,8 +6,8 @@
 
 #include "eval/trajectory.h"
 #include "geometry2d.h"
-#include "io/carmen_log.h"
 #include "io/dataset.h"
+#include "io/laser_logs/carmen_log.h"
 #include "pipeline/session.h"
 #include "pipelines.h"
 #include "test_files.h"

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "io/rosbag_writer.h"
+#include "io/ros1/rosbag_writer.h"
 #include "model/trajectory.h"
 #include "motion.h"
 #include "pipeline/exportable.h"

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "io/las_reader.h"
+#include "io/las/las_reader.h"
 #include "model/expected.h"
 #include "model/occupancy_grid.h"
 #include "pipeline/context.h"

@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "io/atomic_file.h"
-#include "io/geotiff_writer.h"
-#include "io/las_writer.h"
+#include "io/grid/geotiff_writer.h"
+#include "io/las/las_writer.h"
 
 namespace agrisim {
 namespace {

@@ -8,7 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "io/las_reader.h"
+#include "io/las/las_reader.h"
 #include "test_files.h"
 #include "uav_output.h"
 

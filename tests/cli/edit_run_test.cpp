@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "edit/edit_json.h"
-#include "io/grid_map_io.h"
+#include "io/grid/grid_map_io.h"
 #include "test_files.h"
 
 namespace {

@@ -18,7 +18,7 @@
 
 #include "edit/edit_json.h"
 #include "gui_test_util.h"
-#include "io/grid_map_io.h"
+#include "io/grid/grid_map_io.h"
 #include "pipeline/project.h"
 #include "render/map_view.h"
 #include "workbench/export_dialog.h"

@@ -7,7 +7,7 @@
 #include <QTest>
 #include <cstdlib>
 
-#include "io/cloud_io.h"
+#include "io/cloud/cloud_io.h"
 #include "render/vtk_view.h"
 
 namespace agrimap::gui_test {

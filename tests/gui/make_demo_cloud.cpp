@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <random>
 
-#include "io/cloud_io.h"
+#include "io/cloud/cloud_io.h"
 
 namespace {
 

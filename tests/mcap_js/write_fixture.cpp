@@ -8,7 +8,7 @@
 #include <iostream>
 #include <limits>
 
-#include "io/mcap_writer.h"
+#include "io/ros2/mcap_writer.h"
 
 namespace {
 

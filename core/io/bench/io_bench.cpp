@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "io/dataset.h"
-#include "io/las_reader.h"
-#include "io/mcap_writer.h"
+#include "io/las/las_reader.h"
+#include "io/ros2/mcap_writer.h"
 
 namespace fs = std::filesystem;
 using agrimap::io::Dataset;

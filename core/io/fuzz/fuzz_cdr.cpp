@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "io/ros2_messages.h"
+#include "io/ros2/ros2_messages.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const char* kTypes[] = {"sensor_msgs/msg/LaserScan", "sensor_msgs/msg/PointCloud2",

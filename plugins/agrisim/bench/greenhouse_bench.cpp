@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "greenhouse.h"
-#include "io/las_writer.h"
+#include "io/las/las_writer.h"
 #include "lidar.h"
 #include "maize_sim.h"
 #include "motion.h"

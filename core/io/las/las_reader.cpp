@@ -1,0 +1,273 @@
+#include "io/las/las_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace agrimap::io {
+namespace {
+
+// Sizes of the point formats 0-10 without extra bytes [bytes].
+constexpr std::uint16_t kFormatSize[] = {20, 28, 26, 34, 57, 63, 30, 36, 38, 59, 67};
+
+template <class T>
+T get(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));  // LAS is little-endian, as are the targets we build for
+  return v;
+}
+
+std::string text(const char* p, std::size_t n) {
+  std::string s(p, strnlen(p, n));
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::string laz_message(const std::string& path) {
+  return path + ": LAZ (compressed LAS) is not supported; convert it to LAS first, e.g. " +
+         "`pdal translate " + path + " out.las` or `las2las -i " + path + " -o out.las`";
+}
+
+bool is_laz_name(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".laz";
+}
+
+// VLRs sit between the header and the points; a VLR that runs past them ends the list.
+void read_vlrs(std::ifstream& in, std::uint16_t header_size, LasHeader* hd) {
+  in.clear();
+  in.seekg(header_size);
+  std::uint64_t at = header_size;
+  for (std::uint32_t i = 0; i < hd->vlr_count; ++i) {
+    char v[54];
+    if (at + 54 > hd->point_offset || !in.read(v, 54)) {
+      hd->warnings.push_back("VLR " + std::to_string(i) + " of " + std::to_string(hd->vlr_count) +
+                             " runs into the point data; the " + "remaining VLRs are ignored");
+      return;
+    }
+    LasVlr vlr{text(v + 2, 16), get<std::uint16_t>(v + 18), text(v + 22, 32), {}};
+    const auto length = get<std::uint16_t>(v + 20);
+    vlr.data.resize(length);
+    if (at + 54 + length > hd->point_offset ||
+        !in.read(vlr.data.data(), static_cast<std::streamsize>(length))) {
+      hd->warnings.push_back("VLR " + std::to_string(i) + " (" + vlr.user_id + " " +
+                             std::to_string(vlr.record_id) + ") runs into the point data; " +
+                             "it and the remaining VLRs are ignored");
+      return;
+    }
+    at += 54 + length;
+    hd->vlrs.push_back(std::move(vlr));
+  }
+}
+
+// LAS 1.4 extended VLRs after the points; only the CRS and extra-bytes ones are kept.
+void read_evlrs(std::ifstream& in, std::uint64_t start, std::uint32_t count,
+                std::uint64_t file_size, LasHeader* hd) {
+  in.clear();
+  std::uint64_t at = start;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    char v[60];
+    in.seekg(static_cast<std::streamoff>(at));
+    if (at + 60 > file_size || !in.read(v, 60)) {
+      hd->warnings.push_back("EVLR " + std::to_string(i) + " lies beyond the end of the file");
+      return;
+    }
+    LasVlr vlr{text(v + 2, 16), get<std::uint16_t>(v + 18), text(v + 28, 32), {}};
+    const auto length = get<std::uint64_t>(v + 20);
+    if (length > file_size - at - 60) {
+      hd->warnings.push_back("EVLR " + std::to_string(i) + " (" + vlr.user_id +
+                             ") runs past the end of the file");
+      return;
+    }
+    at += 60 + length;
+    if ((vlr.user_id != "LASF_Projection" && vlr.user_id != "LASF_Spec") || length > (1u << 24)) {
+      continue;
+    }
+    vlr.data.resize(length);
+    in.read(vlr.data.data(), static_cast<std::streamsize>(length));
+    hd->vlrs.push_back(std::move(vlr));
+  }
+}
+
+// LAS 1.2+ colours are 16-bit, but many writers store 8-bit values in those fields. As
+// PotreeConverter, CloudCompare and libtiff's colour-map check do, a file none of whose
+// channels exceeds 255 holds 8-bit values, taken as they are; otherwise the top byte is the
+// 8-bit colour (v >> 8 gives back k exactly for both usual widenings, k * 256 and k * 257).
+// A genuinely 16-bit file that is nearly black everywhere is shown too bright: the format
+// cannot tell the two apart.
+void fill_frame_rgb(LasData* out) {
+  std::uint16_t top = 0;
+  for (const auto& c : out->rgb) top = std::max({top, c[0], c[1], c[2]});
+  out->rgb_8bit = top <= 255;
+  const int shift = out->rgb_8bit ? 0 : 8;
+  out->frame.rgb.resize(out->rgb.size());
+  for (std::size_t i = 0; i < out->rgb.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      out->frame.rgb[i][k] = static_cast<std::uint8_t>(out->rgb[i][k] >> shift);
+    }
+  }
+}
+
+}  // namespace
+
+bool LasHeader::has_rgb() const {
+  return point_format == 2 || point_format == 3 || point_format == 5 || point_format == 7 ||
+         point_format == 8 || point_format == 10;
+}
+
+Expected<LasHeader> read_las_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot open"};
+  char h[375] = {};
+  in.read(h, sizeof(h));
+  const auto got = static_cast<std::size_t>(in.gcount());
+  if (got < 227 || std::memcmp(h, "LASF", 4) != 0) return Error{path + ": not a LAS file"};
+  LasHeader hd;
+  hd.version_major = static_cast<std::uint8_t>(h[24]);
+  hd.version_minor = static_cast<std::uint8_t>(h[25]);
+  hd.system_id = text(h + 26, 32);
+  hd.software = text(h + 58, 32);
+  const auto header_size = get<std::uint16_t>(h + 94);
+  hd.point_offset = get<std::uint32_t>(h + 96);
+  hd.vlr_count = get<std::uint32_t>(h + 100);
+  const auto format_byte = static_cast<std::uint8_t>(h[104]);
+  hd.record_length = get<std::uint16_t>(h + 105);
+  hd.point_count = get<std::uint32_t>(h + 107);
+  for (int k = 0; k < 3; ++k) {
+    hd.scale[k] = get<double>(h + 131 + 8 * k);
+    hd.offset[k] = get<double>(h + 155 + 8 * k);
+    hd.max[k] = get<double>(h + 179 + 16 * k);
+    hd.min[k] = get<double>(h + 187 + 16 * k);
+  }
+  if (format_byte & 0xC0) return Error{laz_message(path)};  // LASzip sets bit 7 (and 6)
+  hd.point_format = format_byte;
+  if (hd.version_major != 1 || hd.version_minor > 4) {
+    return Error{path + ": LAS version " + std::to_string(hd.version_major) + "." +
+                 std::to_string(hd.version_minor) + " is not supported (1.0-1.4)"};
+  }
+  if (hd.version_minor >= 4 && header_size >= 375 && got >= 375) {
+    const auto count64 = get<std::uint64_t>(h + 247);
+    if (count64 != 0) hd.point_count = count64;
+  }
+  if (hd.point_format > 10) {
+    return Error{path + ": unknown LAS point format " + std::to_string(hd.point_format)};
+  }
+  if (hd.record_length < kFormatSize[hd.point_format]) {
+    return Error{path + ": point record length " + std::to_string(hd.record_length) +
+                 " is shorter than format " + std::to_string(hd.point_format) + " needs"};
+  }
+  if (header_size < 227 || hd.point_offset < header_size) {
+    return Error{path + ": damaged LAS header (header size " + std::to_string(header_size) +
+                 ", point offset " + std::to_string(hd.point_offset) + ")"};
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(hd.scale[k]) || hd.scale[k] == 0.0 || !std::isfinite(hd.offset[k])) {
+      return Error{path + ": damaged LAS header (scale/offset)"};
+    }
+  }
+  read_vlrs(in, header_size, &hd);
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  if (hd.version_minor >= 4 && header_size >= 375 && got >= 375 && !ec) {
+    read_evlrs(in, get<std::uint64_t>(h + 235), get<std::uint32_t>(h + 243), file_size, &hd);
+  }
+  hd.crs = las_crs(hd.vlrs, &hd.warnings);
+  hd.extra_fields =
+      las_extra_fields(hd.vlrs, kFormatSize[hd.point_format], hd.record_length, &hd.warnings);
+  return hd;
+}
+
+Expected<LasData> read_las(const std::string& path) {
+  if (is_laz_name(path)) return Error{laz_message(path)};
+  auto header = read_las_header(path);
+  if (!header.ok()) return Error{header.error()};
+  return read_las(path, *header);
+}
+
+Expected<LasData> read_las(const std::string& path, const LasHeader& hd) {
+  if (is_laz_name(path)) return Error{laz_message(path)};
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  // The points the file can hold, compared without forming point_count * record_length (a
+  // 64-bit LAS 1.4 count can overflow it and pass a byte comparison).
+  const std::uint64_t room = ec || file_size < hd.point_offset ? 0 : file_size - hd.point_offset;
+  if (ec || hd.record_length == 0 || hd.point_count > room / hd.record_length) {
+    return Error{path + ": truncated: the header promises " + std::to_string(hd.point_count) +
+                 " points of " + std::to_string(hd.record_length) + " bytes after byte " +
+                 std::to_string(hd.point_offset) + ", the file has " + std::to_string(file_size) +
+                 " bytes"};
+  }
+  LasData out;
+  out.header = hd;
+  out.origin = (hd.min.array().isFinite().all() ? hd.min : hd.offset);
+  const std::size_t n = hd.point_count;
+  const int f = hd.point_format;
+  const bool extended = f >= 6;
+  const std::size_t gps_at = extended ? 22 : 20;
+  const std::size_t rgb_at = extended ? 30 : (f == 2 ? 20 : 28);
+  out.classification.resize(n);
+  out.extra.assign(hd.extra_fields.size(), std::vector<double>(n));
+  out.return_number.resize(n);
+  out.number_of_returns.resize(n);
+  if (hd.has_rgb()) out.rgb.resize(n);
+  if (hd.has_gps_time()) out.gps_time.resize(n);
+  auto cloud = std::make_shared<Cloud>();
+  cloud->resize(n);
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(hd.point_offset);
+  // Up to 4 MB of records at a time (a record may be 64 KB long: extra bytes).
+  constexpr std::size_t kBufferBytes = std::size_t{1} << 22;
+  const std::size_t chunk =
+      std::max<std::size_t>(1, std::min<std::size_t>(n, kBufferBytes / hd.record_length));
+  std::vector<char> buf(chunk * hd.record_length);
+  for (std::size_t first = 0; first < n; first += chunk) {
+    const std::size_t m = std::min(chunk, n - first);
+    in.read(buf.data(), static_cast<std::streamsize>(m * hd.record_length));
+    if (static_cast<std::size_t>(in.gcount()) != m * hd.record_length) {
+      return Error{path + ": read error at point " + std::to_string(first)};
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      const char* p = buf.data() + j * hd.record_length;
+      const std::size_t i = first + j;
+      auto& q = (*cloud)[i];
+      const double xyz[3] = {get<std::int32_t>(p) * hd.scale[0] + hd.offset[0],
+                             get<std::int32_t>(p + 4) * hd.scale[1] + hd.offset[1],
+                             get<std::int32_t>(p + 8) * hd.scale[2] + hd.offset[2]};
+      q.x = static_cast<float>(xyz[0] - out.origin[0]);
+      q.y = static_cast<float>(xyz[1] - out.origin[1]);
+      q.z = static_cast<float>(xyz[2] - out.origin[2]);
+      q.intensity = get<std::uint16_t>(p + 12);
+      q.ring = 0;
+      q.time = 0.0f;
+      const auto returns = static_cast<std::uint8_t>(p[14]);
+      out.return_number[i] = extended ? returns & 0x0F : returns & 0x07;
+      out.number_of_returns[i] = extended ? returns >> 4 : (returns >> 3) & 0x07;
+      out.classification[i] =
+          extended ? static_cast<std::uint8_t>(p[16]) : static_cast<std::uint8_t>(p[15]) & 0x1F;
+      if (hd.has_gps_time()) out.gps_time[i] = get<double>(p + gps_at);
+      for (std::size_t e = 0; e < hd.extra_fields.size(); ++e) {
+        out.extra[e][i] = las_extra_value(hd.extra_fields[e], p);
+      }
+      if (hd.has_rgb()) {
+        for (int k = 0; k < 3; ++k) out.rgb[i][k] = get<std::uint16_t>(p + rgb_at + 2 * k);
+      }
+    }
+  }
+  if (!out.gps_time.empty()) {
+    const double t0 = *std::min_element(out.gps_time.begin(), out.gps_time.end());
+    for (std::size_t i = 0; i < n; ++i) (*cloud)[i].time = static_cast<float>(out.gps_time[i] - t0);
+  }
+  if (hd.has_rgb()) fill_frame_rgb(&out);
+  out.frame.frame_id = "las";
+  out.frame.fields = {"x", "y", "z", "intensity", "classification", "return_number"};
+  if (hd.has_gps_time()) out.frame.fields.push_back("gps_time");
+  if (hd.has_rgb()) out.frame.fields.insert(out.frame.fields.end(), {"red", "green", "blue"});
+  out.frame.cloud = cloud;
+  return out;
+}
+
+}  // namespace agrimap::io
