@@ -1,27 +1,11 @@
+#include "model/roi.h"
+
 #include <cmath>
-#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <vector>
 
-#include "model/cloud.h"
-#include "model/roi.h"
-
 namespace agrimap {
-
-bool PointCloudFrame::has_field(const std::string& name) const {
-  for (const auto& f : fields) {
-    if (f == name) return true;
-  }
-  return false;
-}
-
-std::size_t product_bytes(const PointCloudFrame& frame) {
-  std::size_t b = sizeof(frame) + frame.frame_id.size() +
-                  frame.labels.size() * sizeof(std::uint8_t) +
-                  frame.instances.size() * sizeof(std::uint32_t) + frame.rgb.size() * 3;
-  for (const auto& f : frame.fields) b += sizeof(f) + f.size();
-  return b + (frame.cloud ? frame.cloud->size() * sizeof(PointXYZIRT) : 0);
-}
 
 bool Roi::contains(double x, double y, double z) const {
   if (x < min_x || x > max_x || y < min_y || y > max_y || z < min_z || z > max_z) return false;
