@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 Greenhouse build_greenhouse(const GreenhouseConfig& c) {
   Greenhouse g;
@@ -70,4 +70,4 @@ Greenhouse build_greenhouse(const GreenhouseConfig& c) {
   return g;
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

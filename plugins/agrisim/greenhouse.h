@@ -11,7 +11,7 @@
 
 #include "scene.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 struct GreenhouseConfig {
   int rows = 3;
@@ -48,4 +48,4 @@ struct Greenhouse {
 
 Greenhouse build_greenhouse(const GreenhouseConfig& config);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -1,109 +1,120 @@
 #include "greenhouse_pipeline.h"
 
-#include "greenhouse_sim.h"
+#include <algorithm>
 
-namespace agrisim {
+#include "greenhouse_sim.h"
+#include "sim_pipeline.h"
+
+namespace agrimap::agrisim {
 namespace {
 
-using agrimap::pipeline::ParamTable;
+using pipeline::ParamTable;
+using Run = GreenhouseRunConfig;
 
-// Flat, so that the table binds every figure directly.
-struct Config : RobotSimParams {
-  int rows;
-  double row_length, row_height, row_spacing, plant_pitch, row_gap, canopy_width, lad,
-      leaf_area_cm2;
-  int lidar_rings, azimuth_steps;
-  double lidar_rate, range_noise, sensor_height;
-  double speed, duration;
-};
-
-std::shared_ptr<const ParamTable<Config>> table() {
-  auto t = std::make_shared<ParamTable<Config>>();
-  const auto spec = sim_param;
-  t->add_int(spec("rows", "Crop rows", 1, 20, "", "Number of suspended-crop rows."), &Config::rows,
-             3);
-  t->add_double(spec("row_length", "Row length", 0.5, 100, "m", "First to last leaf of a row."),
-                &Config::row_length, 3.985);
-  t->add_double(spec("row_height", "Row height", 0.5, 4, "m", "Top of the canopy."),
-                &Config::row_height, 1.3);
-  t->add_double(spec("row_spacing", "Row spacing", 0.6, 5, "m", "Row centre to row centre."),
-                &Config::row_spacing, 1.2);
-  t->add_double(spec("plant_pitch", "Plant pitch", 0.05, 2, "m", "Nominal plant-set spacing."),
-                &Config::plant_pitch, 0.2);
-  t->add_double(spec("row_gap", "Row gap", 0, 1, "m", "Empty gap between plant sets."),
-                &Config::row_gap, 0.08);
-  t->add_double(spec("canopy_width", "Canopy width", 0.1, 1.5, "m", "Canopy across the row."),
-                &Config::canopy_width, 0.4);
-  t->add_double(spec("lad", "Leaf area density", 0, 20, "m2/m3",
-                     "Leaf area per canopy volume; the afpcp paper uses 2.945 to 5.301."),
-                &Config::lad, 5.301);
-  t->add_double(spec("leaf_area_cm2", "Leaf area", 1, 500, "cm2", "Mean area of one leaf."),
-                &Config::leaf_area_cm2, 21.2);
-  t->add_int(spec("lidar_rings", "LiDAR rings", 1, 128, "", "Rings over -15..+15 deg."),
-             &Config::lidar_rings, 16);
-  t->add_int(spec("azimuth_steps", "Azimuth steps", 90, 7200, "", "Firings per turn."),
-             &Config::azimuth_steps, 1800);
-  t->add_double(spec("lidar_rate", "LiDAR rate", 1, 40, "Hz", "Turns per second."),
-                &Config::lidar_rate, 10.0);
-  t->add_double(spec("range_noise", "Range noise", 0, 0.5, "m", "Std of the range error."),
-                &Config::range_noise, 0.02);
-  t->add_double(spec("sensor_height", "Sensor height", 0.1, 3, "m", "LiDAR above the floor."),
-                &Config::sensor_height, 0.75);
-  t->add_double(spec("speed", "Speed", 0.05, 3, "m/s", "Constant driving speed."), &Config::speed,
-                0.2);
-  t->add_double(spec("duration", "Duration", 0, 3600, "s", "Driving time; 0 drives every aisle."),
-                &Config::duration, 0.0);
-  add_robot_params(*t, 0.004, -0.002, 0.03);
-  return t;
+void declare(ParamTable<Run>& t) {
+  t.param("rows", "Crop rows")
+      .range(1, 20)
+      .help("Number of suspended-crop rows.")
+      .bind(&Run::scene, &GreenhouseConfig::rows);
+  t.param("row_length", "Row length")
+      .range(0.5, 100)
+      .unit("m")
+      .help("First to last leaf of a row.")
+      .bind(&Run::scene, &GreenhouseConfig::row_length);
+  t.param("row_height", "Row height")
+      .range(0.5, 4)
+      .unit("m")
+      .help("Top of the canopy.")
+      .bind(&Run::scene, &GreenhouseConfig::row_height);
+  t.param("row_spacing", "Row spacing")
+      .range(0.6, 5)
+      .unit("m")
+      .help("Row centre to row centre.")
+      .bind(&Run::scene, &GreenhouseConfig::row_spacing);
+  t.param("plant_pitch", "Plant pitch")
+      .range(0.05, 2)
+      .unit("m")
+      .help("Nominal plant-set spacing.")
+      .bind(&Run::scene, &GreenhouseConfig::plant_pitch);
+  t.param("row_gap", "Row gap")
+      .range(0, 1)
+      .unit("m")
+      .help("Empty gap between plant sets.")
+      .bind(&Run::scene, &GreenhouseConfig::row_gap);
+  t.param("canopy_width", "Canopy width")
+      .range(0.1, 1.5)
+      .unit("m")
+      .help("Canopy across the row.")
+      .bind(&Run::scene, &GreenhouseConfig::canopy_width);
+  t.param("lad", "Leaf area density")
+      .range(0, 20)
+      .unit("m2/m3")
+      .help("Leaf area per canopy volume; the afpcp paper uses 2.945 to 5.301.")
+      .bind(&Run::scene, &GreenhouseConfig::lad);
+  t.param("leaf_area_cm2", "Leaf area")
+      .range(1, 500)
+      .stored_as("cm2", 1e-4)  // the member is in m^2
+      .help("Mean area of one leaf.")
+      .bind(&Run::scene, &GreenhouseConfig::leaf_area);
+  t.param("lidar_rings", "LiDAR rings")
+      .range(1, 128)
+      .help("Rings over -15..+15 deg.")
+      .bind(&Run::lidar, &LidarConfig::rings);
+  t.param("azimuth_steps", "Azimuth steps")
+      .range(90, 7200)
+      .help("Firings per turn.")
+      .bind(&Run::lidar, &LidarConfig::azimuth_steps);
+  t.param("lidar_rate", "LiDAR rate")
+      .range(1, 40)
+      .unit("Hz")
+      .help("Turns per second.")
+      .bind(&Run::lidar, &LidarConfig::rate);
+  t.param("range_noise", "Range noise")
+      .range(0, 0.5)
+      .unit("m")
+      .help("Std of the range error.")
+      .bind(&Run::lidar, &LidarConfig::range_noise);
+  t.param("sensor_height", "Sensor height")
+      .range(0.1, 3)
+      .unit("m")
+      .help("LiDAR above the floor.")
+      .bind(&Run::sensor_height);
+  t.param("speed", "Speed")
+      .range(0.05, 3)
+      .unit("m/s")
+      .help("Constant driving speed.")
+      .bind(&Run::speed);
+  t.param("duration", "Duration")
+      .range(0, 3600)
+      .unit("s")
+      .help("Driving time; 0 drives every aisle.")
+      .bind(&Run::duration);
+  declare_robot_params(t, &Run::scene, &GreenhouseConfig::seed);
 }
 
-GreenhouseRunConfig to_run_config(const Config& c) {
-  GreenhouseRunConfig r;
-  r.scene.rows = c.rows;
-  r.scene.row_length = c.row_length;
-  r.scene.row_height = c.row_height;
-  r.scene.row_spacing = c.row_spacing;
-  r.scene.plant_pitch = c.plant_pitch;
-  r.scene.row_gap = c.row_gap;
-  r.scene.canopy_width = c.canopy_width;
-  r.scene.lad = c.lad;
-  r.scene.lad_full = std::max(c.lad, 5.301);
-  r.scene.leaf_area = c.leaf_area_cm2 * 1e-4;
-  r.scene.seed = static_cast<std::uint64_t>(c.seed);
-  r.lidar.rings = c.lidar_rings;
-  r.lidar.azimuth_steps = c.azimuth_steps;
-  r.lidar.rate = c.lidar_rate;
-  r.lidar.range_noise = c.range_noise;
-  r.sensor_height = c.sensor_height;
-  r.speed = c.speed;
-  r.duration = c.duration;
-  r.odometry = odometry_model(c);
-  r.seed = static_cast<std::uint64_t>(c.seed);
-  return r;
+Expected<GreenhouseRun> simulate(const Run& config, pipeline::Context& ctx) {
+  Run c = config;
+  // Lower densities prune the full-density leaves; a denser run is its own full density.
+  c.scene.lad_full = std::max(c.scene.lad, c.scene.lad_full);
+  return simulate_greenhouse(c, ctx);
+}
+
+pipeline::ExportablePtr publish(GreenhouseRun run, const Run& c, pipeline::Context& ctx) {
+  ctx.info("simulated " + std::to_string(run.stats.rays) + " rays, " +
+           std::to_string(run.stats.returns) + " returns");
+  return make_exportable(std::move(run.recording), bag_compression(c.compression));
 }
 
 }  // namespace
 
-std::shared_ptr<const agrimap::pipeline::PipelineDef> make_greenhouse_pipeline() {
-  agrimap::pipeline::PipelineBuilder<Config> b("agrisim_greenhouse", "Simulated greenhouse",
-                                               table());
-  b.description(
-      "The afpcp paper's greenhouse: three suspended-crop rows, a 16-ring LiDAR on a "
-      "differential-drive robot driving every aisle; writes a ROS 1 bag, the true "
-      "trajectory and the scene.");
-  b.exports({"recording"});
-  b.step({"simulate", "Simulate", 1, agrimap::pipeline::StepKind::kBatch, {}, {"recording"}},
-         [](const Config& c, agrimap::pipeline::StepIO& io,
-            agrimap::pipeline::Context& ctx) -> std::string {
-           auto run = simulate_greenhouse(to_run_config(c), ctx);
-           if (!run.ok()) return run.error();
-           ctx.info("simulated " + std::to_string(run->stats.rays) + " rays, " +
-                    std::to_string(run->stats.returns) + " returns");
-           io.output("recording",
-                     make_exportable(std::move(run->recording), parse_compression(c.compression)));
-           return {};
-         });
-  return b.build();
+std::shared_ptr<const pipeline::PipelineDef> make_greenhouse_pipeline() {
+  return make_sim_pipeline(
+      {"agrisim_greenhouse", "Simulated greenhouse",
+       "The afpcp paper's greenhouse: three suspended-crop rows, a 16-ring LiDAR on a "
+       "differential-drive robot driving every aisle; writes a ROS 1 bag, the true "
+       "trajectory and the scene.",
+       "recording"},
+      declare, simulate, publish);
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -7,8 +7,8 @@
 
 #include "pipeline/pipeline.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 std::shared_ptr<const agrimap::pipeline::PipelineDef> make_greenhouse_pipeline();
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 nlohmann::json describe(const GreenhouseRunConfig& c, const Greenhouse& g, double length) {
@@ -61,14 +61,7 @@ agrimap::Expected<GreenhouseRun> simulate_greenhouse(const GreenhouseRunConfig& 
   add_motion(truth, odom, t0, duration, &rec);
   rec.bag.tf_static.push_back({t0, "base_link", "rslidar", planar(0.0, 0.0, 0.0, c.sensor_height)});
 
-  const float h = static_cast<float>(c.sensor_height);
-  const SensorPoseFn sensor = [&](double t) {
-    const Pose2 p = path.at(std::min(t, full) * c.speed);
-    Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
-    T.linear() = Eigen::AngleAxisf(static_cast<float>(p.yaw), Eigen::Vector3f::UnitZ()).matrix();
-    T.translation() = Eigen::Vector3f(static_cast<float>(p.x), static_cast<float>(p.y), h);
-    return T;
-  };
+  const SensorPoseFn sensor = sensor_on_path(path, c.speed, full, c.sensor_height);
   std::mt19937_64 rng(c.seed + 2);
   const double period = 1.0 / c.lidar.rate;
   const auto sweeps = static_cast<std::size_t>(std::floor(duration / period));
@@ -91,4 +84,4 @@ agrimap::Expected<GreenhouseRun> simulate_greenhouse(const GreenhouseRunConfig& 
   return run;
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

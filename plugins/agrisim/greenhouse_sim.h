@@ -10,7 +10,7 @@
 #include "pipeline/context.h"
 #include "recording.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 struct GreenhouseRunConfig {
   GreenhouseConfig scene;
@@ -21,6 +21,7 @@ struct GreenhouseRunConfig {
   double duration = 0.0;        // [s] of driving to simulate; 0: the whole path
   double time_offset = 1000.0;  // [s] stamp of the start (ROS time must be positive)
   std::uint64_t seed = 1;
+  Compression compression = Compression::kLz4;  // of the bag's chunks
 };
 
 struct GreenhouseRun {
@@ -35,4 +36,4 @@ agrimap::Expected<GreenhouseRun> simulate_greenhouse(const GreenhouseRunConfig& 
 // The aisles the robot drives: outside the outer rows and between all rows [m].
 std::vector<double> aisles_of(const Greenhouse& g, double row_spacing);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

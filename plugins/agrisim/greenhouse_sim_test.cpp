@@ -12,7 +12,7 @@
 #include "pipeline/session.h"
 #include "test_files.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 namespace fs = std::filesystem;
@@ -118,4 +118,4 @@ TEST(GreenhouseSim, MotionDistortsTheSweep) {
 }
 
 }  // namespace
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -6,7 +6,7 @@
 
 #include "lidar.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 // A static sensor 0.75 m above the middle of the first aisle, looking at the rows.
@@ -106,4 +106,4 @@ TEST(Greenhouse, SameSeedSameScanDifferentSeedDifferentScan) {
 }
 
 }  // namespace
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 agrimap::LaserScan scan2d(const Scene& scene, const Laser2dConfig& c, const SensorPoseFn& pose,
                           double t0, std::mt19937_64& rng) {
@@ -35,4 +35,4 @@ agrimap::LaserScan scan2d(const Scene& scene, const Laser2dConfig& c, const Sens
   return s;
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -7,7 +7,7 @@
 #include "lidar.h"
 #include "model/laser_scan.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 struct Laser2dConfig {
   double fov = 270.0;         // [deg] centred on +x
@@ -22,4 +22,4 @@ struct Laser2dConfig {
 agrimap::LaserScan scan2d(const Scene& scene, const Laser2dConfig& config, const SensorPoseFn& pose,
                           double t0, std::mt19937_64& rng);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

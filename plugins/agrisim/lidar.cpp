@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 float intensity_of(Cls cls, float cos_incidence) {
@@ -94,4 +94,4 @@ agrimap::Cloud sweep(const std::vector<const Scene*>& scenes, const LidarConfig&
   return cloud;
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

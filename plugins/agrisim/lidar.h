@@ -14,7 +14,7 @@
 #include "model/point_types.h"
 #include "scene.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 struct LidarConfig {
   int rings = 16;
@@ -52,4 +52,4 @@ agrimap::Cloud sweep(const std::vector<const Scene*>& scenes, const LidarConfig&
                      SweepStats* stats = nullptr,
                      std::vector<std::pair<Cls, std::uint32_t>>* labels = nullptr);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -190,4 +190,4 @@ void MaizeField::leaves_at(double t, Scene* out) const {
   out->commit();
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

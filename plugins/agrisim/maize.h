@@ -14,7 +14,7 @@
 #include "model/expected.h"
 #include "scene.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 enum class GrowthStage { kDay20, kDay48, kDay60, kDay95 };
 
@@ -89,4 +89,4 @@ struct MaizeField {
 
 MaizeField build_maize_field(const MaizeConfig& config);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 nlohmann::json describe(const MaizeRunConfig& c, const MaizeField& f, double length) {
@@ -68,7 +68,7 @@ nlohmann::json describe(const MaizeRunConfig& c, const MaizeField& f, double len
 
 }  // namespace
 
-LidarConfig rs_lidar_32() {
+LidarConfig rs_lidar_32(double tilt) {
   LidarConfig l;
   l.rings = 32;
   l.elevation_min = -25.0;
@@ -78,6 +78,7 @@ LidarConfig rs_lidar_32() {
   l.range_min = 0.4;
   l.range_max = 200.0;
   l.range_noise = 0.02;
+  l.tilt = tilt;
   return l;
 }
 
@@ -189,4 +190,4 @@ agrimap::Expected<MaizeRun> simulate_maize(const MaizeRunConfig& c,
   return run;
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

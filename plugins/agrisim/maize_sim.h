@@ -13,14 +13,15 @@
 #include "pipeline/context.h"
 #include "recording.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
-// 32 rings evenly over -25..+15 deg, 1800 firings per turn at 10 Hz, 0.4-200 m, 2 cm noise.
-LidarConfig rs_lidar_32();
+// 32 rings evenly over -25..+15 deg, 1800 firings per turn at 10 Hz, 0.4-200 m, 2 cm noise,
+// mounted with a pitch of `tilt` [deg] (down < 0).
+LidarConfig rs_lidar_32(double tilt = 0.0);
 
 struct MaizeRunConfig {
   MaizeConfig field;
-  LidarConfig lidar = rs_lidar_32();  // lidar.tilt: the mounting pitch, 0 to -15 deg
+  LidarConfig lidar = rs_lidar_32(-10.0);  // lidar.tilt: the mounting pitch, 0 to -15 deg
   OdometryModel odometry;
   double sensor_height = 1.2;   // [m] LiDAR above the ground under the robot
   double speed = 0.5;           // [m/s]
@@ -30,6 +31,7 @@ struct MaizeRunConfig {
   double gnss_noise = 0.0;      // [m] std of the ground-truth position error; 0: exact
   double time_offset = 1000.0;  // [s] stamp of the start
   std::uint64_t seed = 1;
+  Compression compression = Compression::kLz4;  // of the bag's chunks
 };
 
 struct MaizeRun {
@@ -48,4 +50,4 @@ agrimap::Expected<MaizeRun> simulate_maize(const MaizeRunConfig& config,
 // rolled by the ground's slope over its footprint.
 Eigen::Isometry3d pose_on_terrain(const MaizeField& field, const Pose2& p);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -10,7 +10,7 @@
 #include "pipeline/session.h"
 #include "test_files.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 namespace fs = std::filesystem;
@@ -224,4 +224,4 @@ TEST(Maize, DebiansRosbagReadsTheLabelFields) {
 }
 
 }  // namespace
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

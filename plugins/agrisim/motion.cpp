@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 Path Path::boustrophedon(const std::vector<double>& aisles, double x_start, double x_end) {
   Path p;
@@ -83,4 +83,4 @@ void simulate_motion(const Path& path, double speed, const OdometryModel& m, std
   }
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

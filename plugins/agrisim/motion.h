@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 struct Pose2 {
   double x = 0, y = 0, yaw = 0;  // [m], [m], [rad] in the map frame
@@ -57,4 +57,4 @@ struct TruthSample {
 void simulate_motion(const Path& path, double speed, const OdometryModel& model, std::uint64_t seed,
                      std::vector<TruthSample>* truth, std::vector<OdomSample>* odom);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 TEST(Motion, BoustrophedonIsContinuousAndVisitsEveryAisle) {
@@ -55,4 +55,4 @@ TEST(Motion, WheelErrorsMakeDeadReckoningDrift) {
 }
 
 }  // namespace
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

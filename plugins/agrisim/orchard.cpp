@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 Orchard build_orchard(const OrchardConfig& c) {
   Orchard o;
@@ -61,4 +61,4 @@ Orchard build_orchard(const OrchardConfig& c) {
   return o;
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -9,7 +9,7 @@
 
 #include "scene.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 struct OrchardConfig {
   std::string variant = "apple";  // "apple" or "vineyard"
@@ -31,4 +31,4 @@ struct Orchard {
 
 Orchard build_orchard(const OrchardConfig& config);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

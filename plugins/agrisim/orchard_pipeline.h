@@ -8,8 +8,8 @@
 #include "pipeline/pipeline.h"
 #include "recording.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 std::shared_ptr<const agrimap::pipeline::PipelineDef> make_orchard_pipeline();
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

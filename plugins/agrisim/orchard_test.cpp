@@ -11,7 +11,7 @@
 #include "pipeline/exportable.h"
 #include "pipeline/session.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 std::size_t returns_at(const std::string& variant, float height) {
@@ -83,4 +83,4 @@ TEST(Orchard, PipelineWritesABagOfLaserScans) {
 }
 
 }  // namespace
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

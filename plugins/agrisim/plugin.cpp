@@ -21,8 +21,9 @@ class AgrisimPlugin : public agrimap::pipeline::Plugin {
             "truth."};
   }
   std::vector<std::shared_ptr<const agrimap::pipeline::PipelineDef>> pipelines() const override {
-    return {agrisim::make_greenhouse_pipeline(), agrisim::make_orchard_pipeline(),
-            agrisim::make_maize_pipeline(), agrisim::make_uav_pipeline()};
+    namespace sim = agrimap::agrisim;
+    return {sim::make_greenhouse_pipeline(), sim::make_orchard_pipeline(),
+            sim::make_maize_pipeline(), sim::make_uav_pipeline()};
   }
 };
 

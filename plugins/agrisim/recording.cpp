@@ -1,8 +1,10 @@
 #include "recording.h"
 
+#include <algorithm>
+
 #include "io/atomic_file.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 class Exported : public agrimap::pipeline::Exportable {
@@ -69,22 +71,26 @@ void add_motion(const std::vector<TruthSample>& truth, const std::vector<OdomSam
   }
 }
 
-agrimap::pipeline::ParamSpec sim_param(const char* key, const char* label, double lo, double hi,
-                                       const char* unit, const char* help) {
-  return {key, label, {}, {}, lo, hi, unit, help, {}, {"simulate"}};
+SensorPoseFn sensor_on_path(const Path& path, double speed, double end, double height) {
+  const float h = static_cast<float>(height);
+  return [path, speed, end, h](double t) {
+    const Pose2 p = path.at(std::min(t, end) * speed);
+    Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
+    T.linear() = Eigen::AngleAxisf(static_cast<float>(p.yaw), Eigen::Vector3f::UnitZ()).matrix();
+    T.translation() = Eigen::Vector3f(static_cast<float>(p.x), static_cast<float>(p.y), h);
+    return T;
+  };
 }
 
-OdometryModel odometry_model(const RobotSimParams& p) {
-  OdometryModel m;
-  m.left_scale_error = p.odom_left_error;
-  m.right_scale_error = p.odom_right_error;
-  m.slip_noise = p.odom_slip;
-  return m;
-}
-
-agrimap::io::BagCompression parse_compression(const std::string& name) {
-  if (name == "bz2") return agrimap::io::BagCompression::kBz2;
-  if (name == "lz4") return agrimap::io::BagCompression::kLz4;
+agrimap::io::BagCompression bag_compression(Compression compression) {
+  switch (compression) {
+    case Compression::kLz4:
+      return agrimap::io::BagCompression::kLz4;
+    case Compression::kBz2:
+      return agrimap::io::BagCompression::kBz2;
+    case Compression::kNone:
+      break;
+  }
   return agrimap::io::BagCompression::kNone;
 }
 
@@ -93,4 +99,4 @@ agrimap::pipeline::ExportablePtr make_exportable(SimRecording recording,
   return std::make_shared<Exported>(std::move(recording), compression);
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

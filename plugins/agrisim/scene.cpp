@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 struct Scene::Impl {
   struct Tag {
@@ -163,4 +163,4 @@ std::optional<Hit> cast_nearest(const std::vector<const Scene*>& scenes, const V
   return best;
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 using Vec3 = Eigen::Vector3f;
 
@@ -73,4 +73,4 @@ class Scene {
 std::optional<Hit> cast_nearest(const std::vector<const Scene*>& scenes, const Vec3& o,
                                 const Vec3& d, float t_min, float t_max);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

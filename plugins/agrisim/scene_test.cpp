@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 TEST(Scene, BoxHitsMatchTheAnalyticDistance) {
@@ -61,4 +61,4 @@ TEST(Scene, NearestOfSeveralObjectsWins) {
 }
 
 }  // namespace
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

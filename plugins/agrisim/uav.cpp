@@ -6,7 +6,7 @@
 
 #include "scene.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -326,4 +326,4 @@ agrimap::Expected<UavScene> simulate_uav(const UavConfig& config, agrimap::pipel
   return out;
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -22,7 +22,7 @@
 #include "model/occupancy_grid.h"
 #include "pipeline/context.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 struct UavConfig {
   std::string crop = "berry";  // berry | apple
@@ -77,4 +77,4 @@ struct UavScene {
 // Errors name the bad parameter. Progress and cancel through ctx.
 agrimap::Expected<UavScene> simulate_uav(const UavConfig& config, agrimap::pipeline::Context& ctx);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

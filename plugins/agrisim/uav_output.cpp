@@ -7,7 +7,7 @@
 #include "io/geotiff_writer.h"
 #include "io/las_writer.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 std::string number(double v) {
@@ -132,4 +132,4 @@ agrimap::pipeline::ExportablePtr make_uav_exportable(UavScene scene) {
   return std::make_shared<UavExport>(std::move(scene));
 }
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -6,7 +6,7 @@
 #include "pipeline/exportable.h"
 #include "uav.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 
 // uav.las, poles.csv, labels.tif, lanes.geojson, scene.json.
 agrimap::pipeline::ExportablePtr make_uav_exportable(UavScene scene);
@@ -14,4 +14,4 @@ agrimap::pipeline::ExportablePtr make_uav_exportable(UavScene scene);
 // The scene description (configuration, counts, legends, file list).
 nlohmann::json describe_uav(const UavScene& scene);
 
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

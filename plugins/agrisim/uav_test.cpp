@@ -12,7 +12,7 @@
 #include "test_files.h"
 #include "uav_output.h"
 
-namespace agrisim {
+namespace agrimap::agrisim {
 namespace {
 
 namespace fs = std::filesystem;
@@ -155,4 +155,4 @@ TEST(Uav, BadCropIsAnError) {
 }
 
 }  // namespace
-}  // namespace agrisim
+}  // namespace agrimap::agrisim

@@ -16,6 +16,7 @@
 #include "motion.h"
 #include "uav.h"
 
+namespace agrimap::agrisim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -31,27 +32,26 @@ double cpu() {
 }
 
 void greenhouse(double seconds) {
-  agrisim::GreenhouseConfig gc;
+  GreenhouseConfig gc;
   const auto t_build = Clock::now();
-  const agrisim::Greenhouse g = agrisim::build_greenhouse(gc);
+  const Greenhouse g = build_greenhouse(gc);
   const double build_s = since(t_build);
-  const agrisim::Path path = agrisim::Path::boustrophedon({-1.8, -0.6, 0.6, 1.8}, -0.6, 4.6);
-  agrisim::LidarConfig lidar;
+  const Path path = Path::boustrophedon({-1.8, -0.6, 0.6, 1.8}, -0.6, 4.6);
+  LidarConfig lidar;
   const double speed = 0.2;
-  const agrisim::SensorPoseFn pose = [&](double t) {
-    const agrisim::Pose2 p = path.at(t * speed);
+  const SensorPoseFn pose = [&](double t) {
+    const Pose2 p = path.at(t * speed);
     Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
     T.linear() = Eigen::AngleAxisf(static_cast<float>(p.yaw), Eigen::Vector3f::UnitZ()).matrix();
     T.translation() = Eigen::Vector3f(static_cast<float>(p.x), static_cast<float>(p.y), 0.75f);
     return T;
   };
   std::mt19937_64 rng(1);
-  agrisim::SweepStats stats;
+  SweepStats stats;
   const auto sweeps = static_cast<int>(seconds * lidar.rate);
   const auto t0 = Clock::now();
   const double c0 = cpu();
-  for (int k = 0; k < sweeps; ++k)
-    agrisim::sweep(g.scene, lidar, pose, k / lidar.rate, rng, &stats);
+  for (int k = 0; k < sweeps; ++k) sweep(g.scene, lidar, pose, k / lidar.rate, rng, &stats);
   const double wall = since(t0), used = cpu() - c0;
   const double sensor_rate = lidar.rings * lidar.azimuth_steps * lidar.rate;  // rays/s
   const double rate = static_cast<double>(stats.rays) / used;
@@ -67,19 +67,20 @@ void greenhouse(double seconds) {
 }
 
 void maize(double seconds) {
-  agrisim::MaizeRunConfig c;
+  MaizeRunConfig c;
   c.duration = seconds;
+  c.lidar.tilt = 0.0;  // untilted, as docs/benchmarks/agrisim.md reports (the default is -10)
   agrimap::pipeline::Context ctx;
   const auto t0 = Clock::now();
   const double c0 = cpu();
-  auto run = agrisim::simulate_maize(c, ctx);
+  auto run = simulate_maize(c, ctx);
   const double total = cpu() - c0, wall = since(t0);
   if (!run.ok()) {
     std::printf("maize failed: %s\n", run.error().c_str());
     return;
   }
   // The leaves' per-sweep rebuild, timed alone, is what the run spends besides casting.
-  agrisim::Scene leaves;
+  Scene leaves;
   const double c1 = cpu();
   for (int k = 0; k < 10; ++k) run->field->leaves_at(0.1 * k, &leaves);
   const double rebuild = (cpu() - c1) / 10.0;
@@ -108,12 +109,12 @@ void maize(double seconds) {
 }
 
 void uav() {
-  agrisim::UavConfig c;
+  UavConfig c;
   c.area_ha = 1.0;
   c.row_length = 100.0;
   agrimap::pipeline::Context ctx;
   const double c0 = cpu();
-  auto s = agrisim::simulate_uav(c, ctx);
+  auto s = simulate_uav(c, ctx);
   const double sim = cpu() - c0;
   if (!s.ok()) {
     std::printf("uav failed: %s\n", s.error().c_str());
@@ -159,11 +160,12 @@ void uav() {
 }
 
 }  // namespace
+}  // namespace agrimap::agrisim
 
 int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 60.0;  // simulated greenhouse driving
-  greenhouse(seconds);
-  maize(std::min(seconds, 30.0));
-  uav();
+  agrimap::agrisim::greenhouse(seconds);
+  agrimap::agrisim::maize(std::min(seconds, 30.0));
+  agrimap::agrisim::uav();
   return 0;
 }
