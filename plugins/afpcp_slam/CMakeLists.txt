@@ -9,6 +9,7 @@ agrimap_add_plugin(afpcp_slam
                   degeneracy.cpp free_space.cpp
   LIBS Ceres::ceres opencv_core opencv_imgproc
   TESTS cloud_stages_test.cpp deskew_test.cpp fast_correlative_matcher_test.cpp matcher_test.cpp score_field_test.cpp pipelines_test.cpp pose_graph_test.cpp
+        param_rerun_test.cpp
         degeneracy_test.cpp free_space_test.cpp carmen_scan_only_test.cpp
         greenhouse_e2e_test.cpp)
 foreach(t afpcp_slam_greenhouse_e2e_test afpcp_slam_deskew_test)

@@ -1,12 +1,13 @@
 // The Ceres scan matcher: occupied-space cost on a bicubic interpolation of the probability
 // grid plus translation and rotation terms (Cartographer's CeresScanMatcher2D formulation,
 // written here from the published description).
+#include "ceres_matcher.h"
+
 #include <ceres/ceres.h>
 #include <ceres/cubic_interpolation.h>
 
 #include <cmath>
 
-#include "correlative_matcher.h"
 #include "geometry2d.h"
 #include "score_field.h"
 

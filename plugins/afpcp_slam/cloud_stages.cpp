@@ -26,7 +26,7 @@ int horizontal_ring(const Cloud& cloud_sensor) {
 
 RoiResult apply_roi(const Cloud& cloud_sensor, const RoiOptions& o) {
   RoiResult out;
-  out.ring = o.horizontal_ring_only ? horizontal_ring(cloud_sensor) : -1;
+  out.ring = o.rings == RingSelection::kHorizontal ? horizontal_ring(cloud_sensor) : -1;
   out.cloud.points.reserve(cloud_sensor.size());
   for (const auto& p : cloud_sensor.points) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;

@@ -9,6 +9,10 @@
 
 namespace agrimap::afpcp {
 
+// Which rings the ROI keeps: all of them (AF-PCP), or the one nearest 0 deg elevation, what a
+// 2D laser at sensor height sees (the control group).
+enum class RingSelection { kAll, kHorizontal };
+
 // Region of interest, in the base (floor) frame.
 struct RoiOptions {
   double sensor_height = 0.75;  // [m] sensor origin above base_link (z offset of T_base_sensor)
@@ -17,7 +21,7 @@ struct RoiOptions {
   double max_height = 1.5;      // [m] above the floor
   double range_min = 0.2;       // [m] horizontal range from the sensor origin
   double range_max = 15.0;      // [m] horizontal range from the sensor origin
-  bool horizontal_ring_only = false;  // keep only the ring nearest 0 deg elevation
+  RingSelection rings = RingSelection::kAll;
 };
 
 // Result of the ROI stage: the kept points, moved into the base frame (z + sensor_height;
@@ -33,6 +37,15 @@ int horizontal_ring(const Cloud& cloud_sensor);
 
 // Applies the ROI to a cloud in the sensor frame; see RoiResult.
 RoiResult apply_roi(const Cloud& cloud_sensor, const RoiOptions& options);
+
+// The projection stage: formulas 1-4 with the ROI's range band, and the sweep duration the
+// scan carries.
+struct ProjectionOptions {
+  int angular_bins = 1800;  // bins over 2 pi; r = 2 pi / angular_bins [rad]
+  double range_min = 0.2;   // [m] horizontal range from the sensor (the ROI's)
+  double range_max = 15.0;  // [m] horizontal range from the sensor (the ROI's)
+  double scan_time = 0.1;   // [s] duration of one sweep, LaserScan::scan_time
+};
 
 // Formulas 1-4: each point's horizontal range rho = sqrt(x^2 + y^2) (2) and bearing
 // theta = atan2(y, x) (3) fall into bin index = (theta + pi) / r (4), r = 2 pi / bins; each

@@ -62,7 +62,7 @@ TEST(Roi, HorizontalSliceKeepsTheRingNearestZeroElevation) {
   }
   RoiOptions o;
   o.height_filter = false;
-  o.horizontal_ring_only = true;
+  o.rings = RingSelection::kHorizontal;
   RoiResult r = apply_roi(c, o);
   EXPECT_TRUE(r.ring == 7 || r.ring == 8) << r.ring;  // -1 or +1 deg
   EXPECT_EQ(r.cloud.size(), 10u);

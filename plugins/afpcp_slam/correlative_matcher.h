@@ -1,11 +1,12 @@
-// Scan-to-submap matchers of the local trajectory builder (Cartographer, Hess et al. 2016):
-// the real-time correlative search and the Ceres refinement. Points are in the base frame
-// [m]; poses are T_grid_base in the grid's frame.
+// Real-time correlative scan-to-submap matcher of the local trajectory builder (Cartographer,
+// Hess et al. 2016); the Ceres refinement that follows it is in ceres_matcher.h. Points are in the
+// base frame [m]; poses are T_grid_base in the grid's frame.
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "geometry2d.h"
 #include "model/trajectory.h"
 #include "probability_grid.h"
 
@@ -24,10 +25,10 @@ struct MatchResult {
 
 // Real-time correlative search window and the cost of leaving the prediction.
 struct CorrelativeOptions {
-  double linear_window = 0.1;     // [m] +- in x and y
-  double angular_window = 0.35;   // [rad] +- in yaw
-  double translation_cost = 0.1;  // [1/m]
-  double rotation_cost = 0.1;     // [1/rad]
+  double linear_window = 0.1;              // [m] +- in x and y
+  double angular_window = 20.0 * kDegree;  // [rad] +- in yaw
+  double translation_cost = 0.1;           // [1/m]
+  double rotation_cost = 0.1;              // [1/rad]
 };
 
 // Yaw step [rad] that moves the farthest point by about one cell: acos(1 - r^2 / (2 d^2)).
@@ -42,25 +43,6 @@ MatchResult match_correlative(const ProbabilityGrid& grid,
 // The same on a score field.
 MatchResult match_correlative(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
                               const Pose2& initial, const CorrelativeOptions& options);
-
-// Weights of the Ceres scan matcher's three cost terms.
-struct CeresMatchOptions {
-  double occupied_weight = 1.0;      // of (1 - P(T p)) over the points, bicubic P
-  double translation_weight = 10.0;  // of the x, y offset from `target`
-  double rotation_weight = 40.0;     // of the yaw offset from `initial`
-  int max_iterations = 20;
-};
-
-// Minimises the occupied-space cost on a bicubic interpolation of the grid plus the
-// translation (to `target`) and rotation (to `initial`) terms, starting at `initial`.
-MatchResult match_ceres(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2d>& points,
-                        const Pose2& target, const Pose2& initial,
-                        const CeresMatchOptions& options);
-
-// The same on a score field (e.g. a likelihood field); score = field_score at the result.
-MatchResult match_ceres(const ScoreField& field, const std::vector<Eigen::Vector2d>& points,
-                        const Pose2& target, const Pose2& initial,
-                        const CeresMatchOptions& options);
 
 // Mean matching probability of `points` at `pose` (nearest cell).
 double match_score(const ProbabilityGrid& grid, const std::vector<Eigen::Vector2d>& points,

@@ -40,6 +40,12 @@ struct DeskewResult {
   std::string warning;     // non-empty when odometry did not cover the sweep
 };
 
+// The deskew stage's options.
+struct DeskewOptions {
+  bool enabled = true;     // undo the motion during the sweep with wheel odometry
+  double scan_time = 0.1;  // [s] duration of one sweep; odometry must cover it
+};
+
 // Formulas 5-6b. `cloud_base`: points in the base frame at their firing time, `time` [s] since
 // `sweep_start` [s]. For point i with pose (R_i, l_i) = odometry at sweep_start + time_i:
 // o = R_i p + l_i (5, 6a, 7a) in the odometry frame, then p' = R_0^-1 o - R_0^-1 l_0 (6b) in the

@@ -124,7 +124,7 @@ RoomSweep room_sweep(double v, double w) {
   };
   std::mt19937_64 rng(1);
   const Cloud sensor = agrisim::sweep(scene, lidar, pose, 0.0, rng);
-  RoiOptions roi{0.75, true, 0.5, 1.5, 0.2, 15.0, false};
+  const RoiOptions roi;  // 0.75 m sensor height, 0.5-1.5 m band, 0.2-15 m, all rings
   r.base = apply_roi(sensor, roi).cloud;
   return r;
 }

@@ -13,11 +13,11 @@ namespace agrimap::afpcp {
 
 // Search window of the branch-and-bound matcher, and the prior around `initial`.
 struct BranchAndBoundOptions {
-  double linear_window = 2.0;     // [m] +- in x and y
-  double angular_window = 0.35;   // [rad] +- in yaw
-  double min_score = 0.55;        // candidates must reach this (penalised) mean score
-  double translation_cost = 0.0;  // [1/m] as in CorrelativeOptions
-  double rotation_cost = 0.0;     // [1/rad]
+  double linear_window = 2.0;              // [m] +- in x and y
+  double angular_window = 20.0 * kDegree;  // [rad] +- in yaw
+  double min_score = 0.55;                 // candidates must reach this (penalised) mean score
+  double translation_cost = 0.0;           // [1/m] as in CorrelativeOptions
+  double rotation_cost = 0.0;              // [1/rad]
 };
 
 // Level k holds, at cell c, the maximum score over the 2^k x 2^k cells [c, c + 2^k):

@@ -9,6 +9,9 @@
 
 namespace agrimap::afpcp {
 
+// One degree [rad].
+inline constexpr double kDegree = M_PI / 180.0;
+
 // T_a_c = T_a_b * T_b_c.
 inline Pose2 compose(const Pose2& a_b, const Pose2& b_c) {
   const double c = std::cos(a_b.yaw), s = std::sin(a_b.yaw);

@@ -152,7 +152,7 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
     const CellBox reach{region.x0 - kCeresRoom, region.y0 - kCeresRoom, region.x1 + kCeresRoom,
                         region.y1 + kCeresRoom};
     std::optional<ScoreField> field;
-    if (o.likelihood_field) {
+    if (o.match_score == MatchScore::kLikelihood) {
       field = ScoreField::likelihood(target.grid, o.likelihood_sigma, o.likelihood_unknown,
                                      wide ? &reach : nullptr);
     }

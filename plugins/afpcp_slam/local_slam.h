@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ceres_matcher.h"
 #include "correlative_matcher.h"
 #include "deskew.h"
 #include "model/laser_scan.h"
@@ -57,7 +58,12 @@ struct LocalSlamState {
 // shared between frames and counted once by the cache's owner).
 std::size_t product_bytes(const std::shared_ptr<const LocalSlamState>& state);
 
-// Parameters of local SLAM (see config.h for their table entries).
+// What the scan matchers score a point by: the cell's probability (Cartographer), or the
+// submap's likelihood field of the distance to the nearest occupied cell (Olson,
+// score_field.h), for logs that keep only a scan every 0.5-1 m.
+enum class MatchScore { kProbability, kLikelihood };
+
+// Parameters of local SLAM (config.cpp declares them; these initialisers are the defaults).
 struct LocalSlamOptions {
   double resolution = 0.05;                  // [m/cell]
   double voxel_size = 0.025;                 // [m]
@@ -68,7 +74,7 @@ struct LocalSlamOptions {
   bool use_odometry = true;
   bool online_correlative = true;
   bool correlative_branch_and_bound = false;  // search the window by branch and bound
-  bool likelihood_field = false;    // match on the submap's likelihood field (score_field.h)
+  MatchScore match_score = MatchScore::kProbability;
   double likelihood_sigma = 0.05;   // [m]
   double likelihood_unknown = 0.3;  // score of a point in a cell not known to be free
   // Branch and bound only: when more than conflict_share of the matched scan's beams cross
@@ -78,9 +84,9 @@ struct LocalSlamOptions {
   int conflict_alternatives = 2;
   CorrelativeOptions correlative;
   CeresMatchOptions ceres;
-  double motion_filter_distance = 0.2;  // [m]
-  double motion_filter_angle = 0.0175;  // [rad]
-  double motion_filter_time = 5.0;      // [s]
+  double motion_filter_distance = 0.2;         // [m]
+  double motion_filter_angle = 1.0 * kDegree;  // [rad]
+  double motion_filter_time = 5.0;             // [s]
 };
 
 // What add_scan did.

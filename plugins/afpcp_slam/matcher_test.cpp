@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ceres_matcher.h"
 #include "correlative_matcher.h"
 #include "fast_correlative_matcher.h"
 #include "local_slam.h"

@@ -17,11 +17,8 @@ using pipeline::PipelineBuilder;
 using pipeline::ProductList;
 using pipeline::StepDef;
 using pipeline::StepIO;
-using pipeline::StepKind;
 
 namespace {
-
-constexpr double kDegree = M_PI / 180.0;
 
 // Odometry messages of the windowed `odom` input (none when the input is absent).
 OdometryTrack odometry_of(const StepIO& io) {
@@ -53,25 +50,20 @@ PointCloudFrame with_cloud(const PointCloudFrame& in, Cloud cloud, const std::st
   return out;
 }
 
-std::string run_roi(const Config& c, StepIO& io, Context& ctx) {
+Status run_roi(const RoiOptions& o, StepIO& io, Context& ctx) {
   const auto& in = io.require<PointCloudFrame>("cloud");
-  RoiOptions o{c.sensor_height,
-               c.height_filter,
-               c.min_height,
-               c.max_height,
-               c.range_min,
-               c.range_max,
-               c.ring_selection == "horizontal"};
   RoiResult r = apply_roi(*in.cloud, o);
-  if (o.horizontal_ring_only && r.ring < 0) ctx.warn("no ring found for the horizontal slice");
+  if (o.rings == RingSelection::kHorizontal && r.ring < 0) {
+    ctx.warn("no ring found for the horizontal slice");
+  }
   if (r.cloud.empty() && !in.cloud->empty()) ctx.warn("the ROI contains no points");
   io.output("roi_cloud", with_cloud(in, std::move(r.cloud), "base_link"));
   return {};
 }
 
-std::string run_deskew(const Config& c, StepIO& io, Context& ctx) {
+Status run_deskew(const DeskewOptions& o, StepIO& io, Context& ctx) {
   const auto& in = io.require<PointCloudFrame>("roi_cloud");
-  if (!c.deskew) {
+  if (!o.enabled) {
     io.output("deskewed", in);
     return {};
   }
@@ -80,26 +72,26 @@ std::string run_deskew(const Config& c, StepIO& io, Context& ctx) {
     io.output("deskewed", in);
     return {};
   }
-  DeskewResult r = deskew_cloud(*in.cloud, in.stamp, c.scan_time, odometry_of(io));
+  DeskewResult r = deskew_cloud(*in.cloud, in.stamp, o.scan_time, odometry_of(io));
   if (!r.warning.empty()) ctx.warn(r.warning);
   io.output("deskewed", with_cloud(in, std::move(r.cloud), "base_link"));
   return {};
 }
 
-std::string run_projection(const Config& c, StepIO& io, Context&) {
+Status run_projection(const ProjectionOptions& o, StepIO& io, Context&) {
   const auto& in = io.require<PointCloudFrame>("deskewed");
   LaserScan scan =
-      project_to_scan(*in.cloud, c.angular_bins, c.range_min, c.range_max, in.stamp, "base_link");
-  scan.scan_time = c.scan_time;
+      project_to_scan(*in.cloud, o.angular_bins, o.range_min, o.range_max, in.stamp, "base_link");
+  scan.scan_time = o.scan_time;
   io.output("scan", std::move(scan));
   return {};
 }
 
-std::string run_local_slam(const Config& c, StepIO& io, Context& ctx) {
+Status run_local_slam(const LocalSlamOptions& o, StepIO& io, Context& ctx) {
   const auto& scan = io.require<LaserScan>("scan");
   const auto* prev = io.state<LocalSlamStatePtr>("local_state");
-  LocalSlamUpdate up = add_scan(prev ? *prev : nullptr, scan, odometry_of(io), local_options(c));
-  if (up.matched && !up.match.converged && up.match.iterations >= c.ceres_iterations) {
+  LocalSlamUpdate up = add_scan(prev ? *prev : nullptr, scan, odometry_of(io), o);
+  if (up.matched && !up.match.converged && up.match.iterations >= o.ceres.max_iterations) {
     ctx.debug("Ceres scan matcher stopped at its iteration limit");
   }
   if (up.conflict_replaced) {
@@ -133,10 +125,10 @@ std::string run_local_slam(const Config& c, StepIO& io, Context& ctx) {
   return {};
 }
 
-std::string run_global_slam(const Config& c, StepIO& io, Context& ctx) {
+Status run_global_slam(const GlobalSlamOptions& o, StepIO& io, Context& ctx) {
   const auto& state = io.require<LocalSlamStatePtr>("local_state");
-  if (!state) return "local SLAM produced no state";
-  PoseGraphResult g = optimize_pose_graph(*state, global_options(c), ctx);
+  if (!state) return Error{"local SLAM produced no state"};
+  PoseGraphResult g = optimize_pose_graph(*state, o, ctx);
   for (const auto& w : g.warnings) ctx.warn(w);
   ctx.info(std::to_string(state->nodes.size()) + " nodes, " +
            std::to_string(state->submaps.size()) + " submaps, " + std::to_string(g.loop_closures) +
@@ -151,12 +143,11 @@ std::string run_global_slam(const Config& c, StepIO& io, Context& ctx) {
   return {};
 }
 
-std::string run_map(const Config& c, StepIO& io, Context& ctx) {
+Status run_map(const MapOptions& o, StepIO& io, Context& ctx) {
   const auto& state = io.require<LocalSlamStatePtr>("local_state");
   const auto& graph = io.require<PoseGraphResult>("pose_graph");
   const auto& trajectory = io.require<Trajectory>("trajectory");
-  OccupancyGrid map = assemble_map(*state, graph, c.map_resolution, c.map_hit_probability,
-                                   c.map_miss_probability, ctx);
+  OccupancyGrid map = assemble_map(*state, graph, o, ctx);
   char path[32];
   std::snprintf(path, sizeof path, "%.2f", trajectory.path_length());
   ctx.info(std::to_string(state->frames.size()) + " frames, " +
@@ -174,41 +165,29 @@ const char* kGlobalHelp =
     "(Ceres, Huber loss).";
 
 void add_slam_steps(PipelineBuilder<Config>& b) {
-  b.step({"local_slam",
-          "Local SLAM",
-          1,
-          StepKind::kPerFrame,
-          {"scan", "odom"},
-          {"local_state", "pose", "scan_map", "submap"},
-          true,
-          kLocalHelp},
-         run_local_slam);
-  b.step({"global_slam",
-          "Global SLAM",
-          1,
-          StepKind::kBatch,
-          {"local_state"},
-          {"pose_graph", "trajectory"},
-          false,
-          kGlobalHelp},
-         run_global_slam);
-  b.step({"map",
-          "Map",
-          1,
-          StepKind::kBatch,
-          {"local_state", "pose_graph", "trajectory"},
-          {"map"},
-          false,
-          "The optimised occupancy grid."},
-         run_map);
+  b.step(StepDef::per_frame("local_slam", "Local SLAM")
+             .reads({"scan", "odom"})
+             .writes({"local_state", "pose", "scan_map", "submap"})
+             .keeps_state()
+             .describe(kLocalHelp),
+         run_local_slam, &Config::local);
+  b.step(StepDef::batch("global_slam", "Global SLAM")
+             .reads({"local_state"})
+             .writes({"pose_graph", "trajectory"})
+             .describe(kGlobalHelp),
+         run_global_slam, &Config::global);
+  b.step(StepDef::batch("map", "Map")
+             .reads({"local_state", "pose_graph", "trajectory"})
+             .writes({"map"})
+             .describe("The optimised occupancy grid."),
+         run_map, &Config::map);
   b.exports({"trajectory", "map"});  // TUM + CSV; PGM + Nav2 YAML + GeoTIFF
 }
 
-InputSpec odometry_input(bool optional) {
-  return {"odom",   "Odometry",
-          optional, "Wheel odometry (odom -> base_link): the motion prior, and the deskew poses.",
-          true,     0.1,
-          0.25};
+InputSpec odometry_input() {
+  return InputSpec::stream("odom", "Odometry")
+      .window(0.1, 0.25)
+      .describe("Wheel odometry (odom -> base_link): the motion prior, and the deskew poses.");
 }
 
 std::shared_ptr<const pipeline::PipelineDef> make_cloud_pipeline(Variant v) {
@@ -221,36 +200,25 @@ std::shared_ptr<const pipeline::PipelineDef> make_cloud_pipeline(Variant v) {
                         "Cartographer-style local and global SLAM."
                       : "The paper's control group: the same SLAM on the single horizontal ring "
                         "of the cloud, no height band, no deskew.");
-  b.input(
-      {"cloud", "PointCloud2", false, "The multi-ring LiDAR sweeps (x y z intensity ring time)."});
-  b.input(odometry_input(false));
-  b.step({"roi",
-          "ROI filter",
-          1,
-          StepKind::kPerFrame,
-          {"cloud"},
-          {"roi_cloud"},
-          false,
-          "Range and height limits in the base frame; optionally only the horizontal ring."},
-         run_roi);
-  b.step({"deskew",
-          "Motion deskew",
-          1,
-          StepKind::kPerFrame,
-          {"roi_cloud", "odom"},
-          {"deskewed"},
-          false,
-          "Formulas 5-6b: points into the base frame at the sweep start."},
-         run_deskew);
-  b.step({"projection",
-          "Vertical projection",
-          1,
-          StepKind::kPerFrame,
-          {"deskewed"},
-          {"scan"},
-          false,
-          "Formulas 1-4: minimum horizontal range per angular bin."},
-         run_projection);
+  b.input(InputSpec::stream("cloud", "PointCloud2")
+              .describe("The multi-ring LiDAR sweeps (x y z intensity ring time)."));
+  b.input(odometry_input());
+  b.step(StepDef::per_frame("roi", "ROI filter")
+             .reads({"cloud"})
+             .writes({"roi_cloud"})
+             .describe(
+                 "Range and height limits in the base frame; optionally only the horizontal ring."),
+         run_roi, &Config::roi);
+  b.step(StepDef::per_frame("deskew", "Motion deskew")
+             .reads({"roi_cloud", "odom"})
+             .writes({"deskewed"})
+             .describe("Formulas 5-6b: points into the base frame at the sweep start."),
+         run_deskew, &Config::deskew);
+  b.step(StepDef::per_frame("projection", "Vertical projection")
+             .reads({"deskewed"})
+             .writes({"scan"})
+             .describe("Formulas 1-4: minimum horizontal range per angular bin."),
+         run_projection, &Config::projection);
   add_slam_steps(b);
   return b.build();
 }
@@ -275,50 +243,6 @@ pipeline::ParamValues scan_only_keyframe_params(double range_max, double sigma,
           {"loop_huber_scale", 3.0}};
 }
 
-LocalSlamOptions local_options(const Config& c) {
-  LocalSlamOptions o;
-  o.resolution = c.resolution;
-  o.voxel_size = c.voxel_size;
-  o.range_min = c.range_min;
-  o.range_max = c.range_max;
-  o.missing_data_ray_length = c.missing_data_ray_length;
-  o.hit_probability = c.hit_probability;
-  o.miss_probability = c.miss_probability;
-  o.scans_per_submap = c.scans_per_submap;
-  o.use_odometry = c.use_odometry;
-  o.online_correlative = c.online_correlative;
-  o.correlative_branch_and_bound = c.csm_branch_and_bound;
-  o.likelihood_field = c.match_score == "likelihood";
-  o.likelihood_sigma = c.likelihood_sigma;
-  o.likelihood_unknown = c.likelihood_unknown;
-  o.conflict_share = c.csm_conflict_share;
-  o.conflict_alternatives = c.csm_conflict_alternatives;
-  o.correlative = {c.csm_linear_window, c.csm_angular_window * kDegree, c.csm_translation_cost,
-                   c.csm_rotation_cost};
-  o.ceres = {c.ceres_occupied_weight, c.ceres_translation_weight, c.ceres_rotation_weight,
-             c.ceres_iterations};
-  o.motion_filter_distance = c.motion_filter_distance;
-  o.motion_filter_angle = c.motion_filter_angle * kDegree;
-  o.motion_filter_time = c.motion_filter_time;
-  return o;
-}
-
-GlobalSlamOptions global_options(const Config& c) {
-  GlobalSlamOptions o;
-  o.loop_closure = c.loop_closure;
-  o.search = {c.loop_linear_window, c.loop_angular_window * kDegree, c.loop_min_score};
-  o.refine = {c.ceres_occupied_weight, 0.0, 0.0, c.ceres_iterations};
-  o.max_distance = c.loop_max_distance;
-  o.branch_depth = c.loop_branch_depth;
-  o.node_stride = c.loop_node_stride;
-  o.rounds = c.loop_rounds;
-  o.translation_weight = c.constraint_translation_weight;
-  o.rotation_weight = c.constraint_rotation_weight;
-  o.huber_scale = c.loop_huber_scale;
-  o.iterations = c.optimization_iterations;
-  return o;
-}
-
 std::shared_ptr<const pipeline::PipelineDef> make_afpcp_pipeline() {
   return make_cloud_pipeline(Variant::kAfpcp);
 }
@@ -332,8 +256,8 @@ std::shared_ptr<const pipeline::PipelineDef> make_scan_pipeline() {
   b.description(
       "Local and global SLAM of AF-PCP / Cartographer 2D on a planar LaserScan stream; "
       "odometry is used when the recording has it.");
-  b.input({"scan", "LaserScan", false, "The planar laser scans."});
-  b.input(odometry_input(true));
+  b.input(InputSpec::stream("scan", "LaserScan").describe("The planar laser scans."));
+  b.input(odometry_input().may_be_absent());
   add_slam_steps(b);
   return b.build();
 }

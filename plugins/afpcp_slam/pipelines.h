@@ -37,8 +37,4 @@ std::shared_ptr<const pipeline::PipelineDef> make_scan_pipeline();
 pipeline::ParamValues scan_only_keyframe_params(double range_max, double sigma,
                                                 double angular_window);
 
-// The options the steps derive from a config.
-LocalSlamOptions local_options(const Config& c);
-GlobalSlamOptions global_options(const Config& c);
-
 }  // namespace agrimap::afpcp

@@ -177,13 +177,13 @@ Trajectory assemble_trajectory(const LocalSlamState& state, const PoseGraphResul
 }
 
 OccupancyGrid assemble_map(const LocalSlamState& state, const PoseGraphResult& graph,
-                           double resolution, double hit_probability, double miss_probability,
-                           pipeline::Context& ctx) {
-  ProbabilityGrid grid(resolution);
+                           const MapOptions& options, pipeline::Context& ctx) {
+  ProbabilityGrid grid(options.resolution);
   const std::size_t n = std::min(state.nodes.size(), graph.node_poses.size());
   for (std::size_t k = 0; k < n; ++k) {
     if (ctx.cancelled()) break;
-    grid.insert(*state.nodes[k].range_data, graph.node_poses[k], hit_probability, miss_probability);
+    grid.insert(*state.nodes[k].range_data, graph.node_poses[k], options.hit_probability,
+                options.miss_probability);
     ctx.progress(static_cast<double>(k + 1) / static_cast<double>(n), "map");
   }
   return grid.to_occupancy_grid("map", state.frames.empty() ? 0.0 : state.frames.back().stamp);

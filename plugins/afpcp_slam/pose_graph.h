@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ceres_matcher.h"
 #include "fast_correlative_matcher.h"
 #include "local_slam.h"
 #include "model/occupancy_grid.h"
@@ -22,13 +23,21 @@ struct Constraint {
   double score = 0.0;  // matcher score of a loop closure
 };
 
+// Parameters of global SLAM (config.cpp declares them; these initialisers are the defaults).
 struct GlobalSlamOptions {
   bool loop_closure = true;
   BranchAndBoundOptions search;
-  CeresMatchOptions refine;   // Ceres refinement of each loop closure
-  double max_distance = 8.0;  // [m] node to submap origin for a search
-  int branch_depth = 7;
-  int node_stride = 3;
+  // Ceres refinement of each loop closure: the occupied-space term only, no prior pulls the
+  // match (weights and iterations otherwise those of local SLAM's matcher).
+  CeresMatchOptions refine = [] {
+    CeresMatchOptions o;
+    o.translation_weight = 0.0;
+    o.rotation_weight = 0.0;
+    return o;
+  }();
+  double max_distance = 8.0;          // [m] node to submap origin for a search
+  int branch_depth = 7;               // levels of the precomputed max grids
+  int node_stride = 3;                // only every n-th node is matched against finished submaps
   int rounds = 1;                     // search, optimise, search again from the optimised poses ...
   double translation_weight = 100.0;  // [1/m]
   double rotation_weight = 100.0;     // [1/rad]
@@ -55,10 +64,19 @@ PoseGraphResult optimize_pose_graph(const LocalSlamState& state, const GlobalSla
 // Every frame's pose in the map frame: its last node's correction applied to its local pose.
 Trajectory assemble_trajectory(const LocalSlamState& state, const PoseGraphResult& graph);
 
-// All node scans re-inserted at their optimised poses into one grid of `resolution` [m].
+// The final map's grid and update model. The submaps' 0.55 / 0.49 suit matching, but a cell
+// needs ~34 misses to fall below Nav2's free threshold (0.196) at 0.49, more than the motion
+// filter gives an aisle: the exported map would be grey. The final map therefore has its own,
+// stronger update model.
+struct MapOptions {
+  double resolution = 0.05;       // [m/cell]
+  double hit_probability = 0.7;   // one hit makes a cell occupied under Nav2's 0.65
+  double miss_probability = 0.4;  // four misses make it free under Nav2's 0.196
+};
+
+// All node scans re-inserted at their optimised poses into one grid.
 OccupancyGrid assemble_map(const LocalSlamState& state, const PoseGraphResult& graph,
-                           double resolution, double hit_probability, double miss_probability,
-                           pipeline::Context& ctx);
+                           const MapOptions& options, pipeline::Context& ctx);
 
 std::size_t product_bytes(const PoseGraphResult& graph);
 

@@ -82,7 +82,10 @@ TEST(PoseGraph, LoopClosureReducesTheErrorOfADriftingLoopFivefold) {
   std::cout << "loop max error: local " << before << " m, after loop closure " << after << " m (x"
             << before / after << ")\n";
   EXPECT_LT(after * 5.0, before);
-  const OccupancyGrid map = assemble_map(run.state, global, 0.05, 0.55, 0.49, ctx);
+  MapOptions submap_model;  // the submaps' update model
+  submap_model.hit_probability = 0.55;
+  submap_model.miss_probability = 0.49;
+  const OccupancyGrid map = assemble_map(run.state, global, submap_model, ctx);
   EXPECT_TRUE(map.valid());
 }
 

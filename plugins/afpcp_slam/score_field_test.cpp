@@ -114,7 +114,7 @@ TEST(ScoreField, ScanOnlyLocalSlamFindsAKeyframeStepIntoUnmappedSpace) {
     o.range_max = 3.5;
     o.correlative_branch_and_bound = true;
     o.correlative = {1.2, 20 * kDeg, 0.1, 0.1};
-    o.likelihood_field = likelihood;
+    o.match_score = likelihood ? MatchScore::kLikelihood : MatchScore::kProbability;
     return testing::second_keyframe(second, o);
   };
   const Pose2 found = run(true);
