@@ -1,14 +1,39 @@
-// The subcommands of agrimap-cli. Each returns the process exit code: 0 success, 1 failure
-// of the work, 2 bad usage or input, 130 cancelled (Ctrl-C).
+// The subcommands of agrimap-cli. Each file declares its own flags with add_*_command() and
+// returns what to run when it is chosen; main.cpp only registers them. Every command returns
+// the process exit code: 0 success, 1 failure of the work, 2 bad usage or input, 130
+// cancelled (Ctrl-C).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "pipeline/registry.h"
 
+namespace CLI {
+class App;
+}
+
 namespace agrimap::cli {
 
+// A registered subcommand: its CLI11 node and the command to run once it was parsed.
+struct Subcommand {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Subcommand add_plugins_command(CLI::App& app);
+Subcommand add_run_command(CLI::App& app);
+Subcommand add_info_command(CLI::App& app);
+// `eval` and its subcommands traj, map, lanes and ground (one file each).
+std::vector<Subcommand> add_eval_commands(CLI::App& app);
+Subcommand add_eval_traj_command(CLI::App& parent);
+Subcommand add_eval_map_command(CLI::App& parent);
+Subcommand add_eval_lanes_command(CLI::App& parent);
+Subcommand add_eval_ground_command(CLI::App& parent);
+Subcommand add_simulate_command(CLI::App& app);
+
+// What `run` and `simulate` execute.
 struct RunOptions {
   std::string project;  // project file, or "" with pipeline + input
   std::string pipeline;
@@ -19,57 +44,6 @@ struct RunOptions {
   std::string save_project;  // write the run as a project file here (after a finished run)
   bool quiet = false;
 };
-
-struct EvalTrajOptions {
-  std::string ref, est;        // TUM files
-  std::string align = "none";  // none | origin | se2 | se3 | sim3
-  double delta = 1.0;          // RPE spacing
-  std::string delta_unit = "frames";
-  double max_diff = 0.01;  // [s] stamp association tolerance
-  bool json = false;
-};
-
-// `eval map`: a map against a label raster and/or crop-row polygons.
-struct EvalMapOptions {
-  std::string map;                     // Nav2 .yaml or GeoTIFF
-  std::string labels;                  // label raster (GeoTIFF), optional
-  std::string label_codes;             // "code=class,...", empty: 1..5 drivable..obstacle
-  std::string unknown = "exclude";     // exclude | drivable | non_drivable
-  int occupied_threshold = 65;         // [%]
-  std::string rows;                    // GeoJSON with row polygons, optional
-  std::vector<std::string> row_flags;  // "x,y x,y x,y ..." each
-  double bin_width = 0.0;              // [m] 0: the map resolution
-  bool json = false;
-};
-
-// `eval lanes`: a path against reference lanes (MAE, RMSE) and a label mask (rAoC).
-struct EvalLanesOptions {
-  std::string path;    // GeoJSON lines, CSV x,y or TUM
-  std::string ref;     // GeoJSON reference centre lanes, optional
-  std::string labels;  // label raster for rAoC, optional
-  std::string label_codes;
-  double tool_width = 0.0;  // [m] rAoC tool (disc) diameter
-  double raoc_resolution = 0.02;
-  bool outside_collides = false;
-  double spacing = 0.10;       // [m]
-  double max_distance = -1.0;  // [m] < 0: no limit
-  bool json = false;
-};
-
-// `eval ground`: per-point predicted against true ground labels.
-struct EvalGroundOptions {
-  std::string pred, truth;              // LAS / PCD / PLY; truth defaults to pred
-  std::string pred_field, truth_field;  // PCD/PLY field; default label (LAS: classification)
-  std::vector<int> ground_classes;      // default {2} for LAS, {1} otherwise
-  bool json = false;
-};
-
-int plugins_command(bool json);
-int eval_map_command(const EvalMapOptions& options);
-int eval_lanes_command(const EvalLanesOptions& options);
-int eval_ground_command(const EvalGroundOptions& options);
-int eval_traj_command(const EvalTrajOptions& options);
-int info_command(const std::string& path, bool json);
 int run_command(const RunOptions& options);
 
 // One warning line on stderr per plugin that failed to load (path and reason).

@@ -1,5 +1,6 @@
 // `agrimap-cli eval traj`: APE and RPE of an estimated trajectory against a reference, with
 // the same numbers as core/eval (evo's definitions).
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <iostream>
@@ -11,12 +12,19 @@
 namespace agrimap::cli {
 namespace {
 
+struct EvalTrajOptions {
+  std::string ref, est;        // TUM files
+  std::string align = "none";  // none | origin | se2 | se3 | sim3
+  double delta = 1.0;          // RPE spacing
+  std::string delta_unit = "frames";
+  double max_diff = 0.01;  // [s] stamp association tolerance
+  bool json = false;
+};
+
 void print_stats(const char* what, const char* unit, const eval::Statistics& s) {
   std::printf("%-18s max %.4f  mean %.4f  median %.4f  rmse %.4f  std %.4f  min %.4f %s (n=%zu)\n",
               what, s.max, s.mean, s.median, s.rmse, s.std, s.min, unit, s.count);
 }
-
-}  // namespace
 
 int eval_traj_command(const EvalTrajOptions& o) {
   auto ref = read_tum(o.ref);
@@ -68,6 +76,28 @@ int eval_traj_command(const EvalTrajOptions& o) {
   print_stats("RPE rotation", "deg", rpe->rotation);
   print_warnings(ape->warnings);
   return 0;
+}
+
+}  // namespace
+
+Subcommand add_eval_traj_command(CLI::App& parent) {
+  auto traj = std::make_shared<EvalTrajOptions>();
+  auto* cmd = parent.add_subcommand("traj", "APE and RPE of a trajectory (TUM files)");
+  cmd->add_option("--ref", traj->ref, "Reference trajectory (TUM)")->required();
+  cmd->add_option("--est", traj->est, "Estimated trajectory (TUM)")->required();
+  cmd->add_option("--align", traj->align, "none, origin, se2, se3 or sim3");
+  cmd->add_option("--delta", traj->delta, "RPE pair spacing");
+  cmd->add_option("--delta-unit", traj->delta_unit, "frames or m");
+  cmd->add_option("--max-diff", traj->max_diff, "Stamp association tolerance [s]");
+  cmd->add_flag("--json", traj->json, "Machine-readable output");
+  return {cmd, [traj] { return eval_traj_command(*traj); }};
+}
+
+std::vector<Subcommand> add_eval_commands(CLI::App& app) {
+  auto* cmd = app.add_subcommand("eval", "Measure results against references");
+  cmd->require_subcommand(1);
+  return {add_eval_traj_command(*cmd), add_eval_map_command(*cmd), add_eval_lanes_command(*cmd),
+          add_eval_ground_command(*cmd)};
 }
 
 }  // namespace agrimap::cli

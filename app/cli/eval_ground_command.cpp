@@ -1,5 +1,6 @@
 // `agrimap-cli eval ground`: per-point predicted against true ground labels, with the maize
 // paper's precision, recall and AP (core/eval/ground_filter).
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -10,6 +11,15 @@
 #include "eval_inputs.h"
 
 namespace agrimap::cli {
+namespace {
+
+// `eval ground`: per-point predicted against true ground labels.
+struct EvalGroundOptions {
+  std::string pred, truth;              // LAS / PCD / PLY; truth defaults to pred
+  std::string pred_field, truth_field;  // PCD/PLY field; default label (LAS: classification)
+  std::vector<int> ground_classes;      // default {2} for LAS, {1} otherwise
+  bool json = false;
+};
 
 int eval_ground_command(const EvalGroundOptions& o) {
   const std::string truth = o.truth.empty() ? o.pred : o.truth;
@@ -71,6 +81,23 @@ int eval_ground_command(const EvalGroundOptions& o) {
               m->counts.fn);
   print_warnings(m->warnings);
   return 0;
+}
+
+}  // namespace
+
+Subcommand add_eval_ground_command(CLI::App& parent) {
+  auto ground = std::make_shared<EvalGroundOptions>();
+  auto* cmd = parent.add_subcommand(
+      "ground", "Per-point ground labels against the truth (precision, recall, AP)");
+  cmd->add_option("--pred", ground->pred, "Predicted labels: .las, .pcd or .ply")->required();
+  cmd->add_option("--truth", ground->truth, "True labels (default: the --pred file)");
+  cmd->add_option("--pred-field", ground->pred_field, "PCD/PLY field (default label)");
+  cmd->add_option("--truth-field", ground->truth_field, "PCD/PLY field (default label)");
+  cmd->add_option("--ground-class", ground->ground_classes,
+                  "Ground class values (default 2 for LAS, 1 for PCD/PLY)")
+      ->delimiter(',');
+  cmd->add_flag("--json", ground->json, "Machine-readable output");
+  return {cmd, [ground] { return eval_ground_command(*ground); }};
 }
 
 }  // namespace agrimap::cli

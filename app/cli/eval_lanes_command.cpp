@@ -1,6 +1,7 @@
 // `agrimap-cli eval lanes`: a path against reference centre lanes (MAE, RMSE; UAV paper
 // Table 5) and, for a tool width, its relative area of collision rAoC against the
 // non-drivable cells of a label raster (Table 4, formulas 4-5). core/eval/path_metrics.
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -12,6 +13,21 @@
 #include "eval_inputs.h"
 
 namespace agrimap::cli {
+namespace {
+
+// `eval lanes`: a path against reference lanes (MAE, RMSE) and a label mask (rAoC).
+struct EvalLanesOptions {
+  std::string path;    // GeoJSON lines, CSV x,y or TUM
+  std::string ref;     // GeoJSON reference centre lanes, optional
+  std::string labels;  // label raster for rAoC, optional
+  std::string label_codes;
+  double tool_width = 0.0;  // [m] rAoC tool (disc) diameter
+  double raoc_resolution = 0.02;
+  bool outside_collides = false;
+  double spacing = 0.10;       // [m]
+  double max_distance = -1.0;  // [m] < 0: no limit
+  bool json = false;
+};
 
 int eval_lanes_command(const EvalLanesOptions& o) {
   const bool raoc_wanted = o.tool_width > 0.0 || !o.labels.empty();
@@ -87,6 +103,27 @@ int eval_lanes_command(const EvalLanesOptions& o) {
   }
   print_warnings(warnings);
   return 0;
+}
+
+}  // namespace
+
+Subcommand add_eval_lanes_command(CLI::App& parent) {
+  auto lanes = std::make_shared<EvalLanesOptions>();
+  auto* cmd = parent.add_subcommand(
+      "lanes", "A path against reference lanes (MAE, RMSE) and a label raster (rAoC)");
+  cmd->add_option("--path", lanes->path, "Path: GeoJSON lines, CSV with x,y or TUM")->required();
+  cmd->add_option("--ref", lanes->ref, "Reference centre lanes (GeoJSON lines, CSV, TUM)");
+  cmd->add_option("--tool-width", lanes->tool_width, "rAoC tool diameter w [m]");
+  cmd->add_option("--labels", lanes->labels, "Label raster for rAoC (GeoTIFF)");
+  cmd->add_option("--label-codes", lanes->label_codes, "code=class,... as for eval map");
+  cmd->add_option("--raoc-resolution", lanes->raoc_resolution, "rAoC raster cell [m]");
+  cmd->add_flag("--outside-collides", lanes->outside_collides,
+                "Count area outside the labels as collision");
+  cmd->add_option("--spacing", lanes->spacing, "Path sample spacing [m]");
+  cmd->add_option("--max-distance", lanes->max_distance,
+                  "Leave out samples farther from every lane [m]");
+  cmd->add_flag("--json", lanes->json, "Machine-readable output");
+  return {cmd, [lanes] { return eval_lanes_command(*lanes); }};
 }
 
 }  // namespace agrimap::cli

@@ -1,5 +1,6 @@
 // `agrimap-cli eval map`: a map against a label raster (UAV paper Table 3, core/eval/
 // grid_labels) and/or crop-row polygons (afpcp paper Fig. 10, core/eval/crop_row).
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -12,6 +13,19 @@
 
 namespace agrimap::cli {
 namespace {
+
+// `eval map`: a map against a label raster and/or crop-row polygons.
+struct EvalMapOptions {
+  std::string map;                     // Nav2 .yaml or GeoTIFF
+  std::string labels;                  // label raster (GeoTIFF), optional
+  std::string label_codes;             // "code=class,...", empty: 1..5 drivable..obstacle
+  std::string unknown = "exclude";     // exclude | drivable | non_drivable
+  int occupied_threshold = 65;         // [%]
+  std::string rows;                    // GeoJSON with row polygons, optional
+  std::vector<std::string> row_flags;  // "x,y x,y x,y ..." each
+  double bin_width = 0.0;              // [m] 0: the map resolution
+  bool json = false;
+};
 
 using nlohmann::json;
 
@@ -54,8 +68,6 @@ json row_json(const std::string& name, const eval::CropRowMetrics& m) {
           {"polygon_length_m", m.polygon_length},
           {"axis", {m.axis.x(), m.axis.y()}}};
 }
-
-}  // namespace
 
 int eval_map_command(const EvalMapOptions& o) {
   if (o.labels.empty() && o.rows.empty() && o.row_flags.empty()) {
@@ -132,6 +144,27 @@ int eval_map_command(const EvalMapOptions& o) {
   }
   print_warnings(warnings);
   return 0;
+}
+
+}  // namespace
+
+Subcommand add_eval_map_command(CLI::App& parent) {
+  auto map = std::make_shared<EvalMapOptions>();
+  auto* cmd = parent.add_subcommand(
+      "map", "A map against a label raster (accuracy, mIoU, F1, F2, RMSE) and crop rows");
+  cmd->add_option("--map", map->map, "Map: Nav2 .yaml (with its PGM) or GeoTIFF .tif")->required();
+  cmd->add_option("--labels", map->labels, "Label raster (GeoTIFF), codes 1..5 by default");
+  cmd->add_option("--label-codes", map->label_codes,
+                  "code=class,... (drivable crop_row crops other_vegetation obstacle)");
+  cmd->add_option("--unknown", map->unknown,
+                  "Unknown map cells: exclude, drivable or non_drivable");
+  cmd->add_option("--occupied-threshold", map->occupied_threshold,
+                  "Occupied when value >= this [%]");
+  cmd->add_option("--rows", map->rows, "GeoJSON with one Polygon per crop row");
+  cmd->add_option("--row", map->row_flags, "Row polygon \"x,y x,y x,y ...\" (repeatable)");
+  cmd->add_option("--bin-width", map->bin_width, "Bin along the row [m]; 0: map resolution");
+  cmd->add_flag("--json", map->json, "Machine-readable output");
+  return {cmd, [map] { return eval_map_command(*map); }};
 }
 
 }  // namespace agrimap::cli

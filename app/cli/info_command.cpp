@@ -11,6 +11,7 @@
 //                             "no_data" (null when none), "description"}],
 //            "warnings": [...]} (LAS files only)}
 // docs/file-formats.md documents every key.
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -140,8 +141,6 @@ void print_text(const nlohmann::json& info) {
   }
 }
 
-}  // namespace
-
 int info_command(const std::string& path, bool json) {
   auto ds = io::open_dataset(path);
   if (!ds.ok()) return print_error(ds.error()), 2;
@@ -172,6 +171,20 @@ int info_command(const std::string& path, bool json) {
     print_text(info);
   }
   return 0;
+}
+
+}  // namespace
+
+Subcommand add_info_command(CLI::App& app) {
+  struct Options {
+    std::string path;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("info", "Describe a recording: format, streams, counts, rates");
+  cmd->add_option("file", o->path, "Recording (.bag .pcd .ply .bin .las .log.gz .dat)")->required();
+  cmd->add_flag("--json", o->json, "Machine-readable output");
+  return {cmd, [o] { return info_command(o->path, o->json); }};
 }
 
 }  // namespace agrimap::cli

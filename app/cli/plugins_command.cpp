@@ -1,3 +1,4 @@
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <iostream>
@@ -8,6 +9,7 @@
 #include "pipeline/version.h"
 
 namespace agrimap::cli {
+namespace {
 
 int plugins_command(bool json) {
   pipeline::PluginRegistry registry;
@@ -41,6 +43,15 @@ int plugins_command(bool json) {
     warn_plugin_failures(registry);
   }
   return 0;
+}
+
+}  // namespace
+
+Subcommand add_plugins_command(CLI::App& app) {
+  auto json = std::make_shared<bool>(false);
+  auto* cmd = app.add_subcommand("plugins", "List the plugins, pipelines and parameters");
+  cmd->add_flag("--json", *json, "Machine-readable output");
+  return {cmd, [json] { return plugins_command(*json); }};
 }
 
 void warn_plugin_failures(const pipeline::PluginRegistry& registry) {

@@ -1,3 +1,7 @@
+// `agrimap-cli run`: a project file or --pipeline with --input, run headless through core/run
+// (the workbench's path too), then the products exported into --out with report.json.
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -5,16 +9,13 @@
 #include "cancel.h"
 #include "commands.h"
 #include "edit/apply_edits.h"
-#include "edit/edit_json.h"
 #include "io/atomic_file.h"
-#include "io/dataset.h"
-#include "io/export.h"
-#include "pipeline/exportable.h"
 #include "pipeline/hash.h"
-#include "pipeline/param_json.h"
-#include "pipeline/project.h"
 #include "pipeline/registry.h"
 #include "report.h"
+#include "run/bind_source.h"
+#include "run/run_export.h"
+#include "run/run_spec.h"
 
 namespace agrimap::cli {
 namespace {
@@ -39,41 +40,51 @@ void attach_progress(pipeline::Context& ctx, bool quiet) {
   });
 }
 
-std::map<std::string, std::string> parse_streams(const std::vector<std::string>& items,
-                                                 std::string& error) {
+Expected<std::map<std::string, std::string>> parse_streams(const std::vector<std::string>& items) {
   std::map<std::string, std::string> out;
   for (const auto& s : items) {
     const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      error = "--stream '" + s + "': expected input=stream";
-      return {};
-    }
+    if (eq == std::string::npos || eq == 0)
+      return Error{"--stream '" + s + "': expected input=stream"};
     out[s.substr(0, eq)] = s.substr(eq + 1);
   }
   return out;
 }
 
-// The run as a project file beside `path`: inputs relative to its folder (with their content
-// hashes), streams, pipeline, every parameter value, the edits and the exports.
-Status save_project(const std::string& path, const pipeline::PipelineDef& def,
-                    const std::string& input, const std::map<std::string, std::string>& streams,
-                    const pipeline::ParamValues& values, const std::vector<edit::Edit>& edits,
-                    const std::vector<std::string>& exports) {
-  pipeline::Project project;
-  project.file = path;
-  if (!input.empty()) {
-    const auto hash = pipeline::hash_file(input);
-    if (!hash.ok()) return Error{hash.error()};
-    project.inputs.push_back(
-        {pipeline::project_input_path(input, path), "xxh3:" + pipeline::to_hex(*hash)});
+// The run the flags describe: a project file, or --pipeline with --input; --stream choices
+// win over the project's, --set overrides go on top of its values.
+Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
+                                       const pipeline::PluginRegistry& registry) {
+  auto streams = parse_streams(opt.streams);
+  if (!streams.ok()) return Error{streams.error()};
+  run::RunSpec spec;
+  if (!opt.project.empty()) {
+    if (!opt.pipeline.empty() || !opt.input.empty()) {
+      return Error{"give either a project file or --pipeline with --input, not both"};
+    }
+    auto opened = run::open_project(
+        opt.project, [&](const std::string& id) { return registry.find_pipeline(id); });
+    if (!opened.ok()) return Error{opened.error()};
+    spec = std::move(*opened);
+  } else {
+    if (opt.pipeline.empty()) {
+      return Error{"run needs a project file, or --pipeline ID and --input FILE"};
+    }
+    spec.pipeline = registry.find_pipeline(opt.pipeline);
+    if (!spec.pipeline) {
+      std::string known;
+      for (const auto& id : registry.pipeline_ids()) known += (known.empty() ? "" : ", ") + id;
+      return Error{"unknown pipeline '" + opt.pipeline + "' (installed: " + known + ")"};
+    }
+    if (!opt.input.empty()) spec.inputs.push_back({opt.input, ""});
+    if (opt.input.empty() && !spec.pipeline->inputs.empty()) {
+      return Error{"pipeline '" + spec.pipeline->id + "' needs --input FILE"};
+    }
   }
-  project.streams = streams;
-  project.pipeline_id = def.id;
-  project.pipeline_version = def.version;
-  project.parameters = values;
-  edit::set_project_edits(project, edits);
-  project.exports = exports;
-  return pipeline::save_project(project, path);
+  for (const auto& [k, v] : spec.streams) streams->emplace(k, v);
+  spec.streams = std::move(*streams);
+  spec.sets = opt.sets;
+  return spec;
 }
 
 }  // namespace
@@ -82,79 +93,30 @@ int run_command(const RunOptions& opt) {
   pipeline::PluginRegistry registry;
   registry.load_directory(pipeline::default_plugin_dir());
   warn_plugin_failures(registry);
-  auto lookup = [&](const std::string& id) { return registry.find_pipeline(id); };
+  auto spec = spec_from_flags(opt, registry);
+  if (!spec.ok()) return print_error(spec.error()), 2;
+  const auto def = spec->pipeline;
+  const std::string input = spec->input();
+  auto values = run::resolve_params(*spec);
+  if (!values.ok()) return print_error(values.error()), 2;
 
-  std::shared_ptr<const pipeline::PipelineDef> def;
-  pipeline::ParamValues values;
-  std::string input;
-  std::vector<std::string> exports;
-  std::vector<edit::Edit> edits;  // the project's, applied to the products before export
-  std::string stream_error;
-  auto streams = parse_streams(opt.streams, stream_error);
-  if (!stream_error.empty()) return print_error(stream_error), 2;
-
-  if (!opt.project.empty()) {
-    if (!opt.pipeline.empty() || !opt.input.empty()) {
-      return print_error("give either a project file or --pipeline with --input, not both"), 2;
-    }
-    auto project = pipeline::load_project(opt.project, lookup);
-    if (!project.ok()) return print_error(project.error()), 2;
-    if (project->inputs.empty()) return print_error(opt.project + ": the project has no inputs"), 2;
-    for (const auto& problem : pipeline::check_inputs(*project)) {
-      return print_error(opt.project + ": " + problem), 2;
-    }
-    def = registry.find_pipeline(project->pipeline_id);
-    values = project->parameters;
-    input = project->resolve(0);
-    exports = project->exports;
-    auto project_edits = edit::project_edits(*project);
-    if (!project_edits.ok()) return print_error(project_edits.error()), 2;
-    edits = std::move(*project_edits);
-    for (const auto& [k, v] : project->streams) streams.emplace(k, v);
-  } else {
-    if (opt.pipeline.empty()) {
-      return print_error("run needs a project file, or --pipeline ID and --input FILE"), 2;
-    }
-    def = registry.find_pipeline(opt.pipeline);
-    if (!def) {
-      std::string known;
-      for (const auto& id : registry.pipeline_ids()) known += (known.empty() ? "" : ", ") + id;
-      return print_error("unknown pipeline '" + opt.pipeline + "' (installed: " + known + ")"), 2;
-    }
-    input = opt.input;
-    if (input.empty() && !def->inputs.empty()) {
-      return print_error("pipeline '" + def->id + "' needs --input FILE"), 2;
-    }
+  std::shared_ptr<io::Dataset> dataset;
+  if (def->inputs.empty() && !input.empty()) {
+    return print_error("pipeline '" + def->id + "' takes no input file"), 2;
   }
-  pipeline::ParamValues all = def->defaults();
-  for (const auto& [k, v] : values) all[k] = v;
-  for (const auto& issue : def->apply_overrides(opt.sets, all)) {
-    return print_error("--set " + issue.key + ": " + issue.message), 2;
+  if (!def->inputs.empty()) {
+    auto opened = io::open_dataset(input);
+    if (!opened.ok()) return print_error(opened.error()), 2;
+    dataset = *opened;
   }
-  for (const auto& issue : def->validate(all)) {
-    return print_error("parameter '" + issue.key + "': " + issue.message), 2;
-  }
-  if (exports.empty()) exports = def->exports;
-
-  std::shared_ptr<pipeline::FrameSource> source;
-  if (def->inputs.empty()) {
-    // Generators (simulators) read no recording: one empty frame drives their batch steps.
-    if (!input.empty()) return print_error("pipeline '" + def->id + "' takes no input file"), 2;
-    source = std::make_shared<pipeline::MemoryFrameSource>(
-        std::vector<pipeline::MemoryFrameSource::Frame>{{0.0, {}}});
-  } else {
-    auto dataset = io::open_dataset(input);
-    if (!dataset.ok()) return print_error(dataset.error()), 2;
-    auto made = io::make_frame_source(*dataset, *def, streams);
-    if (!made.ok()) return print_error(made.error()), 2;
-    source = *made;
-  }
+  auto source = run::bind_source(*def, dataset, spec->streams);
+  if (!source.ok()) return print_error(source.error()), 2;
 
   // One pass, never revisited: per-frame results are not cached (only the latest is kept).
   pipeline::SessionOptions one_pass;
   one_pass.cache_frames = false;
-  pipeline::Session session(def, source, one_pass);
-  if (auto issues = session.set_params(all); !issues.empty()) {
+  pipeline::Session session(def, *source, one_pass);
+  if (auto issues = session.set_params(*values); !issues.empty()) {
     return print_error("parameter '" + issues[0].key + "': " + issues[0].message), 2;
   }
   attach_progress(session.context(), opt.quiet);
@@ -166,20 +128,18 @@ int run_command(const RunOptions& opt) {
   std::error_code ec;
   fs::create_directories(opt.out, ec);
   if (ec) return print_error(opt.out + ": cannot create output folder (" + ec.message() + ")"), 1;
-  std::vector<ReportInput> inputs;
-  const auto input_hash = pipeline::hash_file(input);  // one pass over the input, used twice
-  const std::string input_xxh3 = input_hash.ok() ? "xxh3:" + pipeline::to_hex(*input_hash) : "";
-  if (!input.empty()) inputs.push_back({input, input_xxh3});
-  io::ExportProvenance provenance;
-  provenance.pipeline = def->id + "@" + std::to_string(def->version);
-  provenance.parameters_json = pipeline::values_to_json(session.params()).dump();
-  for (const auto& in : inputs) provenance.input_hashes[in.path] = in.hash;
+  const auto input_hash = pipeline::file_hash_text(input);  // one pass over the input, used twice
+  const std::string input_xxh3 = input_hash.ok() ? *input_hash : "";
+  std::map<std::string, std::string> hashes;
+  if (!input.empty()) hashes[input] = input_xxh3;
+  const auto provenance = run::make_provenance(*def, session.params(), hashes);
   std::vector<ReportProduct> written;
   int rc = 0;
   pipeline::ProductMap products = session.products();
-  for (const auto& o : edit::apply_edits(products, edits)) {
+  for (const auto& o : edit::apply_edits(products, spec->edits)) {
     if (!o.applied) std::cerr << "agrimap-cli: warning: " << edit::outcome_message(o) << "\n";
   }
+  const std::vector<std::string> exports = spec->export_names();
   if (outcome.state == pipeline::RunState::kDone) {
     for (const auto& name : exports) {
       auto it = products.find(name);
@@ -188,25 +148,13 @@ int run_command(const RunOptions& opt) {
         rc = 1;
         continue;
       }
-      if (const auto* e = it->second.get<pipeline::ExportablePtr>()) {
-        auto files = (*e)->write(opt.out, session.context());
-        if (!files.ok()) {
-          print_error(files.error());
-          rc = 1;
-          continue;
-        }
-        for (const auto& f : *files) written.push_back({name, f, it->second.type_name()});
-        continue;
-      }
-      auto paths = io::export_product_files(it->second, name, opt.out, provenance);
-      if (!paths.ok()) {
-        print_error(paths.error());
+      auto files = run::export_product(it->second, name, opt.out, provenance, session.context());
+      if (!files.ok()) {
+        print_error(files.error());
         rc = 1;
         continue;
       }
-      for (const auto& p : *paths) {
-        written.push_back({name, fs::path(p).filename().string(), it->second.type_name()});
-      }
+      for (const auto& f : *files) written.push_back({name, f, it->second.type_name()});
     }
   }
   const auto report = make_report(session, outcome, {{input, input_xxh3}}, written, wall);
@@ -223,11 +171,32 @@ int run_command(const RunOptions& opt) {
       return print_error(outcome.error.empty() ? "run did not finish" : outcome.error), 1;
   }
   if (!opt.save_project.empty()) {
-    auto s = save_project(opt.save_project, *def, input, streams, session.params(), edits, exports);
-    if (!s.ok()) return print_error(s.error()), 1;
+    // The finished run: every parameter value, the exports written.
+    run::RunSpec saved = *spec;
+    saved.values = session.params();
+    saved.sets.clear();
+    saved.exports = exports;
+    if (auto s = run::save_project(saved, opt.save_project); !s.ok()) {
+      return print_error(s.error()), 1;
+    }
   }
   if (!opt.quiet) std::cerr << "agrimap-cli: wrote " << report_path << "\n";
   return rc;
+}
+
+Subcommand add_run_command(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  auto* cmd = app.add_subcommand("run", "Run a pipeline on a file or a project headless");
+  cmd->add_option("project", opt->project, "Project file (.json)");
+  cmd->add_option("--pipeline", opt->pipeline, "Pipeline id (see `plugins`)");
+  cmd->add_option("--input", opt->input, "Input file (PCD, PLY, KITTI .bin, ...)");
+  cmd->add_option("--set", opt->sets, "Parameter override key=value (repeatable)");
+  cmd->add_option("--stream", opt->streams, "Input binding input=stream (repeatable)");
+  cmd->add_option("--out", opt->out, "Output folder for products and report.json")->required();
+  cmd->add_option("--save-project", opt->save_project,
+                  "Write the finished run as a project file (inputs with hashes)");
+  cmd->add_flag("--quiet,-q", opt->quiet, "No progress on stderr");
+  return {cmd, [opt] { return run_command(*opt); }};
 }
 
 }  // namespace agrimap::cli

@@ -53,4 +53,12 @@ Expected<std::uint64_t> hash_file(const std::string& path) {
   return h;
 }
 
+std::string hash_text(std::uint64_t digest) { return "xxh3:" + to_hex(digest); }
+
+Expected<std::string> file_hash_text(const std::string& path) {
+  auto h = hash_file(path);
+  if (!h.ok()) return Error{h.error()};
+  return hash_text(*h);
+}
+
 }  // namespace agrimap::pipeline

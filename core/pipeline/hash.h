@@ -28,5 +28,9 @@ class Hasher {
 std::string to_hex(std::uint64_t v);
 // XXH3-64 of a file's bytes, streamed; an error names the file.
 Expected<std::uint64_t> hash_file(const std::string& path);
+// "xxh3:<16 hex>": how project files, reports and export provenance record a content hash.
+std::string hash_text(std::uint64_t digest);
+// hash_text() of a file's bytes; an error names the file.
+Expected<std::string> file_hash_text(const std::string& path);
 
 }  // namespace agrimap::pipeline

@@ -202,11 +202,10 @@ std::vector<std::string> check_inputs(const Project& p) {
     auto h = hash_file(abs);
     if (!h.ok()) {
       problems.push_back(h.error());
-    } else if ("xxh3:" + to_hex(*h) != p.inputs[i].hash) {
+    } else if (hash_text(*h) != p.inputs[i].hash) {
       problems.push_back("input '" + p.inputs[i].path +
-                         "' has changed since the project was "
-                         "saved (hash " +
-                         p.inputs[i].hash + ", now xxh3:" + to_hex(*h) + ")");
+                         "' has changed since the project was saved (hash " + p.inputs[i].hash +
+                         ", now " + hash_text(*h) + ")");
     }
   }
   return problems;

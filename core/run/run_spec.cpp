@@ -1,0 +1,77 @@
+#include "run/run_spec.h"
+
+#include "edit/edit_json.h"
+#include "pipeline/hash.h"
+
+namespace agrimap::run {
+
+std::vector<std::string> RunSpec::export_names() const {
+  if (!exports.empty() || !pipeline) return exports;
+  return pipeline->exports;
+}
+
+Expected<RunSpec> open_project(const std::string& path, const PipelineLookup& lookup) {
+  auto project = pipeline::load_project(path, lookup);
+  if (!project.ok()) return Error{project.error()};
+  if (project->inputs.empty()) return Error{path + ": the project has no inputs"};
+  for (const auto& problem : pipeline::check_inputs(*project)) {
+    return Error{path + ": " + problem};
+  }
+  auto edits = edit::project_edits(*project);
+  if (!edits.ok()) return Error{edits.error()};
+  RunSpec spec;
+  spec.pipeline = lookup(project->pipeline_id);  // load_project checked it is installed
+  for (std::size_t i = 0; i < project->inputs.size(); ++i) {
+    spec.inputs.push_back({project->resolve(i), project->inputs[i].hash});
+  }
+  spec.streams = project->streams;
+  spec.values = project->parameters;
+  spec.edits = std::move(*edits);
+  spec.exports = project->exports;
+  return spec;
+}
+
+Expected<pipeline::ParamValues> resolve_params(const RunSpec& spec) {
+  if (!spec.pipeline) return Error{"no pipeline"};
+  const pipeline::PipelineDef& def = *spec.pipeline;
+  pipeline::ParamValues all = def.defaults();
+  for (const auto& [key, value] : spec.values) all[key] = value;
+  for (const auto& issue : def.apply_overrides(spec.sets, all)) {
+    return Error{"--set " + issue.key + ": " + issue.message};
+  }
+  for (const auto& issue : def.validate(all)) {
+    return Error{"parameter '" + issue.key + "': " + issue.message};
+  }
+  return all;
+}
+
+pipeline::Project to_project(const RunSpec& spec, const std::string& project_file) {
+  pipeline::Project p;
+  p.file = project_file;
+  for (const auto& in : spec.inputs) {
+    p.inputs.push_back(
+        {project_file.empty() ? in.path : pipeline::project_input_path(in.path, project_file),
+         in.hash});
+  }
+  p.streams = spec.streams;
+  if (spec.pipeline) {
+    p.pipeline_id = spec.pipeline->id;
+    p.pipeline_version = spec.pipeline->version;
+  }
+  p.parameters = spec.values;
+  edit::set_project_edits(p, spec.edits);
+  p.exports = spec.exports;
+  return p;
+}
+
+Status save_project(const RunSpec& spec, const std::string& path) {
+  RunSpec hashed = spec;
+  for (auto& in : hashed.inputs) {
+    auto hash = pipeline::file_hash_text(in.path);
+    if (!hash.ok()) return Error{hash.error()};
+    in.hash = *hash;
+  }
+  return pipeline::save_project(to_project(hashed, path), path);
+}
+
+}  // namespace agrimap::run
