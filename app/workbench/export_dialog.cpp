@@ -20,13 +20,13 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "io/export.h"
 #include "model/cloud.h"
 #include "model/lane_graph.h"
 #include "model/laser_scan.h"
 #include "model/occupancy_grid.h"
 #include "model/trajectory.h"
 #include "pipeline/exportable.h"
+#include "run/run_export.h"
 
 namespace agrimap::workbench {
 
@@ -105,13 +105,9 @@ ExportSummary export_products(const pipeline::ProductMap& products,
     const auto it = products.find(choice.product);
     Expected<std::vector<std::string>> files = Error{"product '" + choice.product + "' is gone"};
     if (it != products.end()) {
-      if (const auto* e = it->second.get<pipeline::ExportablePtr>()) {
-        pipeline::Context ctx;
-        files = (*e)->write(staging.path().toStdString(), ctx);
-      } else {
-        files = io::export_product_files(it->second, choice.product, staging.path().toStdString(),
-                                         provenance);
-      }
+      pipeline::Context ctx;
+      files = run::export_product(it->second, choice.product, staging.path().toStdString(),
+                                  provenance, ctx);
     }
     if (!files.ok()) {
       out.errors << q(files.error());

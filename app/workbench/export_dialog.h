@@ -2,8 +2,8 @@
 // writer, the formats each can be written in, a target folder, progress with Cancel, and a
 // summary of the files written.
 //
-// Files are made by io::export_product_files (or the product's own Exportable) — the same
-// writers as `agrimap-cli run` — into a staging folder inside the target, and the chosen
+// Files are made by run::export_product (core/io's writers, or the product's own Exportable)
+// — the same call as `agrimap-cli run` — into a staging folder inside the target, and the chosen
 // formats' files are then renamed into place, so a cancelled or failed export leaves the
 // folder's previous files as they were and the writers need no per-format switches.
 #pragma once

@@ -7,12 +7,10 @@
 #include <QMenuBar>
 #include <QUndoStack>
 
-#include <nlohmann/json.hpp>
-
 #include "io/provenance.h"
 #include "pipeline/hash.h"
-#include "pipeline/param_json.h"
 #include "render/vtk_view.h"
+#include "run/run_export.h"
 #include "workbench/dataset_dock.h"
 #include "workbench/export_dialog.h"
 #include "workbench/main_window.h"
@@ -61,22 +59,17 @@ void MainWindow::build_edit_menus() {
 }
 
 void MainWindow::show_export_dialog() {
+  // The products a project names (else the pipeline's) are ticked at first.
+  const run::RunSpec spec = projects_->current();
   io::ExportProvenance provenance;
-  const std::string id = pipeline_dock_->pipeline_id();
-  const auto def = registry_.find_pipeline(id);
-  std::vector<std::string> exports;
-  if (def) {
-    provenance.pipeline = def->id + "@" + std::to_string(def->version);
-    provenance.parameters_json = pipeline::values_to_json(pipeline_dock_->values()).dump();
-    exports = def->exports;
-  }
-  if (!dataset_path_.isEmpty()) {
-    const auto hash = pipeline::hash_file(dataset_path_.toStdString());
-    if (hash.ok()) {
-      provenance.input_hashes[dataset_path_.toStdString()] = "xxh3:" + pipeline::to_hex(*hash);
+  if (spec.pipeline) {
+    std::map<std::string, std::string> hashes;
+    for (const auto& in : spec.inputs) {
+      if (auto hash = pipeline::file_hash_text(in.path); hash.ok()) hashes[in.path] = *hash;
     }
+    provenance = run::make_provenance(*spec.pipeline, pipeline_dock_->values(), hashes);
   }
-  ExportDialog dialog(map_editor_->edited_products(), exports, provenance, this);
+  ExportDialog dialog(map_editor_->edited_products(), spec.export_names(), provenance, this);
   if (!dataset_path_.isEmpty()) {
     dialog.set_folder(QFileInfo(dataset_path_).absolutePath() + "/export");
   }

@@ -92,6 +92,7 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
 
 void PipelineDock::set_dataset(std::shared_ptr<io::Dataset> dataset) {
   dataset_ = std::move(dataset);
+  streams_.clear();  // stream choices name another recording's streams
   open_session();
 }
 
@@ -99,6 +100,16 @@ bool PipelineDock::select_pipeline(const std::string& id) {
   const int index = choice_->findData(q(id));
   if (index < 0) return false;
   choice_->setCurrentIndex(index);  // emits on_pipeline_chosen when it changes
+  return true;
+}
+
+bool PipelineDock::restore(const std::string& id, const std::map<std::string, std::string>& streams,
+                           const pipeline::ParamValues& values) {
+  if (!select_pipeline(id)) return false;
+  streams_ = streams;
+  values_ = values;
+  panel_->set_values(values_);
+  open_session();
   return true;
 }
 
@@ -134,6 +145,7 @@ void PipelineDock::set_cursor(std::optional<double> stamp) {
 void PipelineDock::on_pipeline_chosen() {
   def_ = registry_.find_pipeline(choice_->currentData().toString().toStdString());
   values_ = def_ ? def_->defaults() : pipeline::ParamValues{};
+  streams_.clear();  // stream choices name another pipeline's inputs
   description_->setText(def_ ? q(def_->description) : tr("No pipeline plugins were found."));
   panel_->build(def_.get());
   steps_->set_pipeline(def_.get());
@@ -146,7 +158,7 @@ void PipelineDock::open_session() {
   // Pipelines without inputs (simulators) run on one empty frame and need no file.
   if (def_ && (dataset_ || def_->inputs.empty())) {
     status_->setText(tr("Preparing the session…"));
-    worker_.open(def_, dataset_, values_);
+    worker_.open(def_, dataset_, streams_, values_);
   } else {
     worker_.close();
     status_->setText(dataset_ ? QString() : tr("Open a file to run a pipeline."));

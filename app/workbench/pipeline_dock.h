@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QDockWidget>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +36,12 @@ class PipelineDock : public QDockWidget {
   // Chooses a pipeline by id; false when the registry has no such pipeline.
   bool select_pipeline(const std::string& id);
   std::string pipeline_id() const;
+  // A project's pipeline, stream choices (pipeline input -> dataset stream) and complete
+  // parameter values (run::resolve_params), set at once and opened in one session. False when
+  // the registry has no such pipeline.
+  bool restore(const std::string& id, const std::map<std::string, std::string>& streams,
+               const pipeline::ParamValues& values);
+  const std::map<std::string, std::string>& streams() const { return streams_; }
   // `key=value` overrides as the CLI takes them (--set); applied only when all are valid.
   std::vector<pipeline::Issue> apply_overrides(const std::vector<std::string>& assignments);
   const pipeline::ParamValues& values() const { return values_; }
@@ -62,7 +69,8 @@ class PipelineDock : public QDockWidget {
   std::shared_ptr<io::Dataset> dataset_;
   std::shared_ptr<const pipeline::PipelineDef> def_;
   pipeline::ParamValues values_;
-  bool ready_ = false;  // the worker holds a session for def_ on dataset_
+  std::map<std::string, std::string> streams_;  // a project's choices; empty: first of each type
+  bool ready_ = false;                          // the worker holds a session for def_ on dataset_
 
   QComboBox* choice_;
   QLabel* description_;

@@ -6,8 +6,7 @@
 #include <QMenu>
 #include <QSettings>
 
-#include "edit/edit_json.h"
-#include "pipeline/hash.h"
+#include "run/run_spec.h"
 #include "workbench/log_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/map_editor.h"
@@ -89,65 +88,45 @@ Status ProjectController::open(const QString& path) {
   const auto lookup = [this](const std::string& id) {
     return window_.registry().find_pipeline(id);
   };
-  auto project = pipeline::load_project(path.toStdString(), lookup);
-  if (!project.ok()) return Error{project.error()};
-  auto edits = edit::project_edits(*project);
-  if (!edits.ok()) return Error{edits.error()};
-  if (project->inputs.empty()) return Error{path.toStdString() + ": the project has no inputs"};
-  for (const auto& problem : pipeline::check_inputs(*project)) {
-    return Error{path.toStdString() + ": " + problem};
+  auto spec = run::open_project(path.toStdString(), lookup);
+  if (!spec.ok()) return Error{spec.error()};
+  auto values = run::resolve_params(*spec);
+  if (!values.ok()) return Error{path.toStdString() + ": " + values.error()};
+  if (Status s = window_.open_file(q(spec->input())); !s.ok()) return s;
+  if (!window_.pipeline_dock()->restore(spec->pipeline->id, spec->streams, *values)) {
+    return Error{path.toStdString() + ": pipeline '" + spec->pipeline->id + "' is not installed"};
   }
-  if (Status s = window_.open_file(q(project->resolve(0))); !s.ok()) return s;
-  PipelineDock* dock = window_.pipeline_dock();
-  if (!dock->select_pipeline(project->pipeline_id)) {
-    return Error{path.toStdString() + ": pipeline '" + project->pipeline_id + "' is not installed"};
-  }
-  std::vector<std::string> sets;
-  for (const auto& [key, value] : project->parameters) {
-    sets.push_back(key + "=" + pipeline::format_value(value));
-  }
-  if (const auto issues = dock->apply_overrides(sets); !issues.empty()) {
-    return Error{path.toStdString() + ": parameter '" + issues[0].key + "': " + issues[0].message};
-  }
-  editor_.set_edits(*edits);
-  loaded_ = *project;
+  editor_.set_edits(spec->edits);
+  loaded_ = std::move(*spec);
   path_ = path;
   remember(path);
   mark_clean();
   return {};
 }
 
-pipeline::Project ProjectController::current() const {
-  pipeline::Project p;
-  p.file = path_.toStdString();
+run::RunSpec ProjectController::current() const {
+  run::RunSpec spec;
   const PipelineDock* dock = window_.pipeline_dock();
-  p.pipeline_id = dock->pipeline_id();
-  const auto def = window_.registry().find_pipeline(p.pipeline_id);
-  if (def) {
-    p.pipeline_version = def->version;
-    const auto defaults = def->defaults();
+  spec.pipeline = window_.registry().find_pipeline(dock->pipeline_id());
+  if (spec.pipeline) {
+    const auto defaults = spec.pipeline->defaults();
     for (const auto& [key, value] : dock->values()) {
       auto d = defaults.find(key);
-      if (d == defaults.end() || d->second != value) p.parameters[key] = value;
+      if (d == defaults.end() || d->second != value) spec.values[key] = value;
     }
   }
   const std::string input = window_.dataset_path().toStdString();
-  if (!input.empty()) {
-    p.inputs.push_back(
-        {path_.isEmpty() ? input : pipeline::project_input_path(input, path_.toStdString()), ""});
+  if (!input.empty()) spec.inputs.push_back({input, ""});
+  if (loaded_.pipeline && spec.pipeline && loaded_.pipeline->id == spec.pipeline->id) {
+    spec.streams = loaded_.streams;
+    spec.exports = loaded_.exports;
   }
-  if (loaded_.pipeline_id == p.pipeline_id) {
-    p.streams = loaded_.streams;
-    p.exports = loaded_.exports;
-  }
-  edit::set_project_edits(p, editor_.edits());
-  return p;
+  spec.edits = editor_.edits();
+  return spec;
 }
 
 std::string ProjectController::state_text() const {
-  pipeline::Project p = current();
-  if (!p.inputs.empty()) p.inputs[0].path = window_.dataset_path().toStdString();
-  return pipeline::project_to_text(p);
+  return pipeline::project_to_text(run::to_project(current(), ""));
 }
 
 bool ProjectController::dirty() const { return state_text() != clean_state_; }
@@ -158,22 +137,10 @@ void ProjectController::mark_clean() {
 }
 
 Status ProjectController::save(const QString& path) {
-  const QString previous = path_;
+  run::RunSpec spec = current();
+  if (Status s = run::save_project(spec, path.toStdString()); !s.ok()) return s;
+  loaded_ = std::move(spec);
   path_ = path;
-  pipeline::Project p = current();
-  if (!p.inputs.empty()) {
-    auto hash = pipeline::hash_file(window_.dataset_path().toStdString());
-    if (!hash.ok()) {
-      path_ = previous;
-      return Error{hash.error()};
-    }
-    p.inputs[0].hash = "xxh3:" + pipeline::to_hex(*hash);
-  }
-  if (Status s = pipeline::save_project(p, path.toStdString()); !s.ok()) {
-    path_ = previous;
-    return s;
-  }
-  loaded_ = p;
   remember(path);
   mark_clean();
   return {};
@@ -204,7 +171,7 @@ bool ProjectController::save_as() {
 void ProjectController::new_project() {
   window_.close_file();
   editor_.set_edits({});
-  loaded_ = pipeline::Project{};
+  loaded_ = run::RunSpec{};
   path_.clear();
   mark_clean();
 }

@@ -1,7 +1,8 @@
 // Project handling for the main window: New, Open, Save, Save As, recent projects (kept in
 // QSettings) and the prompt for unsaved changes. A project is the window's state — the open
 // recording, the pipeline, its parameter values and the map edits — in the project file
-// format of core/pipeline/project.h, so `agrimap-cli run` reproduces what was saved.
+// format of core/pipeline/project.h, read and written through core/run as `agrimap-cli run`
+// reads it, so the CLI reproduces what was saved.
 #pragma once
 
 #include <QMessageBox>
@@ -11,7 +12,7 @@
 #include <optional>
 
 #include "model/expected.h"
-#include "pipeline/project.h"
+#include "run/run_spec.h"
 
 class QAction;
 class QMenu;
@@ -37,8 +38,10 @@ class ProjectController : public QObject {
   // Forgets the project: no recording, no edits, no file.
   void new_project();
 
-  // The window's state as a project (input hashes left out: save() adds them).
-  pipeline::Project current() const;
+  // The window's state as a run: the open recording, the pipeline, the values that differ
+  // from its defaults, the edits; streams and exports of the opened project (input hashes
+  // left out: save() adds them).
+  run::RunSpec current() const;
   QString path() const { return path_; }
   bool dirty() const;
   // Asks whether to save unsaved changes; true when the caller may go on (saved or
@@ -64,9 +67,9 @@ class ProjectController : public QObject {
 
   MainWindow& window_;
   MapEditor& editor_;
-  QString path_;              // the project file, "" when never saved
-  pipeline::Project loaded_;  // what was opened (streams and exports carry over)
-  std::string clean_state_;   // state_text() when last opened, saved or made new
+  QString path_;             // the project file, "" when never saved
+  run::RunSpec loaded_;      // what was opened (streams and exports carry over)
+  std::string clean_state_;  // state_text() when last opened, saved or made new
   std::optional<QMessageBox::StandardButton> answer_;
 };
 

@@ -2,6 +2,8 @@
 
 #include <QMetaObject>
 
+#include "run/bind_source.h"
+
 namespace agrimap::workbench {
 namespace {
 
@@ -51,20 +53,14 @@ void SessionWorker::queue(Fn fn) {
 }
 
 void SessionWorker::open(std::shared_ptr<const pipeline::PipelineDef> def,
-                         std::shared_ptr<io::Dataset> dataset, pipeline::ParamValues values) {
+                         std::shared_ptr<io::Dataset> dataset,
+                         std::map<std::string, std::string> streams, pipeline::ParamValues values) {
   cancel();  // a run of the old session stops within its current frame
-  queue([this, def = std::move(def), dataset = std::move(dataset), values = std::move(values)] {
+  queue([this, def = std::move(def), dataset = std::move(dataset), streams = std::move(streams),
+         values = std::move(values)] {
     std::shared_ptr<pipeline::Session> next;
     QString error;
-    Expected<std::shared_ptr<pipeline::FrameSource>> source = Error{""};
-    if (def->inputs.empty()) {
-      source = std::shared_ptr<pipeline::FrameSource>(std::make_shared<pipeline::MemoryFrameSource>(
-          std::vector<pipeline::MemoryFrameSource::Frame>{{0.0, {}}}));
-    } else if (!dataset) {
-      source = Error{tr("pipeline '%1' needs an input file").arg(q(def->id)).toStdString()};
-    } else {
-      source = io::make_frame_source(dataset, *def);
-    }
+    const auto source = run::bind_source(*def, dataset, streams);
     if (!source.ok()) {
       error = q(source.error());
     } else {

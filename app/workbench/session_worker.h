@@ -6,6 +6,7 @@
 #include <QElapsedTimer>
 #include <QObject>
 #include <QThread>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -24,11 +25,13 @@ class SessionWorker : public QObject {
   explicit SessionWorker(QObject* parent = nullptr);
   ~SessionWorker() override;
 
-  // Replaces the session: `pipeline` on `dataset`, with `values` over the defaults. A
-  // pipeline without inputs (a simulator) needs no dataset: like `agrimap-cli run`, one empty
-  // frame drives its batch steps.
+  // Replaces the session: `pipeline` on `dataset` with its inputs bound to `streams` (pipeline
+  // input -> dataset stream; unnamed inputs take the first stream of their type), `values`
+  // over the defaults. Bound by run::bind_source, as `agrimap-cli run` binds them: a pipeline
+  // without inputs (a simulator) needs no dataset.
   void open(std::shared_ptr<const pipeline::PipelineDef> pipeline,
-            std::shared_ptr<io::Dataset> dataset, pipeline::ParamValues values);
+            std::shared_ptr<io::Dataset> dataset, std::map<std::string, std::string> streams,
+            pipeline::ParamValues values);
   void close();  // drops the session (e.g. before a new file opens)
   // Validates and applies; when the session had results, re-runs to where it was.
   void set_param(const std::string& key, const pipeline::ParamValue& value);

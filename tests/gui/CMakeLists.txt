@@ -75,3 +75,20 @@ if(AGRIMAP_XVFB_RUN)
                    $<TARGET_FILE:gui_edit_test>)
   set_tests_properties(gui_edit PROPERTIES LABELS gui TIMEOUT 900)
 endif()
+
+# One run path: a project choosing the second of two same-type streams gives the same export
+# bytes in agrimap-cli and the workbench (streams_test.cpp).
+add_executable(gui_streams_test streams_test.cpp)
+set_target_properties(gui_streams_test PROPERTIES
+  AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_link_libraries(gui_streams_test PRIVATE agrimap_workbench Qt6::Test)
+target_compile_definitions(gui_streams_test PRIVATE
+  AGRIMAP_CLI_BINARY="$<TARGET_FILE:agrimap-cli>")
+add_dependencies(gui_streams_test agrimap-cli agrimap_plugin_cloud_preprocess)
+agrimap_set_warnings(gui_streams_test)
+if(AGRIMAP_XVFB_RUN)
+  add_test(NAME gui_streams
+           COMMAND ${AGRIMAP_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                   $<TARGET_FILE:gui_streams_test>)
+  set_tests_properties(gui_streams PROPERTIES LABELS gui TIMEOUT 600)
+endif()

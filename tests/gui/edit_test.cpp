@@ -28,6 +28,7 @@
 #include "workbench/session_worker.h"
 #include "workbench/settings_dialog.h"
 #include "workbench/status_panel.h"
+#include "workbench_run.h"
 
 namespace agrimap::gui_test {
 
@@ -283,24 +284,7 @@ class EditTest : public QObject {
   }
 
  private:
-  bool run_to_end() {
-    QSignalSpy stopped(window_->worker(), &workbench::SessionWorker::stopped);
-    window_->worker()->wait_idle();
-    stopped.clear();
-    window_->worker()->run();
-    const bool ok = QTest::qWaitFor(
-        [&] {
-          return !stopped.isEmpty() &&
-                 stopped.last().at(1).value<workbench::SessionResult>().state ==
-                     pipeline::RunState::kDone;
-        },
-        600000);
-    // The spy hears the worker thread at once; the window's queued copy of the signal (which
-    // shows the products) comes after. Let it through.
-    QCoreApplication::processEvents();
-    QTest::qWait(50);
-    return ok;
-  }
+  bool run_to_end() { return gui_test::run_to_end(*window_); }
 
   int changed_cells() const {
     const OccupancyGrid* g = editor_->view()->grid();
