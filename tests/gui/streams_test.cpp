@@ -82,7 +82,9 @@ class StreamsTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     const Status opened = window.projects()->open(second);
     QVERIFY2(opened.ok(), opened.ok() ? "" : opened.error().c_str());
-    QCOMPARE(window.pipeline_dock()->streams().at("cloud"), std::string("/points_b"));
+    const auto& streams = window.pipeline_dock()->streams();
+    QCOMPARE(streams.count("cloud") ? streams.at("cloud") : std::string(),
+             std::string("/points_b"));
     QVERIFY(run_to_end(window, 300000));
     const auto products = window.map_editor()->edited_products();
     QVERIFY(products.count("filtered"));
