@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/rosbag_writer.h"
+#include "io/ros1/rosbag_writer.h"
 #include "pipeline/hash.h"
 #include "run/bind_source.h"
 

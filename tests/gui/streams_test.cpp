@@ -11,7 +11,7 @@
 #include <QTest>
 #include <atomic>
 
-#include "io/rosbag_writer.h"
+#include "io/ros1/rosbag_writer.h"
 #include "pipeline/project.h"
 #include "pipeline/registry.h"
 #include "render/vtk_view.h"
