@@ -38,6 +38,7 @@ struct RunOptions {
   std::string project;  // project file, or "" with pipeline + input
   std::string pipeline;
   std::string input;
+  std::string preset;                // a preset of the pipeline, applied before `sets`
   std::vector<std::string> sets;     // key=value overrides
   std::vector<std::string> streams;  // input=stream choices
   std::string out;

@@ -14,12 +14,22 @@ namespace {
 int plugins_command(bool json) {
   pipeline::PluginRegistry registry;
   const std::string dir = pipeline::default_plugin_dir();
-  registry.load_directory(dir);
+  registry.load_installed();
   if (json) {
     nlohmann::json plugins = nlohmann::json::array();
     for (const auto& e : registry.plugins()) {
       auto j = pipeline::plugin_to_json(e.info, e.pipelines);
       j["path"] = e.path;
+      for (auto& p : j["pipelines"]) {
+        p["presets"] = nlohmann::json::array();
+        for (const auto* preset : registry.presets(p["id"].get<std::string>())) {
+          p["presets"].push_back({{"name", preset->name},
+                                  {"description", preset->description},
+                                  {"file", preset->file},
+                                  {"user", preset->user},
+                                  {"parameters", pipeline::values_to_json(preset->values)}});
+        }
+      }
       plugins.push_back(j);
     }
     nlohmann::json failures = nlohmann::json::array();
@@ -38,6 +48,9 @@ int plugins_command(bool json) {
       for (const auto& p : e.pipelines) {
         std::cout << "  pipeline " << p->id << " (" << p->steps.size() << " steps, "
                   << p->params.size() << " parameters)\n";
+        for (const auto* preset : registry.presets(p->id)) {
+          std::cout << "    preset " << preset->name << (preset->user ? " (user)" : "") << "\n";
+        }
       }
     }
     warn_plugin_failures(registry);
@@ -56,7 +69,9 @@ Subcommand add_plugins_command(CLI::App& app) {
 
 void warn_plugin_failures(const pipeline::PluginRegistry& registry) {
   for (const auto& f : registry.failures()) {
-    std::cerr << "agrimap-cli: warning: plugin " << f.path << " not loaded: " << f.reason << "\n";
+    const bool preset = f.path.size() > 5 && f.path.compare(f.path.size() - 5, 5, ".json") == 0;
+    std::cerr << "agrimap-cli: warning: " << (preset ? "preset " : "plugin ") << f.path
+              << " not loaded: " << f.reason << "\n";
   }
 }
 

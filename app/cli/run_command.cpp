@@ -63,7 +63,10 @@ Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
       return Error{"give either a project file or --pipeline with --input, not both"};
     }
     auto opened = run::open_project(
-        opt.project, [&](const std::string& id) { return registry.find_pipeline(id); });
+        opt.project, [&](const std::string& id) { return registry.find_pipeline(id); },
+        [&](const std::string& id, const std::string& name) {
+          return registry.find_preset(id, name);
+        });
     if (!opened.ok()) return Error{opened.error()};
     spec = std::move(*opened);
   } else {
@@ -83,6 +86,10 @@ Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
   }
   for (const auto& [k, v] : spec.streams) streams->emplace(k, v);
   spec.streams = std::move(*streams);
+  if (!opt.preset.empty()) {
+    auto chosen = run::choose_preset(spec, opt.preset, registry.presets(spec.pipeline->id));
+    if (!chosen.ok()) return Error{chosen.error()};
+  }
   spec.sets = opt.sets;
   return spec;
 }
@@ -91,7 +98,7 @@ Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
 
 int run_command(const RunOptions& opt) {
   pipeline::PluginRegistry registry;
-  registry.load_directory(pipeline::default_plugin_dir());
+  registry.load_installed();
   warn_plugin_failures(registry);
   auto spec = spec_from_flags(opt, registry);
   if (!spec.ok()) return print_error(spec.error()), 2;
@@ -171,7 +178,8 @@ int run_command(const RunOptions& opt) {
       return print_error(outcome.error.empty() ? "run did not finish" : outcome.error), 1;
   }
   if (!opt.save_project.empty()) {
-    // The finished run: every parameter value, the exports written.
+    // The finished run: every parameter value (with a preset: its name and what differs from
+    // it), the exports written.
     run::RunSpec saved = *spec;
     saved.values = session.params();
     saved.sets.clear();
@@ -190,6 +198,8 @@ Subcommand add_run_command(CLI::App& app) {
   cmd->add_option("project", opt->project, "Project file (.json)");
   cmd->add_option("--pipeline", opt->pipeline, "Pipeline id (see `plugins`)");
   cmd->add_option("--input", opt->input, "Input file (PCD, PLY, KITTI .bin, ...)");
+  cmd->add_option("--preset", opt->preset,
+                  "Named parameter set of the pipeline (see `plugins`), applied before --set");
   cmd->add_option("--set", opt->sets, "Parameter override key=value (repeatable)");
   cmd->add_option("--stream", opt->streams, "Input binding input=stream (repeatable)");
   cmd->add_option("--out", opt->out, "Output folder for products and report.json")->required();

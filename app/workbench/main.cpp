@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   install_translations(app, cl->lang.isEmpty() ? agrimap::workbench::saved_language() : cl->lang);
 
   agrimap::pipeline::PluginRegistry registry;  // outlives the window: it owns the pipelines
-  registry.load_directory(agrimap::pipeline::default_plugin_dir());
+  registry.load_installed();
   agrimap::workbench::MainWindow window(registry);
   window.resize(1400, 900);
   const bool scripted = !cl->screenshot.isEmpty();

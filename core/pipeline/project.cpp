@@ -65,9 +65,10 @@ Expected<Project> parse_project(
     return Error{where + "not valid JSON (" + std::string(e.what()) + ")"};
   }
   if (!j.is_object()) return Error{where + "a project must be a JSON object"};
-  if (auto s = only_keys(
-          j, {"agrimap_project", "inputs", "streams", "pipeline", "parameters", "edits", "exports"},
-          where);
+  if (auto s = only_keys(j,
+                         {"agrimap_project", "inputs", "streams", "pipeline", "preset",
+                          "parameters", "edits", "exports"},
+                         where);
       !s.ok()) {
     return Error{s.error()};
   }
@@ -115,6 +116,10 @@ Expected<Project> parse_project(
                  std::to_string(def->version) + ", the project was made with version " +
                  std::to_string(p.pipeline_version)};
   }
+  if (j.contains("preset")) {
+    if (!j["preset"].is_string()) return Error{where + "'preset' must be a string"};
+    p.preset = j["preset"].get<std::string>();
+  }
   if (j.contains("parameters")) {
     if (!j["parameters"].is_object()) return Error{where + "'parameters' must be an object"};
     for (auto it = j["parameters"].begin(); it != j["parameters"].end(); ++it) {
@@ -128,9 +133,15 @@ Expected<Project> parse_project(
       p.parameters[it.key()] = *v;
     }
   }
+  // With a preset, cross-field rules are judged once the preset is applied (run_spec.h);
+  // each value's own type and range are checked here either way.
   ParamValues all = def->defaults();
   for (const auto& [k, v] : p.parameters) all[k] = v;
   for (const auto& issue : def->validate(all)) {
+    const ParamSpec* spec = def->find_param(issue.key);
+    const bool own = spec && p.parameters.count(issue.key) &&
+                     !check_value(*spec, p.parameters.at(issue.key)).empty();
+    if (!p.preset.empty() && !own) continue;
     return Error{where + "parameter '" + issue.key + "': " + issue.message};
   }
   if (j.contains("edits")) {
@@ -168,6 +179,7 @@ std::string project_to_text(const Project& p) {
             {"parameters", values_to_json(p.parameters)},
             {"edits", edits},
             {"exports", p.exports}};
+  if (!p.preset.empty()) j["preset"] = p.preset;
   return j.dump(2) + "\n";
 }
 

@@ -27,7 +27,8 @@ struct Project {
   std::map<std::string, std::string> streams;  // pipeline input -> dataset stream
   std::string pipeline_id;
   int pipeline_version = 0;          // 0: not recorded
-  ParamValues parameters;            // only non-default values need be present
+  std::string preset;                // a preset of the pipeline (preset.h), "" for none
+  ParamValues parameters;            // over the preset (or the defaults): only what differs
   std::vector<std::string> edits;    // serialised edit commands (core/edit)
   std::vector<std::string> exports;  // product names to write; empty: pipeline's
 

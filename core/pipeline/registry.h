@@ -32,6 +32,9 @@ class PluginRegistry {
   // missing folder is no failure. A preset that does not parse, or whose name its pipeline
   // already has, is a failure with its path and reason. Returns the number loaded.
   std::size_t load_presets(const std::string& dir, bool user);
+  // What the programs load: the plugins (and their presets) of default_plugin_dir(), then the
+  // user's presets (user_preset_dir()).
+  void load_installed();
   // Loads one plugin file; false (and a recorded failure) when it cannot be used.
   bool load_file(const std::string& path);
   // Registers a plugin object linked into the program (tests, static builds).

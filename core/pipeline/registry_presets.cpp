@@ -36,6 +36,11 @@ std::size_t PluginRegistry::load_presets(const std::string& dir, bool user) {
   return n;
 }
 
+void PluginRegistry::load_installed() {
+  load_directory(default_plugin_dir());
+  load_presets(user_preset_dir(), true);
+}
+
 std::vector<const Preset*> PluginRegistry::presets(const std::string& pipeline_id) const {
   std::vector<const Preset*> out;
   for (const auto& p : presets_) {

@@ -10,7 +10,8 @@ std::vector<std::string> RunSpec::export_names() const {
   return pipeline->exports;
 }
 
-Expected<RunSpec> open_project(const std::string& path, const PipelineLookup& lookup) {
+Expected<RunSpec> open_project(const std::string& path, const PipelineLookup& lookup,
+                               const PresetLookup& presets) {
   auto project = pipeline::load_project(path, lookup);
   if (!project.ok()) return Error{project.error()};
   if (project->inputs.empty()) return Error{path + ": the project has no inputs"};
@@ -24,6 +25,15 @@ Expected<RunSpec> open_project(const std::string& path, const PipelineLookup& lo
   for (std::size_t i = 0; i < project->inputs.size(); ++i) {
     spec.inputs.push_back({project->resolve(i), project->inputs[i].hash});
   }
+  if (!project->preset.empty()) {
+    const pipeline::Preset* preset =
+        presets ? presets(project->pipeline_id, project->preset) : nullptr;
+    if (!preset) {
+      return Error{path + ": preset '" + project->preset + "' of pipeline '" +
+                   project->pipeline_id + "' is not installed"};
+    }
+    spec.preset = *preset;
+  }
   spec.streams = project->streams;
   spec.values = project->parameters;
   spec.edits = std::move(*edits);
@@ -31,10 +41,26 @@ Expected<RunSpec> open_project(const std::string& path, const PipelineLookup& lo
   return spec;
 }
 
+Status choose_preset(RunSpec& spec, const std::string& name,
+                     const std::vector<const pipeline::Preset*>& available) {
+  for (const pipeline::Preset* p : available) {
+    if (p->name == name) {
+      spec.preset = *p;
+      return {};
+    }
+  }
+  std::string known;
+  for (const pipeline::Preset* p : available) known += (known.empty() ? "" : ", ") + p->name;
+  return Error{"--preset: pipeline '" + (spec.pipeline ? spec.pipeline->id : std::string()) +
+               "' has no preset '" + name + "' (" +
+               (known.empty() ? std::string("it has none") : "installed: " + known) + ")"};
+}
+
 Expected<pipeline::ParamValues> resolve_params(const RunSpec& spec) {
   if (!spec.pipeline) return Error{"no pipeline"};
   const pipeline::PipelineDef& def = *spec.pipeline;
   pipeline::ParamValues all = def.defaults();
+  if (spec.preset) all = pipeline::with_preset(all, *spec.preset);
   for (const auto& [key, value] : spec.values) all[key] = value;
   for (const auto& issue : def.apply_overrides(spec.sets, all)) {
     return Error{"--set " + issue.key + ": " + issue.message};
@@ -58,7 +84,14 @@ pipeline::Project to_project(const RunSpec& spec, const std::string& project_fil
     p.pipeline_id = spec.pipeline->id;
     p.pipeline_version = spec.pipeline->version;
   }
-  p.parameters = spec.values;
+  if (spec.preset) {
+    p.preset = spec.preset->name;
+    p.parameters = spec.pipeline
+                       ? pipeline::differing_values(*spec.pipeline, &*spec.preset, spec.values)
+                       : spec.values;
+  } else {
+    p.parameters = spec.values;
+  }
   edit::set_project_edits(p, spec.edits);
   p.exports = spec.exports;
   return p;

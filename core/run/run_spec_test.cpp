@@ -165,5 +165,37 @@ TEST_F(RunSpecTest, BindSourceHonoursTheStreamChoice) {
   EXPECT_EQ(none.error(), "pipeline 'p' needs an input file");
 }
 
+TEST_F(RunSpecTest, APresetSitsBetweenTheDefaultsAndTheProjectsValues) {
+  pipeline::Preset fine;
+  fine.name = "fine";
+  fine.pipeline_id = "p";
+  fine.values = {{"voxel", 0.02}};
+  const PresetLookup presets = [&](const std::string& id, const std::string& name) {
+    return id == "p" && name == "fine" ? &fine : nullptr;
+  };
+  write("input.bin", "abc");
+  const std::string with_preset = write("q.json", R"({"agrimap_project": 1,
+    "inputs": [{"path": "input.bin"}], "pipeline": {"id": "p"}, "preset": "fine"})");
+  auto spec = open_project(with_preset, lookup, presets);
+  ASSERT_TRUE(spec.ok()) << spec.error();
+  ASSERT_TRUE(spec->preset.has_value());
+  EXPECT_EQ(std::get<double>(resolve_params(*spec)->at("voxel")), 0.02);
+  spec->sets = {"voxel=0.3"};  // --set wins over the preset
+  EXPECT_EQ(std::get<double>(resolve_params(*spec)->at("voxel")), 0.3);
+  // Saved: the preset's name and only what differs from it.
+  spec->sets.clear();
+  spec->values = *resolve_params(*spec);
+  EXPECT_TRUE(to_project(*spec, "").parameters.empty());
+  spec->values["voxel"] = 0.7;
+  const pipeline::Project saved = to_project(*spec, "");
+  EXPECT_EQ(saved.preset, "fine");
+  EXPECT_EQ(saved.parameters, (pipeline::ParamValues{{"voxel", 0.7}}));
+  // A project naming a preset that is not installed, and a --preset that does not exist.
+  EXPECT_EQ(open_project(with_preset, lookup).error(),
+            with_preset + ": preset 'fine' of pipeline 'p' is not installed");
+  EXPECT_EQ(choose_preset(*spec, "coarse", {&fine}).error(),
+            "--preset: pipeline 'p' has no preset 'coarse' (installed: fine)");
+}
+
 }  // namespace
 }  // namespace agrimap::run
