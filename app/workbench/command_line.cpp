@@ -23,6 +23,10 @@ Expected<CommandLine> parse_command_line(const QStringList& arguments) {
                                 "FILE");
   const QCommandLineOption pipeline(
       "pipeline", QCoreApplication::translate("CommandLine", "Select pipeline ID."), "ID");
+  const QCommandLineOption preset(
+      "preset",
+      QCoreApplication::translate("CommandLine", "Apply the pipeline's preset NAME before --set."),
+      "NAME");
   const QCommandLineOption set(
       "set", QCoreApplication::translate("CommandLine", "Set a parameter (repeatable)."),
       "key=value");
@@ -34,7 +38,7 @@ Expected<CommandLine> parse_command_line(const QStringList& arguments) {
       "PNG");
   const QCommandLineOption lang(
       "lang", QCoreApplication::translate("CommandLine", "Language: en, zh_CN or de."), "LANG");
-  p.addOptions({project, open, pipeline, set, run, screenshot, lang});
+  p.addOptions({project, open, pipeline, preset, set, run, screenshot, lang});
   p.process(arguments);  // exits on --help, --version
 
   CommandLine c;
@@ -44,6 +48,7 @@ Expected<CommandLine> parse_command_line(const QStringList& arguments) {
     return Error{"--project names the input and pipeline: give no --open or --pipeline with it"};
   }
   c.pipeline = p.value(pipeline);
+  c.preset = p.value(preset);
   for (const QString& s : p.values(set)) {
     if (!s.contains('=')) return Error{"--set expects key=value, got '" + s.toStdString() + "'"};
     c.sets.push_back(s.toStdString());

@@ -1,5 +1,6 @@
 // The workbench's command line:
-//   agrimap [--project FILE.json] [--open FILE] [--pipeline ID] [--set key=value ...] [--run]
+//   agrimap [--project FILE.json] [--open FILE] [--pipeline ID] [--preset NAME]
+//           [--set key=value ...] [--run]
 //   [--screenshot PNG]
 //           [--lang en|zh_CN|de]
 #pragma once
@@ -16,6 +17,7 @@ struct CommandLine {
   QString project;                // project file: its input, pipeline and parameters
   QString open;                   // file to open at start
   QString pipeline;               // pipeline id to select
+  QString preset;                 // a preset of the pipeline, applied before the sets
   std::vector<std::string> sets;  // key=value parameter overrides, in order
   bool run = false;               // run the pipeline to the end after opening
   QString screenshot;             // save a PNG of the window and exit

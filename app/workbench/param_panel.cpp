@@ -56,13 +56,17 @@ void ParamPanel::build(const pipeline::PipelineDef* def) {
     auto* column = new QVBoxLayout(field);
     column->setContentsMargins(0, 0, 0, 0);
     column->setSpacing(2);
-    Row row{make_param_editor(spec, field), message_label()};
+    Row row;
+    row.editor = make_param_editor(spec, field);
+    row.message = message_label();
     column->addWidget(row.editor);
     column->addWidget(row.message);
     // Labels come from the plugin; a translation can be supplied under the "params" context.
     auto* label = new QLabel(QCoreApplication::translate("params", spec.label.c_str()));
-    label->setToolTip(tooltip(spec));
-    row.editor->setToolTip(tooltip(spec));
+    row.tooltip = tooltip(spec);
+    label->setToolTip(row.tooltip);
+    row.editor->setToolTip(row.tooltip);
+    row.label = label;
     form_->addRow(label, field);
     const std::string key = spec.key;
     connect(row.editor, &ParamEditor::edited, this,
@@ -100,6 +104,24 @@ void ParamPanel::show_issues(const std::string& edited_key,
 void ParamPanel::clear_issues() {
   for (auto& [key, row] : rows_) row.message->hide();
   header_->hide();
+}
+
+void ParamPanel::mark_preset(const std::set<std::string>& keys, const QString& preset) {
+  for (auto& [key, row] : rows_) {
+    row.marked = keys.count(key) > 0;
+    QFont font = row.label->font();
+    font.setBold(row.marked);
+    row.label->setFont(font);
+    const QString tip =
+        row.marked ? row.tooltip + "\n" + tr("Set by the preset %1").arg(preset) : row.tooltip;
+    row.label->setToolTip(tip);
+    row.editor->setToolTip(tip);
+  }
+}
+
+bool ParamPanel::marked(const std::string& key) const {
+  auto it = rows_.find(key);
+  return it != rows_.end() && it->second.marked;
 }
 
 QString ParamPanel::message(const std::string& key) const {

@@ -4,6 +4,7 @@
 
 #include <QWidget>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ class ParamPanel : public QWidget {
   // keys without a field go to the panel's header line).
   void show_issues(const std::string& edited_key, const std::vector<pipeline::Issue>& issues);
   void clear_issues();
+  // Marks the fields a preset set (bold label, the preset named in the tooltip); an empty
+  // set clears the marks.
+  void mark_preset(const std::set<std::string>& keys, const QString& preset);
+  bool marked(const std::string& key) const;  // tests
   std::size_t field_count() const { return rows_.size(); }
   QString message(const std::string& key) const;  // the red text beside `key` (tests)
   ParamEditor* editor(const std::string& key) const;
@@ -39,6 +44,9 @@ class ParamPanel : public QWidget {
   struct Row {
     ParamEditor* editor = nullptr;
     QLabel* message = nullptr;
+    QLabel* label = nullptr;
+    QString tooltip;
+    bool marked = false;
   };
   QFormLayout* form_;
   QLabel* header_;  // issues that belong to no single field

@@ -9,6 +9,9 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <set>
+
 #include "workbench/param_panel.h"
 #include "workbench/step_list.h"
 
@@ -27,6 +30,9 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
   for (const auto& entry : registry_.plugins()) {
     for (const auto& def : entry.pipelines) choice_->addItem(q(def->label), q(def->id));
   }
+  preset_ = new QComboBox;
+  preset_->setObjectName("preset");
+  preset_->setToolTip(tr("A named parameter set for this pipeline; the fields it sets are bold"));
   description_ = new QLabel;
   description_->setWordWrap(true);
   panel_ = new ParamPanel;
@@ -66,6 +72,7 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
   split->setChildrenCollapsible(false);
   split->setSizes({520, 150});  // [px] initial: parameters first, a few rows of steps
   layout->addWidget(choice_);
+  layout->addWidget(preset_);
   layout->addWidget(description_);
   layout->addWidget(split, 1);
   layout->addLayout(buttons);
@@ -74,6 +81,7 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
   setWidget(body);
 
   connect(choice_, &QComboBox::currentIndexChanged, this, &PipelineDock::on_pipeline_chosen);
+  connect(preset_, &QComboBox::activated, this, &PipelineDock::on_preset_chosen);
   connect(panel_, &ParamPanel::edited, this, &PipelineDock::on_edited);
   connect(step_, &QPushButton::clicked, &worker_, &SessionWorker::step);
   connect(run_, &QPushButton::clicked, this, &PipelineDock::run);
@@ -104,11 +112,13 @@ bool PipelineDock::select_pipeline(const std::string& id) {
 }
 
 bool PipelineDock::restore(const std::string& id, const std::map<std::string, std::string>& streams,
-                           const pipeline::ParamValues& values) {
+                           const pipeline::ParamValues& values, const std::string& preset) {
   if (!select_pipeline(id)) return false;
   streams_ = streams;
   values_ = values;
+  preset_->setCurrentIndex(std::max(0, preset_->findData(q(preset))));
   panel_->set_values(values_);
+  show_preset_marks();
   open_session();
   return true;
 }
@@ -148,8 +158,54 @@ void PipelineDock::on_pipeline_chosen() {
   streams_.clear();  // stream choices name another pipeline's inputs
   description_->setText(def_ ? q(def_->description) : tr("No pipeline plugins were found."));
   panel_->build(def_.get());
+  fill_presets();
   steps_->set_pipeline(def_.get());
   open_session();
+}
+
+void PipelineDock::fill_presets() {
+  preset_->clear();
+  preset_->addItem(tr("No preset"), QString());
+  if (def_) {
+    for (const auto* p : registry_.presets(def_->id)) {
+      preset_->addItem(p->user ? tr("%1 (yours)").arg(q(p->name)) : q(p->name), q(p->name));
+      preset_->setItemData(preset_->count() - 1, q(p->description), Qt::ToolTipRole);
+    }
+  }
+  preset_->setEnabled(preset_->count() > 1);
+}
+
+const pipeline::Preset* PipelineDock::preset() const {
+  const std::string name = preset_->currentData().toString().toStdString();
+  return def_ && !name.empty() ? registry_.find_preset(def_->id, name) : nullptr;
+}
+
+bool PipelineDock::select_preset(const std::string& name) {
+  const int index = preset_->findData(q(name));
+  if (index < 0) return false;
+  preset_->setCurrentIndex(index);
+  on_preset_chosen();
+  return true;
+}
+
+void PipelineDock::on_preset_chosen() {
+  if (!def_) return;
+  const pipeline::Preset* p = preset();
+  const pipeline::ParamValues next =
+      p ? pipeline::with_preset(def_->defaults(), *p) : def_->defaults();
+  if (next != values_) worker_.set_params(next);
+  values_ = next;
+  panel_->set_values(values_);
+  show_preset_marks();
+}
+
+void PipelineDock::show_preset_marks() {
+  const pipeline::Preset* p = preset();
+  std::set<std::string> keys;
+  if (p) {
+    for (const auto& [key, value] : p->values) keys.insert(key);
+  }
+  panel_->mark_preset(keys, p ? q(p->name) : QString());
 }
 
 void PipelineDock::open_session() {

@@ -40,7 +40,13 @@ class PipelineDock : public QDockWidget {
   // parameter values (run::resolve_params), set at once and opened in one session. False when
   // the registry has no such pipeline.
   bool restore(const std::string& id, const std::map<std::string, std::string>& streams,
-               const pipeline::ParamValues& values);
+               const pipeline::ParamValues& values, const std::string& preset = {});
+  // Chooses a preset of the current pipeline by name ("" for none): the parameters go to the
+  // defaults with the preset applied, and the fields it sets are marked. False when the
+  // pipeline has no such preset.
+  bool select_preset(const std::string& name);
+  // The chosen preset, or null.
+  const pipeline::Preset* preset() const;
   const std::map<std::string, std::string>& streams() const { return streams_; }
   // `key=value` overrides as the CLI takes them (--set); applied only when all are valid.
   std::vector<pipeline::Issue> apply_overrides(const std::vector<std::string>& assignments);
@@ -56,6 +62,9 @@ class PipelineDock : public QDockWidget {
 
  private:
   void on_pipeline_chosen();
+  void on_preset_chosen();
+  void fill_presets();
+  void show_preset_marks();
   void open_session();
   void on_opened(const QString& error);
   void on_edited(const std::string& key, const pipeline::ParamValue& value);
@@ -73,6 +82,7 @@ class PipelineDock : public QDockWidget {
   bool ready_ = false;                          // the worker holds a session for def_ on dataset_
 
   QComboBox* choice_;
+  QComboBox* preset_;  // "no preset", then the pipeline's presets
   QLabel* description_;
   ParamPanel* panel_;
   QPushButton *step_, *run_, *pause_, *reset_, *run_to_;

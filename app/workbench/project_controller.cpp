@@ -88,12 +88,16 @@ Status ProjectController::open(const QString& path) {
   const auto lookup = [this](const std::string& id) {
     return window_.registry().find_pipeline(id);
   };
-  auto spec = run::open_project(path.toStdString(), lookup);
+  auto spec = run::open_project(path.toStdString(), lookup,
+                                [this](const std::string& id, const std::string& name) {
+                                  return window_.registry().find_preset(id, name);
+                                });
   if (!spec.ok()) return Error{spec.error()};
   auto values = run::resolve_params(*spec);
   if (!values.ok()) return Error{path.toStdString() + ": " + values.error()};
   if (Status s = window_.open_file(q(spec->input())); !s.ok()) return s;
-  if (!window_.pipeline_dock()->restore(spec->pipeline->id, spec->streams, *values)) {
+  if (!window_.pipeline_dock()->restore(spec->pipeline->id, spec->streams, *values,
+                                        spec->preset ? spec->preset->name : std::string())) {
     return Error{path.toStdString() + ": pipeline '" + spec->pipeline->id + "' is not installed"};
   }
   editor_.set_edits(spec->edits);
@@ -108,7 +112,10 @@ run::RunSpec ProjectController::current() const {
   run::RunSpec spec;
   const PipelineDock* dock = window_.pipeline_dock();
   spec.pipeline = window_.registry().find_pipeline(dock->pipeline_id());
-  if (spec.pipeline) {
+  if (const pipeline::Preset* preset = dock->preset(); spec.pipeline && preset) {
+    spec.preset = *preset;
+    spec.values = dock->values();  // to_project keeps only what differs from the preset
+  } else if (spec.pipeline) {
     const auto defaults = spec.pipeline->defaults();
     for (const auto& [key, value] : dock->values()) {
       auto d = defaults.find(key);

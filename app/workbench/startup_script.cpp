@@ -39,6 +39,10 @@ void StartupScript::start() {
   if (!cl_.pipeline.isEmpty() && !dock->select_pipeline(cl_.pipeline.toStdString())) {
     return fail(tr("unknown pipeline '%1'").arg(cl_.pipeline));
   }
+  if (!cl_.preset.isEmpty() && !dock->select_preset(cl_.preset.toStdString())) {
+    return fail(tr("--preset: pipeline '%1' has no preset '%2'")
+                    .arg(QString::fromStdString(dock->pipeline_id()), cl_.preset));
+  }
   if (!cl_.sets.empty()) {
     const auto issues = dock->apply_overrides(cl_.sets);
     if (!issues.empty()) {
