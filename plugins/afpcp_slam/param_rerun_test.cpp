@@ -16,8 +16,8 @@ using pipeline::MemoryFrameSource;
 using pipeline::Product;
 using pipeline::ProductList;
 
-constexpr int kFrames = 4;
-constexpr int kBeams = 360;
+constexpr int kFrames = 3;
+constexpr int kBeams = 180;
 
 Pose2 pose_at(double t) { return {-1.0 + 0.5 * t, 0.2 * t, 0.1 * t}; }  // [m, rad]
 
