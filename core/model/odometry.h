@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <string>
 
+#include "model/trajectory.h"
+
 namespace agrimap {
 
 // Pose of `child_frame_id` in `frame_id` (T_frame_child) and its twist in the child frame.
@@ -52,9 +54,7 @@ struct GnssFix {
 // A planar pose with a stamp: a reference trajectory sample from a 2D laser log.
 struct StampedPose2 {
   double stamp = 0.0;  // [s]
-  double x = 0.0;      // [m]
-  double y = 0.0;      // [m]
-  double theta = 0.0;  // [rad], counter-clockwise from +x
+  Pose2 pose;          // [m], [rad] counter-clockwise from +x
 };
 
 // Approximate memory [bytes], used by the step cache's budget.

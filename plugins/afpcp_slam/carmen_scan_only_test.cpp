@@ -48,7 +48,7 @@ double scan_only_ape(const std::string& name, const pipeline::ParamValues& param
   Trajectory ref;
   for (std::size_t k = 0; k < est->size(); ++k) {
     const auto& r = log->reference[k];
-    ref.poses.push_back({est->poses[k].stamp, to_isometry(Pose2{r.x, r.y, r.theta})});
+    ref.poses.push_back({est->poses[k].stamp, to_isometry(r.pose)});
   }
   eval::ApeOptions o;
   o.alignment = eval::Alignment::kSE2;

@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/trajectory.h"
+
 namespace agrimap::agrisim {
 
-struct Pose2 {
-  double x = 0, y = 0, yaw = 0;  // [m], [m], [rad] in the map frame
-};
+// Poses are agrimap::Pose2 ([m], [m], [rad]) in the map frame.
 
 struct Twist2 {
   double v = 0, w = 0;  // [m/s] forward, [rad/s] yaw rate

@@ -96,7 +96,7 @@ Expected<LaserLog> read_carmen_log(const std::string& path) {
       scan.angle_increment = kPi / static_cast<double>(beams % 2 ? beams - 1 : beams);
       scan.range_max = 81.0;  // SICK LMS: 81.9 m means no return
       log.scans.push_back(std::move(scan));
-      log.reference.push_back({v[6], v[0], v[1], v[2]});
+      log.reference.push_back({v[6], {v[0], v[1], v[2]}});
       scan_lines.push_back(line_no);
     } else if (kind == "ROBOTLASER1") {
       // type start_angle fov resolution max_range accuracy remission_mode n r[n] m rem[m]
@@ -121,7 +121,7 @@ Expected<LaserLog> read_carmen_log(const std::string& path) {
       scan.angle_increment = v[2];
       scan.range_max = v[3];
       log.scans.push_back(std::move(scan));
-      log.reference.push_back({pose[11], pose[0], pose[1], pose[2]});
+      log.reference.push_back({pose[11], {pose[0], pose[1], pose[2]}});
       scan_lines.push_back(line_no);
     } else if (kind == "ODOM") {
       bool ok = true;

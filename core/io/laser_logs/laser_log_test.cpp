@@ -64,8 +64,8 @@ TEST(CarmenLog, IntelSpotValuesAndOdometry) {
   ASSERT_TRUE(log.ok()) << log.error();
   EXPECT_FALSE(log->synthetic_stamps);
   // First FLASER line: pose 0.600266 -0.0320327 -0.354665, ipc_timestamp 32.9068.
-  EXPECT_DOUBLE_EQ(log->reference[0].x, 0.600266);
-  EXPECT_DOUBLE_EQ(log->reference[0].theta, -0.354665);
+  EXPECT_DOUBLE_EQ(log->reference[0].pose.x, 0.600266);
+  EXPECT_DOUBLE_EQ(log->reference[0].pose.yaw, -0.354665);
   EXPECT_DOUBLE_EQ(log->scans[0].stamp, 32.9068);
   EXPECT_DOUBLE_EQ(log->scans.back().stamp, 2683.77);
   EXPECT_EQ(log->odometry.size(), 14541u);  // ODOM lines are not all zeros

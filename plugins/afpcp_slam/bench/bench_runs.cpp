@@ -86,9 +86,9 @@ Expected<Trajectory> read_poses(const std::string& input, const std::string& str
       if (const auto* o = p->get<Odometry>()) {
         t.poses.push_back(Pose3::from(o->stamp, o->position, o->orientation));
       } else if (const auto* q = p->get<StampedPose2>()) {
-        t.poses.push_back(
-            Pose3::from(q->stamp, {q->x, q->y, 0.0},
-                        Eigen::Quaterniond(Eigen::AngleAxisd(q->theta, Eigen::Vector3d::UnitZ()))));
+        t.poses.push_back(Pose3::from(
+            q->stamp, {q->pose.x, q->pose.y, 0.0},
+            Eigen::Quaterniond(Eigen::AngleAxisd(q->pose.yaw, Eigen::Vector3d::UnitZ()))));
       }
     }
   }
