@@ -30,4 +30,6 @@ if(AGRIMAP_BUILD_BENCHMARKS)
   set_target_properties(afpcp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                         ${PROJECT_BINARY_DIR}/bench)
   agrimap_set_warnings(afpcp_bench)
+  target_compile_definitions(afpcp_bench PRIVATE
+                             AGRIMAP_PRESET_DIR="${AGRIMAP_PLUGIN_OUTPUT_DIR}/presets")
 endif()

@@ -1,7 +1,7 @@
 // End to end on real data: CARMEN logs through cartographer2d_scan scan-only, against their
-// corrected poses (which the pipeline does not read), with the benchmark's settings (part
-// (c)): CSAIL (406 keyframes about 1 m and up to 80 deg apart, 0.5 deg beams) and Intel (910
-// keyframes ~1 m or ~30 deg apart, 1 deg beams; the aim is 0.05 m).
+// corrected poses (which the pipeline does not read), with the shipped presets the benchmark
+// (part (c)) and docs/cli.md use: CSAIL (406 keyframes about 1 m and up to 80 deg apart, 0.5 deg
+// beams) and Intel (910 keyframes ~1 m or ~30 deg apart, 1 deg beams; the aim is 0.05 m).
 #include <gtest/gtest.h>
 
 #include "eval/trajectory.h"
@@ -10,6 +10,7 @@
 #include "io/laser_logs/carmen_log.h"
 #include "pipeline/session.h"
 #include "pipelines.h"
+#include "shipped_presets.h"
 #include "test_files.h"
 
 namespace agrimap::afpcp {
@@ -18,8 +19,15 @@ namespace {
 using pipeline::RunState;
 using pipeline::Session;
 
-// APE RMSE [m] (SE(2)-aligned) of a run on the log `name` with `params` over the defaults.
-double scan_only_ape(const std::string& name, const pipeline::ParamValues& params) {
+// APE RMSE [m] (SE(2)-aligned) of a run on the log `name` with the shipped preset `preset`
+// over the defaults, as `agrimap-cli run --preset` runs it.
+double scan_only_ape(const std::string& name, const std::string& preset) {
+  const auto params =
+      shipped_scan_preset(std::string(AGRIMAP_BINARY_DIR) + "/lib/agrimap/plugins/presets", preset);
+  if (!params.ok()) {
+    ADD_FAILURE() << params.error();
+    return 1e9;
+  }
   const std::string log_file = test::shared_data("laser2d/carmen/" + name + "-corrected.log.gz");
   const auto def = make_scan_pipeline();
   auto ds = io::open_dataset(log_file);
@@ -34,7 +42,7 @@ double scan_only_ape(const std::string& name, const pipeline::ParamValues& param
   }
   Session s(def, *src);
   pipeline::ParamValues v = def->defaults();
-  for (const auto& [k, x] : params) v[k] = x;
+  for (const auto& [k, x] : *params) v[k] = x;
   EXPECT_TRUE(s.set_params(v).empty());
   EXPECT_EQ(s.run().state, RunState::kDone);
   const auto* est = s.products().at("trajectory").get<Trajectory>();
@@ -60,14 +68,14 @@ double scan_only_ape(const std::string& name, const pipeline::ParamValues& param
 // Measured 0.112 m; without the beam-conflict check scan 325 is matched 1.7 m off, through a
 // wall, and the run ends 3.45 m off.
 TEST(CarmenScanOnly, CsailMatchesTheCorrectedPosesWithinAFewDecimetres) {
-  EXPECT_LT(scan_only_ape("csail", scan_only_keyframe_params(30.0, 0.075, 90.0)), 0.25);
+  EXPECT_LT(scan_only_ape("csail", "carmen-keyframes-0.5deg"), 0.25);
 }
 
 // Measured 0.073 m; with the likelihood field's earlier sigma, 0.05 m, the sparse hits on
 // corridor walls seen at glancing angles leave gaps that score nothing, scans are pulled
 // back along corridors, and the run ends 1.2 m off.
 TEST(CarmenScanOnly, IntelMatchesTheCorrectedPosesWithinTenCentimetres) {
-  EXPECT_LT(scan_only_ape("intel", scan_only_keyframe_params(30.0, 0.15, 45.0)), 0.1);
+  EXPECT_LT(scan_only_ape("intel", "carmen-keyframes"), 0.1);
 }
 
 }  // namespace

@@ -225,24 +225,6 @@ std::shared_ptr<const pipeline::PipelineDef> make_cloud_pipeline(Variant v) {
 
 }  // namespace
 
-pipeline::ParamValues scan_only_keyframe_params(double range_max, double sigma,
-                                                double angular_window) {
-  return {{"use_odometry", false},
-          {"csm_branch_and_bound", true},
-          {"match_score", std::string("likelihood")},
-          {"likelihood_sigma", sigma},
-          {"csm_conflict_share", 0.4},
-          {"csm_linear_window", 1.5},
-          {"csm_angular_window", angular_window},
-          {"range_max", range_max},
-          {"scans_per_submap", 20},
-          {"loop_rounds", 5},
-          {"loop_linear_window", 4.0},
-          {"loop_angular_window", 30.0},
-          {"loop_max_distance", 15.0},
-          {"loop_huber_scale", 3.0}};
-}
-
 std::shared_ptr<const pipeline::PipelineDef> make_afpcp_pipeline() {
   return make_cloud_pipeline(Variant::kAfpcp);
 }

@@ -26,15 +26,4 @@ std::shared_ptr<const pipeline::PipelineDef> make_afpcp_pipeline();
 std::shared_ptr<const pipeline::PipelineDef> make_cartographer2d_pipeline();
 std::shared_ptr<const pipeline::PipelineDef> make_scan_pipeline();
 
-// cartographer2d_scan's settings for scan-only logs whose keyframes are ~0.7-1 m and ~20-90
-// deg apart (the CARMEN benchmark logs): no odometry (constant-velocity prediction), a 1.5 m
-// real-time window searched by branch and bound on the submap's likelihood field with the
-// beam-conflict check, 20 scans per submap, loop closure in five rounds from the optimised
-// poses (4 m / 30 deg, 15 m, Huber scale 3). Per log: `range_max` [m], the field's `sigma`
-// [m] (about the gap between neighbouring beams 9 m away: 0.15 for 1 deg beams, 0.075 for
-// 0.5 deg) and the `angular_window` [deg] (45, or 90 where constant velocity misses turns by
-// more).
-pipeline::ParamValues scan_only_keyframe_params(double range_max, double sigma,
-                                                double angular_window);
-
 }  // namespace agrimap::afpcp

@@ -1,6 +1,7 @@
 // Parts (c) real 2D laser data and (d) speed of the AF-PCP benchmark.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "bench_scenes.h"
 #include "eval/trajectory.h"
 #include "pipelines.h"
+#include "shipped_presets.h"
 
 namespace agrimap::afpcp::bench {
 namespace {
@@ -31,19 +33,27 @@ struct RealRun {
   const char* note;
 };
 
+// A shipped preset's values (the bench runs what `--preset` runs); a broken preset stops it.
+pipeline::ParamValues preset(const std::string& name, const pipeline::ParamValues& overrides = {}) {
+  auto v = shipped_scan_preset(AGRIMAP_PRESET_DIR, name, overrides);
+  if (!v.ok()) {
+    std::cerr << "afpcp_bench: " << v.error() << "\n";
+    std::exit(2);
+  }
+  return *v;
+}
+
 }  // namespace
 
 std::string real_data_section(const BenchOptions& o) {
   const RealRun runs[] = {
-      {"intel", "laser2d/carmen/intel-corrected.log.gz",
-       scan_only_keyframe_params(30.0, 0.15, 45.0), "reference_pose",
-       "CARMEN, scan-only, likelihood σ 0.15 m, B&B 1.5 m / 45°, range 30 m"},
+      {"intel", "laser2d/carmen/intel-corrected.log.gz", preset("carmen-keyframes"),
+       "reference_pose", "CARMEN, scan-only, likelihood σ 0.15 m, B&B 1.5 m / 45°, range 30 m"},
       {"freiburg_campus", "laser2d/carmen/freiburg-campus-corrected.log.gz",
-       scan_only_keyframe_params(50.0, 0.075, 45.0), "reference_pose",
-       "CARMEN, scan-only, likelihood σ 0.075 m, B&B 1.5 m / 45°, range 50 m"},
-      {"csail", "laser2d/carmen/csail-corrected.log.gz",
-       scan_only_keyframe_params(30.0, 0.075, 90.0), "reference_pose",
-       "CARMEN, scan-only, likelihood σ 0.075 m, B&B 1.5 m / 90°, range 30 m"},
+       preset("carmen-keyframes-0.5deg", {{"range_max", 50.0}, {"csm_angular_window", 45.0}}),
+       "reference_pose", "CARMEN, scan-only, likelihood σ 0.075 m, B&B 1.5 m / 45°, range 50 m"},
+      {"csail", "laser2d/carmen/csail-corrected.log.gz", preset("carmen-keyframes-0.5deg"),
+       "reference_pose", "CARMEN, scan-only, likelihood σ 0.075 m, B&B 1.5 m / 90°, range 30 m"},
       {"breezyslam_exp1", "laser2d/breezyslam/exp1.dat", {}, nullptr, "wheel odometry"},
       {"ccny",
        "bags/ccny_laser_scan_matcher_demo.bag",
