@@ -1,6 +1,6 @@
 add_library(agrimap_pipeline SHARED
   context.cpp frame_source.cpp hash.cpp param.cpp param_json.cpp pipeline.cpp product.cpp
-  preset.cpp project.cpp registry.cpp registry_presets.cpp session.cpp
+  json_doc.cpp preset.cpp project.cpp registry.cpp registry_presets.cpp session.cpp
   step_cache.cpp)
 target_include_directories(agrimap_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(agrimap_pipeline PUBLIC agrimap_model nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH ${CMAKE_DL_LIBS})

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pipeline/json_doc.h"
 #include "pipeline/param_json.h"
 
 namespace agrimap::pipeline {
@@ -39,27 +40,10 @@ Expected<std::string> string_field(const json& j, const char* key, const std::st
 Expected<Preset> parse_preset(const std::string& text, const std::string& path,
                               const PipelineLookup& lookup) {
   const std::string where = path + ": ";
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    return Error{where + "not valid JSON (" + std::string(e.what()) + ")"};
-  }
-  if (!j.is_object()) return Error{where + "a preset must be a JSON object"};
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    static const char* kKeys[] = {"agrimap_preset", "name", "pipeline", "description",
-                                  "parameters"};
-    bool known = false;
-    for (const char* k : kKeys) known = known || it.key() == k;
-    if (!known) return Error{where + "unknown key '" + it.key() + "'"};
-  }
-  if (!j.contains("agrimap_preset") || !j["agrimap_preset"].is_number_integer()) {
-    return Error{where + "missing schema version 'agrimap_preset'"};
-  }
-  if (j["agrimap_preset"].get<int>() != kPresetSchemaVersion) {
-    return Error{where + "schema version " + j["agrimap_preset"].dump() + " is not supported (" +
-                 std::to_string(kPresetSchemaVersion) + " is)"};
-  }
+  auto doc = parse_document(text, where, "preset", "agrimap_preset", kPresetSchemaVersion,
+                            {"agrimap_preset", "name", "pipeline", "description", "parameters"});
+  if (!doc.ok()) return Error{doc.error()};
+  const json& j = *doc;
   Preset p;
   p.file = path;
   auto name = string_field(j, "name", where, true);
@@ -77,19 +61,10 @@ Expected<Preset> parse_preset(const std::string& text, const std::string& path,
   p.description = *description;
   auto def = lookup ? lookup(p.pipeline_id) : nullptr;
   if (!def) return Error{where + "pipeline '" + p.pipeline_id + "' is not installed"};
-  if (!j.contains("parameters") || !j["parameters"].is_object()) {
-    return Error{where + "'parameters' must be an object"};
-  }
-  for (auto it = j["parameters"].begin(); it != j["parameters"].end(); ++it) {
-    const ParamSpec* spec = def->find_param(it.key());
-    if (!spec) {
-      return Error{where + "parameter '" + it.key() + "' is unknown or unused in pipeline '" +
-                   def->id + "'"};
-    }
-    auto v = value_from_json(*spec, *it);
-    if (!v.ok()) return Error{where + v.error()};
-    p.values[it.key()] = *v;
-  }
+  if (!j.contains("parameters")) return Error{where + "'parameters' must be an object"};
+  auto values = parameters_from_json(j["parameters"], *def, where);
+  if (!values.ok()) return Error{values.error()};
+  p.values = std::move(*values);
   for (const auto& issue : def->validate(with_preset(def->defaults(), p))) {
     return Error{where + "parameter '" + issue.key + "': " + issue.message};
   }

@@ -10,6 +10,7 @@
 
 #include "model/atomic_file.h"
 #include "pipeline/hash.h"
+#include "pipeline/json_doc.h"
 #include "pipeline/param_json.h"
 
 namespace agrimap::pipeline {
@@ -18,13 +19,6 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
-
-Status only_keys(const json& j, const std::set<std::string>& allowed, const std::string& where) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (!allowed.count(it.key())) return Error{where + "unknown key '" + it.key() + "'"};
-  }
-  return {};
-}
 
 Expected<std::vector<std::string>> string_list(const json& j, const std::string& where) {
   if (!j.is_array()) return Error{where + " must be a list of strings"};
@@ -58,27 +52,11 @@ Expected<Project> parse_project(
     const std::string& text, const std::string& path,
     const std::function<std::shared_ptr<const PipelineDef>(const std::string&)>& lookup) {
   const std::string where = path + ": ";
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    return Error{where + "not valid JSON (" + std::string(e.what()) + ")"};
-  }
-  if (!j.is_object()) return Error{where + "a project must be a JSON object"};
-  if (auto s = only_keys(j,
-                         {"agrimap_project", "inputs", "streams", "pipeline", "preset",
-                          "parameters", "edits", "exports"},
-                         where);
-      !s.ok()) {
-    return Error{s.error()};
-  }
-  if (!j.contains("agrimap_project") || !j["agrimap_project"].is_number_integer()) {
-    return Error{where + "missing schema version 'agrimap_project'"};
-  }
-  if (j["agrimap_project"].get<int>() != kProjectSchemaVersion) {
-    return Error{where + "schema version " + j["agrimap_project"].dump() + " is not supported (" +
-                 std::to_string(kProjectSchemaVersion) + " is)"};
-  }
+  auto doc = parse_document(text, where, "project", "agrimap_project", kProjectSchemaVersion,
+                            {"agrimap_project", "inputs", "streams", "pipeline", "preset",
+                             "parameters", "edits", "exports"});
+  if (!doc.ok()) return Error{doc.error()};
+  const json& j = *doc;
   Project p;
   p.file = path;
   if (j.contains("inputs")) {
@@ -121,17 +99,9 @@ Expected<Project> parse_project(
     p.preset = j["preset"].get<std::string>();
   }
   if (j.contains("parameters")) {
-    if (!j["parameters"].is_object()) return Error{where + "'parameters' must be an object"};
-    for (auto it = j["parameters"].begin(); it != j["parameters"].end(); ++it) {
-      const ParamSpec* spec = def->find_param(it.key());
-      if (!spec) {
-        return Error{where + "parameter '" + it.key() + "' is unknown or unused in pipeline '" +
-                     def->id + "'"};
-      }
-      auto v = value_from_json(*spec, *it);
-      if (!v.ok()) return Error{where + v.error()};
-      p.parameters[it.key()] = *v;
-    }
+    auto values = parameters_from_json(j["parameters"], *def, where);
+    if (!values.ok()) return Error{values.error()};
+    p.parameters = std::move(*values);
   }
   // With a preset, cross-field rules are judged once the preset is applied (run_spec.h);
   // each value's own type and range are checked here either way.
