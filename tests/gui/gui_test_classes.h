@@ -9,5 +9,6 @@ namespace agrimap::gui_test {
 std::unique_ptr<QObject> make_view_test();       // view_test.cpp: VtkView alone
 std::unique_ptr<QObject> make_workbench_test();  // workbench_test.cpp: the main window, CLI
 std::unique_ptr<QObject> make_viewing_test();    // viewing_test.cpp: timeline, layers, inspector
+std::unique_ptr<QObject> make_preset_test();     // preset_test.cpp: presets in the Pipeline dock
 
 }  // namespace agrimap::gui_test

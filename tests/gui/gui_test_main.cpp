@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   tests.push_back(agrimap::gui_test::make_view_test());
   tests.push_back(agrimap::gui_test::make_workbench_test());
   tests.push_back(agrimap::gui_test::make_viewing_test());
+  tests.push_back(agrimap::gui_test::make_preset_test());
   for (auto& t : tests) failed += QTest::qExec(t.get(), argc, argv);
   return failed == 0 ? 0 : 1;
 }
