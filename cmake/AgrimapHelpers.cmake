@@ -11,6 +11,10 @@ endfunction()
 
 # agrimap_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
 # One gtest executable per test file, registered with ctest through gtest_discover_tests.
+# A test whose sources read ../shared/data (they name shared_data() or
+# AGRIMAP_REQUIRE_SHARED_DATA from tests/support/test_files.h) also gets the label `data`:
+# scripts/test.sh fails when one of those skipped. A GTEST_SKIP is ctest's "Skipped"
+# (gtest_discover_tests matches "[  SKIPPED ]").
 function(agrimap_add_test name)
   if(NOT AGRIMAP_BUILD_TESTS)
     return()
@@ -31,9 +35,24 @@ function(agrimap_add_test name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
+  foreach(src ${ARG_SOURCES})
+    get_filename_component(src ${src} ABSOLUTE)
+    if(EXISTS ${src})
+      file(STRINGS ${src} reads_data REGEX "shared_data|SHARED_DATA" LIMIT_COUNT 1)
+      if(reads_data)
+        list(APPEND ARG_LABELS data)
+        break()
+      endif()
+    endif()
+  endforeach()
   include(GoogleTest)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-                       PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # Labels are set on the discovered tests (${name}_TESTS) by a file ctest reads after
+  # discovery's own: PROPERTIES LABELS "unit;data" would be flattened into a property "data".
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_file} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} "
+                            "PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()
 
 # agrimap_add_plugin(NAME SOURCES ... [LIBRARY_SOURCES ...] [LIBS ...] [TESTS ...])

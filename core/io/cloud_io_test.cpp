@@ -8,15 +8,14 @@
 #include <vector>
 
 #include "io/dataset.h"
+#include "test_files.h"
 
 namespace agrimap::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string shared(const std::string& rel) {
-  return std::string(AGRIMAP_SHARED_DATA_DIR) + "/" + rel;
-}
+std::string shared(const std::string& rel) { return agrimap::test::shared_data(rel); }
 
 fs::path temp_dir() {
   fs::path d = fs::temp_directory_path() / ("agrimap_cloud_io_" + std::to_string(::getpid()));

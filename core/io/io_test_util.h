@@ -15,12 +15,6 @@ namespace agrimap::io::test {
 
 using agrimap::test::shared_data;
 
-// Skips the test only when the whole shared data folder is absent (an outside checkout).
-#define AGRIMAP_REQUIRE_SHARED_DATA()                                                 \
-  if (!std::filesystem::exists(AGRIMAP_SHARED_DATA_DIR)) {                            \
-    GTEST_SKIP() << "shared data folder " << AGRIMAP_SHARED_DATA_DIR << " is absent"; \
-  }
-
 inline std::string read_bytes(const std::string& path) { return agrimap::test::read_bytes(path); }
 
 inline std::string temp_dir(const std::string& name) {

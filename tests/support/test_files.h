@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -25,9 +26,24 @@ inline std::string read_bytes(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// A file of ../shared/data (AGRIMAP_SHARED_DATA_DIR), by its path relative to that folder.
-inline std::string shared_data(const std::string& relative) {
-  return std::string(AGRIMAP_SHARED_DATA_DIR) + "/" + relative;
+// The shared real-data folder: the environment variable AGRIMAP_SHARED_DATA_DIR when set (a
+// worktree, a CI runner, or a run with the data hidden), else ../shared/data beside the checkout.
+inline std::string shared_data_dir() {
+  const char* env = std::getenv("AGRIMAP_SHARED_DATA_DIR");
+  return env && *env ? std::string(env) : std::string(AGRIMAP_SHARED_DATA_DIR);
 }
+
+// A file of the shared data folder, by its path relative to that folder.
+inline std::string shared_data(const std::string& relative) {
+  return shared_data_dir() + "/" + relative;
+}
+
+// Skips the calling gtest only when the whole shared data folder is absent (an outside
+// checkout); a missing file inside it fails the test. Sources that use this or shared_data()
+// get the ctest label `data` (agrimap_add_test), and scripts/test.sh fails when one skipped.
+#define AGRIMAP_REQUIRE_SHARED_DATA()                                                          \
+  if (!std::filesystem::is_directory(agrimap::test::shared_data_dir())) {                      \
+    GTEST_SKIP() << "shared data folder " << agrimap::test::shared_data_dir() << " is absent"; \
+  }
 
 }  // namespace agrimap::test
