@@ -60,6 +60,7 @@ double scan_only_ape(const std::string& name, const pipeline::ParamValues& param
 // Measured 0.112 m; without the beam-conflict check scan 325 is matched 1.7 m off, through a
 // wall, and the run ends 3.45 m off.
 TEST(CarmenScanOnly, CsailMatchesTheCorrectedPosesWithinAFewDecimetres) {
+  AGRIMAP_REQUIRE_SHARED_DATA();
   EXPECT_LT(scan_only_ape("csail", scan_only_keyframe_params(30.0, 0.075, 90.0)), 0.25);
 }
 
@@ -67,6 +68,7 @@ TEST(CarmenScanOnly, CsailMatchesTheCorrectedPosesWithinAFewDecimetres) {
 // corridor walls seen at glancing angles leave gaps that score nothing, scans are pulled
 // back along corridors, and the run ends 1.2 m off.
 TEST(CarmenScanOnly, IntelMatchesTheCorrectedPosesWithinTenCentimetres) {
+  AGRIMAP_REQUIRE_SHARED_DATA();
   EXPECT_LT(scan_only_ape("intel", scan_only_keyframe_params(30.0, 0.15, 45.0)), 0.1);
 }
 
