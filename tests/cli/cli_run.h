@@ -20,7 +20,7 @@ struct CliResult {
 };
 
 inline const std::string kCli = std::string(AGRIMAP_BINARY_DIR) + "/bin/agrimap-cli";
-inline const std::string kData = AGRIMAP_SHARED_DATA_DIR;
+inline const std::string kData = shared_data_dir();
 
 inline std::filesystem::path cli_scratch(const std::string& name) {
   return scratch_dir("agrimap_cli_test", name);
