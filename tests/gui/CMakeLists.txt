@@ -1,6 +1,10 @@
 # GUI tests: the workbench under a virtual X server (QOpenGLWidget cannot run on Qt's
-# offscreen platform). Label `gui`; run with `ctest -L gui`.
+# offscreen platform). Label `gui`; run with `ctest -L gui`. Those that read ../shared/data
+# are labelled `data` too: a test function without it skips (AGRIMAP_GUI_REQUIRE_SHARED_DATA)
+# and the binary then exits with this code, which ctest reports as skipped. (A skip regex on
+# the output would report the whole binary skipped even when another function failed.)
 find_program(AGRIMAP_XVFB_RUN xvfb-run)
+set(AGRIMAP_GUI_SKIP_CODE 77)
 
 add_executable(gui_workbench_test
   gui_test_main.cpp
@@ -12,8 +16,10 @@ add_executable(gui_workbench_test
 set_target_properties(gui_workbench_test PROPERTIES
   AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 target_link_libraries(gui_workbench_test PRIVATE agrimap_workbench Qt6::Test)
+target_include_directories(gui_workbench_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(gui_workbench_test PRIVATE
   AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  AGRIMAP_GUI_SKIP_CODE=${AGRIMAP_GUI_SKIP_CODE}
   AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
   AGRIMAP_GUI_BINARY="$<TARGET_FILE:agrimap>"
   AGRIMAP_PLUGIN_DIR="${AGRIMAP_PLUGIN_OUTPUT_DIR}"
@@ -35,7 +41,8 @@ if(AGRIMAP_XVFB_RUN)
   add_test(NAME gui_workbench
            COMMAND ${AGRIMAP_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
                    $<TARGET_FILE:gui_workbench_test>)
-  set_tests_properties(gui_workbench PROPERTIES LABELS gui TIMEOUT 600)
+  set_tests_properties(gui_workbench PROPERTIES LABELS "gui;data" TIMEOUT 600
+                       SKIP_RETURN_CODE ${AGRIMAP_GUI_SKIP_CODE})
 else()
   message(STATUS "xvfb-run not found: the gui tests are built but not registered")
 endif()
@@ -54,6 +61,7 @@ endif()
 add_executable(gui_render_bench render_bench.cpp gui_test_util.cpp)
 set_target_properties(gui_render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 target_link_libraries(gui_render_bench PRIVATE agrimap_render agrimap_io Qt6::Test)
+target_include_directories(gui_render_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(gui_render_bench PRIVATE
   AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
@@ -63,8 +71,10 @@ add_executable(gui_edit_test edit_test_main.cpp edit_test.cpp gui_test_util.cpp)
 set_target_properties(gui_edit_test PROPERTIES
   AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 target_link_libraries(gui_edit_test PRIVATE agrimap_workbench Qt6::Test)
+target_include_directories(gui_edit_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(gui_edit_test PRIVATE
   AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  AGRIMAP_GUI_SKIP_CODE=${AGRIMAP_GUI_SKIP_CODE}
   AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
   AGRIMAP_CLI_BINARY="$<TARGET_FILE:agrimap-cli>")
 add_dependencies(gui_edit_test agrimap-cli agrimap_plugin_afpcp_slam)
@@ -73,5 +83,6 @@ if(AGRIMAP_XVFB_RUN)
   add_test(NAME gui_edit
            COMMAND ${AGRIMAP_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
                    $<TARGET_FILE:gui_edit_test>)
-  set_tests_properties(gui_edit PROPERTIES LABELS gui TIMEOUT 900)
+  set_tests_properties(gui_edit PROPERTIES LABELS "gui;data" TIMEOUT 900
+                       SKIP_RETURN_CODE ${AGRIMAP_GUI_SKIP_CODE})
 endif()

@@ -36,7 +36,7 @@ using workbench::MapEditor;
 
 namespace {
 
-const QString kBag = AGRIMAP_SHARED_DATA_DIR "/bags/ccny_laser_scan_matcher_demo.bag";
+QString bag_path() { return shared_data_path("bags/ccny_laser_scan_matcher_demo.bag"); }
 
 QByteArray read_all(const QString& path) {
   QFile f(path);
@@ -50,13 +50,14 @@ class EditTest : public QObject {
 
  private slots:
   void initTestCase() {
-    if (!QFile::exists(kBag)) QSKIP("shared data folder absent: " AGRIMAP_SHARED_DATA_DIR);
+    // Without the shared data, every function but the settings one skips on its own.
+    if (!shared_data_present()) return;
     registry_.load_directory(pipeline::default_plugin_dir());
     QVERIFY2(registry_.find_pipeline("cartographer2d_scan"), "the afpcp_slam plugin is missing");
     QVERIFY(dir_.isValid());
     // A project as an operator starts it: the recording and the pipeline, no edits yet.
     pipeline::Project p;
-    p.inputs = {{kBag.toStdString(), ""}};
+    p.inputs = {{bag_path().toStdString(), ""}};
     p.pipeline_id = "cartographer2d_scan";
     project_ = dir_.filePath("start.agrimap.json");
     QVERIFY(pipeline::save_project(p, project_.toStdString()).ok());
@@ -80,6 +81,7 @@ class EditTest : public QObject {
   void cleanupTestCase() { window_.reset(); }
 
   void shows_the_map_with_trajectory() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     render::MapView* view = editor_->view();
     view->fit();
     QApplication::processEvents();
@@ -106,6 +108,7 @@ class EditTest : public QObject {
   }
 
   void brush_stroke_undo_redo() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     render::MapView* view = editor_->view();
     editor_->set_tool(MapEditor::Tool::kBrush);
     editor_->settings().radius = 0.1;
@@ -135,6 +138,7 @@ class EditTest : public QObject {
   }
 
   void line_and_row_gaps() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     render::MapView* view = editor_->view();
     const auto px = [view](double x, double y) { return view->to_widget(QPointF(x, y)).toPoint(); };
     editor_->set_tool(MapEditor::Tool::kLine);
@@ -174,6 +178,7 @@ class EditTest : public QObject {
   }
 
   void unsaved_changes_prompt() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     workbench::ProjectController* projects = window_->projects();
     QVERIFY(projects->dirty());
     projects->set_prompt_answer(QMessageBox::Cancel);
@@ -184,6 +189,7 @@ class EditTest : public QObject {
   }
 
   void saved_project_runs_headless_to_the_same_products() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     changed_before_save_ = changed_cells();
     const QString saved = dir_.filePath("edited.agrimap.json");
     QVERIFY(window_->projects()->save(saved).ok());
@@ -228,6 +234,7 @@ class EditTest : public QObject {
   }
 
   void edits_apply_again_after_a_rerun() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     // The reopened project's edits wait for products; a run brings them back on the map.
     QVERIFY(run_to_end());
     QTRY_VERIFY(editor_->view()->grid() != nullptr);
@@ -238,6 +245,7 @@ class EditTest : public QObject {
   }
 
   void export_dialog_writes_the_chosen_formats() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     workbench::ExportDialog dialog(editor_->edited_products(), {"map"}, {}, window_.get());
     const QString out = dir_.filePath("export");
     dialog.set_folder(out);
@@ -259,6 +267,7 @@ class EditTest : public QObject {
   }
 
   void keyboard_shortcuts_reset_and_step() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     window_->worker()->wait_idle();
     QTRY_VERIFY(!window_->worker()->busy());
     QTest::keyClick(window_.get(), Qt::Key_R, Qt::ControlModifier);  // Reset

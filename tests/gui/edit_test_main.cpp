@@ -4,6 +4,7 @@
 #include <QTest>
 #include <memory>
 
+#include "gui_test_util.h"
 #include "render/vtk_view.h"
 
 namespace agrimap::gui_test {
@@ -15,5 +16,5 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName("agrimap-gui-test");  // keeps the user's QSettings apart
   auto test = agrimap::gui_test::make_edit_test();
-  return QTest::qExec(test.get(), argc, argv);
+  return agrimap::gui_test::exit_code(QTest::qExec(test.get(), argc, argv), AGRIMAP_GUI_SKIP_CODE);
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gui_test_classes.h"
+#include "gui_test_util.h"
 #include "render/vtk_view.h"
 
 int main(int argc, char** argv) {
@@ -17,5 +18,5 @@ int main(int argc, char** argv) {
   tests.push_back(agrimap::gui_test::make_workbench_test());
   tests.push_back(agrimap::gui_test::make_viewing_test());
   for (auto& t : tests) failed += QTest::qExec(t.get(), argc, argv);
-  return failed == 0 ? 0 : 1;
+  return agrimap::gui_test::exit_code(failed, AGRIMAP_GUI_SKIP_CODE);
 }

@@ -12,11 +12,25 @@
 
 namespace agrimap::gui_test {
 
-QString cturtle_path() {
-  return QStringLiteral(AGRIMAP_SHARED_DATA_DIR) + "/cloud3d/pcl/cturtle.pcd";
+namespace {
+int data_skip_count = 0;
 }
 
-bool shared_data_present() { return QFileInfo(QStringLiteral(AGRIMAP_SHARED_DATA_DIR)).isDir(); }
+QString shared_data_path(const QString& relative) {
+  const QString dir = QString::fromStdString(agrimap::test::shared_data_dir());
+  return relative.isEmpty() ? dir : dir + "/" + relative;
+}
+
+QString cturtle_path() { return shared_data_path("cloud3d/pcl/cturtle.pcd"); }
+
+bool shared_data_present() { return QFileInfo(shared_data_path()).isDir(); }
+
+void count_data_skip() { ++data_skip_count; }
+
+int exit_code(int failed, int skip_code) {
+  if (failed != 0) return 1;
+  return data_skip_count > 0 ? skip_code : 0;
+}
 
 std::shared_ptr<const agrimap::Cloud> load_cturtle() {
   auto frame = agrimap::io::read_cloud_file(cturtle_path().toStdString());

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "model/point_types.h"
+#include "test_files.h"
 
 namespace agrimap::render {
 class VtkView;
@@ -14,10 +15,28 @@ class VtkView;
 
 namespace agrimap::gui_test {
 
-// ${PROJECT_SOURCE_DIR}/../shared/data/cloud3d/pcl/cturtle.pcd
+// A file of the shared data folder (agrimap::test::shared_data_dir(): ../shared/data, or the
+// environment's AGRIMAP_SHARED_DATA_DIR), by its path relative to that folder.
+QString shared_data_path(const QString& relative = {});
+// shared_data_path("cloud3d/pcl/cturtle.pcd")
 QString cturtle_path();
 // False when the shared data folder is absent (an outside checkout): tests then skip.
 bool shared_data_present();
+// Counts a test function skipped by AGRIMAP_GUI_REQUIRE_SHARED_DATA.
+void count_data_skip();
+// A test binary's exit code: 1 when a test failed, else `skip_code` (the ctest test's
+// SKIP_RETURN_CODE, so that ctest reports it as skipped) when one skipped for lack of data.
+int exit_code(int failed, int skip_code);
+
+// Skips the calling test function (not its class) when the shared data folder is absent.
+#define AGRIMAP_GUI_REQUIRE_SHARED_DATA()                                                       \
+  do {                                                                                          \
+    if (!agrimap::gui_test::shared_data_present()) {                                            \
+      agrimap::gui_test::count_data_skip();                                                     \
+      QSKIP(qPrintable("shared data folder absent: " + agrimap::gui_test::shared_data_path())); \
+    }                                                                                           \
+  } while (false)
+
 // Reads cturtle through agrimap's reader; fails the calling test when unreadable.
 std::shared_ptr<const agrimap::Cloud> load_cturtle();
 

@@ -44,7 +44,7 @@ class ViewTest : public QObject {
 
  private slots:
   void init() {
-    if (!shared_data_present()) QSKIP("shared data folder absent: " AGRIMAP_SHARED_DATA_DIR);
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();  // every function draws cturtle: init() skips each
     cloud_ = load_cturtle();
     QVERIFY2(cloud_, "cturtle.pcd is present but unreadable");
     QCOMPARE(cloud_->size(), std::size_t{167198});

@@ -66,6 +66,15 @@ class ViewingTest : public QObject {
     return window_->pipeline_dock()->session_ready();
   }
 
+  // The RGB entry of the Layers dock's colour-mode box, or nullptr.
+  QStandardItem* rgb_entry() {
+    auto* colour = window_->layers_dock()->findChild<QComboBox*>();
+    if (!colour) return nullptr;
+    auto* model = qobject_cast<QStandardItemModel*>(colour->model());
+    const int row = colour->findData(static_cast<int>(render::ColorMode::kRgb));
+    return model && row >= 0 ? model->item(row) : nullptr;
+  }
+
   QImage shot(const QString& name) {
     wait_full_frame(*window_->view());
     const QImage image = window_->screenshot();
@@ -75,7 +84,7 @@ class ViewingTest : public QObject {
 
  private slots:
   void initTestCase() {
-    if (!shared_data_present()) QSKIP("shared data folder absent: " AGRIMAP_SHARED_DATA_DIR);
+    // Only las_without_colour_offers_no_rgb reads the shared data: the rest simulate theirs.
     registry_.load_directory(AGRIMAP_PLUGIN_DIR);
     if (!registry_.find_pipeline("agrisim_greenhouse") || !registry_.find_pipeline("afpcp")) {
       QFAIL("the agrisim and afpcp_slam plugins were not found in " AGRIMAP_PLUGIN_DIR);
@@ -317,12 +326,9 @@ class ViewingTest : public QObject {
     QVERIFY(view.layer_color_mode("input") == render::ColorMode::kRgb);
     // The Layers dock offers RGB for this cloud.
     auto* colour = window_->layers_dock()->findChild<QComboBox*>();
-    QVERIFY(colour);
-    const int rgb_row = colour->findData(static_cast<int>(render::ColorMode::kRgb));
-    auto* model = qobject_cast<QStandardItemModel*>(colour->model());
-    QVERIFY(model && rgb_row >= 0);
-    QVERIFY(model->item(rgb_row)->isEnabled());
-    QCOMPARE(colour->currentIndex(), rgb_row);
+    QVERIFY(colour && rgb_entry());
+    QVERIFY(rgb_entry()->isEnabled());
+    QCOMPARE(colour->currentIndex(), rgb_entry()->row());
     view.reset_camera();
     const QImage rgb = shot("view-rgb.png").copy(view.geometry());
     view.set_layer_color_mode("input", render::ColorMode::kHeight);
@@ -347,11 +353,16 @@ class ViewingTest : public QObject {
     QVERIFY(natural(height) < 0.01);
     view.set_layer_color_mode("input", render::ColorMode::kRgb);
     QVERIFY(view.layer_color_mode("input") == render::ColorMode::kRgb);
+  }
 
-    // A LAS file without colour (point format 1): RGB is not offered and cannot be set.
-    QVERIFY(window_->open_file(AGRIMAP_SHARED_DATA_DIR "/aerial/mvk-thin.las").ok());
+  void las_without_colour_offers_no_rgb() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
+    // A LAS file without colour (point format 1), opened after the coloured survey: RGB is
+    // not offered and cannot be set.
+    QVERIFY(window_->open_file(shared_data_path("aerial/mvk-thin.las")).ok());
+    render::VtkView& view = *window_->view();
     QVERIFY(!view.layer_has_rgb("input"));
-    QVERIFY(!model->item(rgb_row)->isEnabled());
+    QVERIFY(rgb_entry() && !rgb_entry()->isEnabled());
     const auto before = view.layer_color_mode("input");
     QVERIFY(before && *before != render::ColorMode::kRgb);
     view.set_layer_color_mode("input", render::ColorMode::kRgb);

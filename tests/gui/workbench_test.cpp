@@ -44,7 +44,6 @@ class WorkbenchTest : public QObject {
   void initTestCase() { add_test_plugin(registry_); }
 
   void init() {
-    if (!shared_data_present()) QSKIP("shared data folder absent: " AGRIMAP_SHARED_DATA_DIR);
     window_ = std::make_unique<MainWindow>(registry_);
     window_->set_error_dialogs(false);
     window_->resize(1400, 900);
@@ -54,6 +53,7 @@ class WorkbenchTest : public QObject {
   void cleanup() { window_.reset(); }
 
   void opens_cturtle_and_shows_it() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     QVERIFY(window_->open_file(cturtle_path()).ok());
     QCOMPARE(window_->dataset_dock()->stream_rows(), 1);
     render::VtkView& view = *window_->view();
@@ -73,6 +73,7 @@ class WorkbenchTest : public QObject {
   }
 
   void dropping_a_file_opens_it() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     QMimeData mime;
     mime.setUrls({QUrl::fromLocalFile(cturtle_path())});
     QDragEnterEvent enter(QPoint(700, 400), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
@@ -130,6 +131,7 @@ class WorkbenchTest : public QObject {
   }
 
   void refused_values_show_a_message_beside_the_field() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     QVERIFY(window_->open_file(cturtle_path()).ok());
     auto* dock = window_->pipeline_dock();
     QVERIFY(dock->select_pipeline("gui_test"));
@@ -146,6 +148,7 @@ class WorkbenchTest : public QObject {
   }
 
   void overrides_are_validated_together() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     QVERIFY(window_->open_file(cturtle_path()).ok());
     auto* dock = window_->pipeline_dock();
     QVERIFY(dock->select_pipeline("gui_test"));
@@ -161,6 +164,7 @@ class WorkbenchTest : public QObject {
   }
 
   void a_run_leaves_the_ui_responsive_and_shows_products() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     QVERIFY(window_->open_file(cturtle_path()).ok());
     auto* dock = window_->pipeline_dock();
     QVERIFY(dock->select_pipeline("gui_test"));
@@ -247,6 +251,7 @@ class WorkbenchTest : public QObject {
   }
 
   void command_line_screenshot() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
     const QString out = QStringLiteral(AGRIMAP_SCREENSHOT_DIR) + "/cli-cturtle.png";
     QFile::remove(out);
     QProcess p;
