@@ -68,6 +68,10 @@ void ParamPanel::build(const pipeline::PipelineDef* def) {
     row.editor->setToolTip(row.tooltip);
     row.label = label;
     form_->addRow(label, field);
+    // Shown now: a panel rebuilt while visible (another pipeline chosen) otherwise stayed
+    // blank, its rows laid out but never painted (seen on cartographer2d_scan under Xvfb).
+    label->show();
+    field->show();
     const std::string key = spec.key;
     connect(row.editor, &ParamEditor::edited, this,
             [this, key, editor = row.editor] { emit edited(key, editor->value()); });

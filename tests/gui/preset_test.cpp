@@ -54,6 +54,14 @@ class PresetTest : public QObject {
     QVERIFY(!dock->panel()->marked("a"));
     QVERIFY(!dock->select_preset("nope"));
 
+    // A panel rebuilt while the window is visible (another pipeline chosen) shows its rows.
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    dock->panel()->build(registry_.find_pipeline("gui_test").get());
+    QVERIFY(dock->panel()->editor("a")->isVisible());
+    dock->panel()->set_values(dock->values());
+    dock->panel()->mark_preset({"mode", "b"}, "exact");
+
     // An edit over the preset: the project records the name and only that edit.
     QVERIFY(dock->apply_overrides({"a=3"}).empty());
     const pipeline::Project p = run::to_project(window.projects()->current(), "");
