@@ -35,6 +35,10 @@
         <source>Open a project: its input, pipeline and parameters.</source>
         <translation>Ein Projekt öffnen: seine Eingabe, Pipeline und Parameter.</translation>
     </message>
+    <message>
+        <source>Apply the pipeline&apos;s preset NAME before --set.</source>
+        <translation>Das Preset NAME der Pipeline vor --set anwenden.</translation>
+    </message>
 </context>
 <context>
     <name>EditCommand</name>
@@ -653,6 +657,10 @@
         <source>Steps: %1</source>
         <translation>Schritte: %1</translation>
     </message>
+    <message>
+        <source>Set by the preset %1</source>
+        <translation>Vom Preset %1 gesetzt</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::PipelineDock</name>
@@ -748,6 +756,18 @@
         <source>Run the frames up to the timeline cursor</source>
         <translation>Die Frames bis zum Zeitleisten-Cursor ausführen</translation>
     </message>
+    <message>
+        <source>A named parameter set for this pipeline; the fields it sets are bold</source>
+        <translation>Ein benannter Parametersatz für diese Pipeline; die von ihm gesetzten Felder sind fett</translation>
+    </message>
+    <message>
+        <source>No preset</source>
+        <translation>Kein Preset</translation>
+    </message>
+    <message>
+        <source>%1 (yours)</source>
+        <translation>%1 (eigenes)</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::ProjectController</name>
@@ -833,10 +853,6 @@
         <source>no session</source>
         <translation>keine Sitzung</translation>
     </message>
-    <message>
-        <source>pipeline &apos;%1&apos; needs an input file</source>
-        <translation>Pipeline „%1“ braucht eine Eingabedatei</translation>
-    </message>
 </context>
 <context>
     <name>agrimap::workbench::SettingsDialog</name>
@@ -882,6 +898,10 @@
     <message>
         <source>cannot write %1</source>
         <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>--preset: pipeline &apos;%1&apos; has no preset &apos;%2&apos;</source>
+        <translation>--preset: Pipeline „%1“ hat kein Preset „%2“</translation>
     </message>
 </context>
 <context>

@@ -35,6 +35,10 @@
         <source>Open a project: its input, pipeline and parameters.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Apply the pipeline&apos;s preset NAME before --set.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>EditCommand</name>
@@ -653,6 +657,10 @@
         <source>Steps: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Set by the preset %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::PipelineDock</name>
@@ -748,6 +756,18 @@
         <source>Run the frames up to the timeline cursor</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>A named parameter set for this pipeline; the fields it sets are bold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No preset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (yours)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::ProjectController</name>
@@ -833,10 +853,6 @@
         <source>no session</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>pipeline &apos;%1&apos; needs an input file</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
     <name>agrimap::workbench::SettingsDialog</name>
@@ -881,6 +897,10 @@
     </message>
     <message>
         <source>cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--preset: pipeline &apos;%1&apos; has no preset &apos;%2&apos;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

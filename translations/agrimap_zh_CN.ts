@@ -35,6 +35,10 @@
         <source>Open a project: its input, pipeline and parameters.</source>
         <translation>打开项目：其输入、流水线和参数。</translation>
     </message>
+    <message>
+        <source>Apply the pipeline&apos;s preset NAME before --set.</source>
+        <translation>在 --set 之前应用流程的预设 NAME。</translation>
+    </message>
 </context>
 <context>
     <name>EditCommand</name>
@@ -652,6 +656,10 @@
         <source>Steps: %1</source>
         <translation>步骤：%1</translation>
     </message>
+    <message>
+        <source>Set by the preset %1</source>
+        <translation>由预设 %1 设置</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::PipelineDock</name>
@@ -747,6 +755,18 @@
         <source>Run the frames up to the timeline cursor</source>
         <translation>运行到时间轴光标处的帧</translation>
     </message>
+    <message>
+        <source>A named parameter set for this pipeline; the fields it sets are bold</source>
+        <translation>此流程的命名参数集；它设置的字段以粗体显示</translation>
+    </message>
+    <message>
+        <source>No preset</source>
+        <translation>无预设</translation>
+    </message>
+    <message>
+        <source>%1 (yours)</source>
+        <translation>%1（您的）</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::ProjectController</name>
@@ -832,10 +852,6 @@
         <source>no session</source>
         <translation>没有会话</translation>
     </message>
-    <message>
-        <source>pipeline &apos;%1&apos; needs an input file</source>
-        <translation>流水线“%1”需要一个输入文件</translation>
-    </message>
 </context>
 <context>
     <name>agrimap::workbench::SettingsDialog</name>
@@ -881,6 +897,10 @@
     <message>
         <source>cannot write %1</source>
         <translation>无法写入 %1</translation>
+    </message>
+    <message>
+        <source>--preset: pipeline &apos;%1&apos; has no preset &apos;%2&apos;</source>
+        <translation>--preset：流程“%1”没有预设“%2”</translation>
     </message>
 </context>
 <context>
