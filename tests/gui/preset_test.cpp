@@ -12,6 +12,7 @@
 #include "run/run_spec.h"
 #include "test_pipeline.h"
 #include "workbench/main_window.h"
+#include "workbench/param_editors.h"
 #include "workbench/param_panel.h"
 #include "workbench/pipeline_dock.h"
 #include "workbench/project_controller.h"
