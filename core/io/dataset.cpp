@@ -10,9 +10,28 @@
 #include "io/laser_logs/laser_log_dataset.h"
 #include "io/ros1/rosbag_dataset.h"
 #include "io/ros2/ros2_dataset.h"
+#include "model/laser_scan.h"
 #include "pipeline/hash.h"
 
 namespace agrimap::io {
+
+void Dataset::note_invalid_ranges(pipeline::Context& ctx, const std::string& stream,
+                                  std::size_t index, const pipeline::Product& product) {
+  const auto* scan = product.get<LaserScan>();
+  if (!scan) return;
+  const auto nan = std::count_if(scan->ranges.begin(), scan->ranges.end(),
+                                 [](float r) { return std::isnan(r); });
+  if (nan == 0) return;
+  {
+    std::lock_guard<std::mutex> lock(noted_mutex_);
+    if (!noted_streams_.insert(stream).second) return;
+  }
+  ctx.warn(path() + ": " + stream + " #" + std::to_string(index) + ": " + std::to_string(nan) +
+           " of " + std::to_string(scan->ranges.size()) +
+           " ranges are NaN (invalid readings, REP 117: the methods skip them); later scans on " +
+           "this stream are not reported");
+}
+
 namespace {
 
 // Frames follow the first input's stream; each further input gets its latest message at or

@@ -4,6 +4,8 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,10 +41,17 @@ class Dataset {
   std::uint64_t content_key() const { return content_key_; }
 
  protected:
+  // For a LaserScan product: NaN ranges are invalid readings (REP 117; +inf "no return" and
+  // -inf "too close" are valid and not reported). Scanners that give them give them on every
+  // scan, so the first scan with any is warned once per stream, the later ones are not.
+  void note_invalid_ranges(pipeline::Context& ctx, const std::string& stream, std::size_t index,
+                           const pipeline::Product& product);
   std::uint64_t content_key_ = 0;
 
  private:
   std::string path_;
+  std::mutex noted_mutex_;
+  std::set<std::string> noted_streams_;  // streams whose invalid ranges were warned about
 };
 
 // Opens by content and extension: .pcd .ply (PCL), .bin (KITTI), ROS 1 .bag (by its

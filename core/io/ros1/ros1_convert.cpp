@@ -79,7 +79,7 @@ ros::Time to_ros_time(double stamp) {
   return t;
 }
 
-LaserScan from_ros(const sensor_msgs::LaserScan& msg, std::size_t* nonfinite) {
+LaserScan from_ros(const sensor_msgs::LaserScan& msg) {
   LaserScan s;
   s.stamp = msg.header.stamp.toSec();
   s.frame_id = msg.header.frame_id;
@@ -91,10 +91,6 @@ LaserScan from_ros(const sensor_msgs::LaserScan& msg, std::size_t* nonfinite) {
   s.range_max = msg.range_max;
   s.ranges = msg.ranges;
   s.intensities = msg.intensities;
-  if (nonfinite) {
-    *nonfinite = static_cast<std::size_t>(
-        std::count_if(s.ranges.begin(), s.ranges.end(), [](float r) { return !std::isfinite(r); }));
-  }
   return s;
 }
 

@@ -20,8 +20,8 @@
 
 namespace agrimap::io::ros1 {
 
-// Ranges are copied as they are (+inf, NaN kept); `nonfinite` counts the non-finite ones.
-LaserScan from_ros(const sensor_msgs::LaserScan& msg, std::size_t* nonfinite);
+// Ranges are copied as they are (+inf, -inf and NaN kept: REP 117).
+LaserScan from_ros(const sensor_msgs::LaserScan& msg);
 // Any field layout with x y z (float32/float64/ints); intensity (or reflectance), ring (or
 // laser_id), time / t [ns when integer] / time_sec + time_nsec become the point's fields, time
 // relative to the earliest point; `label` and `plant_id` (or `instance`) fill the frame's

@@ -151,9 +151,7 @@ ReadAhead::Decoded RosBagDataset::decode(std::size_t topic, std::size_t index) c
     if (type == "LaserScan") {
       auto msg = m.instantiate<sensor_msgs::LaserScan>();
       if (!msg) return wrong();
-      std::size_t bad = 0;
-      out.product = pipeline::Product::make(ros1::from_ros(*msg, &bad), key);
-      if (bad) out.warnings.push_back(where + ": " + std::to_string(bad) + " non-finite ranges");
+      out.product = pipeline::Product::make(ros1::from_ros(*msg), key);
     } else if (type == "PointCloud2") {
       auto msg = m.instantiate<sensor_msgs::PointCloud2>();
       if (!msg) return wrong();
@@ -228,6 +226,7 @@ Expected<pipeline::Product> RosBagDataset::read(const std::string& stream, std::
   auto d = impl_->ahead->fetch(static_cast<std::size_t>(t - impl_->topics.data()), index);
   for (const auto& w : d.warnings) ctx.warn(w);
   if (!d.error.empty()) return Error{d.error};
+  note_invalid_ranges(ctx, stream, index, d.product);
   return d.product;
 }
 

@@ -49,6 +49,8 @@ TEST(RosBag, CcnyBagWithWrongIndexLengthsReads360ScansOf681Beams) {
   EXPECT_NEAR(scan->angle_min, -2.0862138, 1e-6);
   EXPECT_NEAR(scan->angle_increment, 0.0061359233, 1e-9);
   EXPECT_NEAR(scan->stamp, 1282836370.9708765, 1e-6);
+  // Its scanner's invalid (NaN) readings recur on every scan: at most one warning for the stream.
+  EXPECT_LE(ctx.warnings().size(), 1u);
   EXPECT_FALSE((*ds)->read("/scan", 360, ctx).ok());
   EXPECT_FALSE((*ds)->read("/nothing", 0, ctx).ok());
 }

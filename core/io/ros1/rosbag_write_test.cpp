@@ -92,7 +92,11 @@ TEST_P(RosBagWrite, PythonRosbagReadsWhatWeWriteAndSoDoWe) {
   EXPECT_FLOAT_EQ(scan->get<LaserScan>()->ranges[0], 3.0f);
   EXPECT_TRUE(std::isinf(scan->get<LaserScan>()->ranges[1]));
   EXPECT_TRUE(std::isnan(scan->get<LaserScan>()->ranges[2]));
-  EXPECT_FALSE(ctx.warnings().empty());  // the non-finite ranges are reported
+  // The NaN range is reported (REP 117: invalid; +inf is a valid "no return"), once per stream.
+  ASSERT_TRUE((*ds)->read("/scan", 1, ctx).ok());
+  ASSERT_EQ(ctx.warnings().size(), 1u);
+  EXPECT_NE(ctx.warnings()[0].message.find("/scan #2: 1 of"), std::string::npos)
+      << ctx.warnings()[0].message;
   auto cloud = (*ds)->read("/points", 0, ctx);
   ASSERT_TRUE(cloud.ok()) << cloud.error();
   EXPECT_EQ(cloud->get<PointCloudFrame>()->cloud->size(), 10u);

@@ -148,10 +148,11 @@ void expect_sample_content(Dataset& ds, const Ros1BagContent& c) {
   ASSERT_TRUE(p.ok()) << p.error();
   ASSERT_NE(p->get<TransformTree>(), nullptr);
   EXPECT_EQ(p->get<TransformTree>()->sample_count(), 3u);
-  // The only warnings: the inf and NaN range of each scan, one line per message.
+  // The only warning: the NaN range (REP 117: invalid; +inf is a valid "no return"), once for
+  // the stream although every scan has one.
   const auto warnings = ctx.warnings();
-  ASSERT_EQ(warnings.size(), 30u);
-  EXPECT_NE(warnings[0].message.find("/scan #0: 2 non-finite ranges"), std::string::npos)
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].message.find("/scan #0: 1 of 300 ranges are NaN"), std::string::npos)
       << warnings[0].message;
 }
 

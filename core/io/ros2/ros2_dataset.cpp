@@ -125,8 +125,10 @@ Expected<pipeline::Product> Ros2Dataset::read(const std::string& stream, std::si
   }
   pipeline::Hasher h;
   h.add(content_key_).add(stream).add(static_cast<std::uint64_t>(index));
-  return ros2::decode(t->ros_type, reinterpret_cast<const std::uint8_t*>(bytes->data()),
-                      bytes->size(), h.digest(), where, ctx);
+  auto product = ros2::decode(t->ros_type, reinterpret_cast<const std::uint8_t*>(bytes->data()),
+                              bytes->size(), h.digest(), where, ctx);
+  if (product.ok()) note_invalid_ranges(ctx, stream, index, *product);
+  return product;
 }
 
 }  // namespace agrimap::io

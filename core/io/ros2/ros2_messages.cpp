@@ -149,10 +149,7 @@ Expected<pipeline::Product> decode(const std::string& type, const std::uint8_t* 
     sensor_msgs::LaserScan m;
     read(r, &m);
     if (!r.ok()) return bad();
-    std::size_t nonfinite = 0;
-    auto scan = ros1::from_ros(m, &nonfinite);
-    if (nonfinite) ctx.warn(where + ": " + std::to_string(nonfinite) + " non-finite ranges");
-    return pipeline::Product::make(std::move(scan), key);
+    return pipeline::Product::make(ros1::from_ros(m), key);
   }
   if (type == "sensor_msgs/msg/PointCloud2") {
     sensor_msgs::PointCloud2 m;

@@ -21,8 +21,8 @@ std::string ros1_type_name(const std::string& ros2_type);
 // True when decode() knows the type (LaserScan, PointCloud2, Odometry, Imu, NavSatFix), or
 // it is tf2_msgs/msg/TFMessage (decode_tf()).
 bool can_decode(const std::string& ros2_type);
-// Decodes one CDR message. `where` names the message in errors and warnings (non-finite
-// ranges, dropped points go to ctx.warn).
+// Decodes one CDR message. `where` names the message in errors and warnings (dropped
+// non-finite points go to ctx.warn; scan ranges are kept as they are, REP 117).
 Expected<pipeline::Product> decode(const std::string& ros2_type, const std::uint8_t* data,
                                    std::size_t size, std::uint64_t key, const std::string& where,
                                    pipeline::Context& ctx);
