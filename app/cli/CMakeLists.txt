@@ -1,7 +1,7 @@
 # agrimap-cli: headless, links core and loads plugins; never Qt Widgets.
 add_executable(agrimap-cli main.cpp cancel.cpp eval_command.cpp info_command.cpp plugins_command.cpp report.cpp
   run_command.cpp simulate_command.cpp eval_inputs.cpp eval_map_command.cpp eval_lanes_command.cpp
-  eval_ground_command.cpp)
+  eval_ground_command.cpp check_command.cpp check_expect.cpp)
 # PCL I/O reads per-point label fields of PCD / PLY files for `eval ground`.
 target_link_libraries(agrimap-cli PRIVATE agrimap_core CLI11::CLI11 nlohmann_json::nlohmann_json
   ${PCL_IO_LIBRARIES})

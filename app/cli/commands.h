@@ -32,6 +32,7 @@ Subcommand add_eval_map_command(CLI::App& parent);
 Subcommand add_eval_lanes_command(CLI::App& parent);
 Subcommand add_eval_ground_command(CLI::App& parent);
 Subcommand add_simulate_command(CLI::App& app);
+Subcommand add_check_command(CLI::App& app);  // check_command.cpp: the CI gate
 
 // What `run` and `simulate` execute.
 struct RunOptions {

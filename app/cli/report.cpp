@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include "model/trajectory.h"
 #include "pipeline/param_json.h"
 #include "pipeline/version.h"
 
@@ -27,6 +28,17 @@ json make_report(const pipeline::Session& session, const pipeline::RunOutcome& o
   json metrics = json::object();
   for (const auto& [key, value] : const_cast<pipeline::Session&>(session).context().metrics()) {
     metrics[key] = value;
+  }
+  // What every run has: frames and time; and every trajectory it made (SLAM, odometry).
+  metrics["run.frames"] = session.frames_done();
+  metrics["run.wall_time_s"] = wall_seconds;
+  if (wall_seconds > 0.0) metrics["run.frames_per_s"] = session.frames_done() / wall_seconds;
+  for (const auto& [name, product] : session.products()) {
+    const auto* t = product.get<Trajectory>();
+    if (!t || t->empty()) continue;
+    metrics[name + ".poses"] = t->size();
+    metrics[name + ".path_length_m"] = t->path_length();
+    metrics[name + ".duration_s"] = t->poses.back().stamp - t->poses.front().stamp;
   }
   json ins = json::array();
   for (const auto& in : inputs) ins.push_back({{"path", in.path}, {"hash", in.hash}});

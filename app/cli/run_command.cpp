@@ -12,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/registry.h"
+#include "pipeline/suggest.h"
 #include "report.h"
 #include "run/bind_source.h"
 #include "run/run_export.h"
@@ -77,7 +78,9 @@ Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
     if (!spec.pipeline) {
       std::string known;
       for (const auto& id : registry.pipeline_ids()) known += (known.empty() ? "" : ", ") + id;
-      return Error{"unknown pipeline '" + opt.pipeline + "' (installed: " + known + ")"};
+      return Error{"unknown pipeline '" + opt.pipeline + "'" +
+                   pipeline::did_you_mean(opt.pipeline, registry.pipeline_ids()) +
+                   " (installed: " + known + ")"};
     }
     if (!opt.input.empty()) spec.inputs.push_back({opt.input, ""});
     if (opt.input.empty() && !spec.pipeline->inputs.empty()) {
@@ -94,6 +97,22 @@ Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
   return spec;
 }
 
+// --out is a folder we can write into, made if missing: found before the run, not after it.
+Status check_out_folder(const std::string& out) {
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    return Error{"--out " + out + ": is a file, not a folder"};
+  }
+  fs::create_directories(out, ec);
+  if (ec) return Error{"--out " + out + ": cannot create the folder (" + ec.message() + ")"};
+  const std::string probe = (fs::path(out) / ".agrimap-write-test").string();
+  if (auto s = io::write_file_atomically(probe, ""); !s.ok()) {
+    return Error{"--out " + out + ": cannot write into the folder (" + s.error() + ")"};
+  }
+  fs::remove(probe, ec);
+  return {};
+}
+
 }  // namespace
 
 int run_command(const RunOptions& opt) {
@@ -106,6 +125,8 @@ int run_command(const RunOptions& opt) {
   const std::string input = spec->input();
   auto values = run::resolve_params(*spec);
   if (!values.ok()) return print_error(values.error()), 2;
+  if (auto s = run::check_exports(*spec); !s.ok()) return print_error(s.error()), 2;
+  if (auto s = check_out_folder(opt.out); !s.ok()) return print_error(s.error()), 2;
 
   std::shared_ptr<io::Dataset> dataset;
   if (def->inputs.empty() && !input.empty()) {

@@ -151,6 +151,26 @@ TEST(Export, GeoTiffReopensWithTransformNodataAndEpsg25833) {
   EXPECT_EQ(f.ds->GetMetadataItem("AGRIMAP_CRS_NOTE"), nullptr);
 }
 
+TEST(Export, MapPngHasThePgmPixelsTopRowFirst) {
+  const std::string dir = test::temp_dir("export_png");
+  const std::string path = dir + "/m.png";
+  ASSERT_TRUE(write_map_png(sample_grid(), path).ok());
+  GdalFile f(path);
+  ASSERT_NE(f.ds, nullptr);
+  EXPECT_STREQ(f.ds->GetDriver()->GetDescription(), "PNG");
+  ASSERT_EQ(f.ds->GetRasterXSize(), 4);
+  ASSERT_EQ(f.ds->GetRasterYSize(), 3);
+  std::uint8_t px[12];
+  ASSERT_EQ(
+      f.ds->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, 4, 3, px, 4, 3, GDT_Byte, 0, 0, nullptr),
+      CE_None);
+  EXPECT_EQ(px[0], kPgmOccupied);  // top-left = cell (0, 2), 100 %
+  EXPECT_EQ(px[3], kPgmUnknown);   // cell (3, 2) unknown
+  EXPECT_EQ(px[8], kPgmFree);      // bottom-left = cell (0, 0), 0 %
+  EXPECT_FALSE(write_map_png(OccupancyGrid{}, dir + "/empty.png").ok());
+  EXPECT_FALSE(std::filesystem::exists(dir + "/empty.png"));
+}
+
 TEST(Export, GeoTiffWithoutGeoreferenceGetsLocalCsAndRotatedTransform) {
   const std::string dir = test::temp_dir("export_tif_local");
   OccupancyGrid grid = sample_grid();

@@ -1,7 +1,7 @@
 add_library(agrimap_pipeline SHARED
   context.cpp frame_source.cpp hash.cpp param.cpp param_json.cpp pipeline.cpp product.cpp
   json_doc.cpp preset.cpp project.cpp registry.cpp registry_presets.cpp session.cpp
-  step_cache.cpp)
+  step_cache.cpp suggest.cpp)
 target_include_directories(agrimap_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(agrimap_pipeline PUBLIC agrimap_model nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 agrimap_set_warnings(agrimap_pipeline)
@@ -23,4 +23,5 @@ if(AGRIMAP_BUILD_TESTS)
     add_dependencies(pipeline_registry_test test_${p})
   endforeach()
 endif()
+agrimap_add_test(pipeline_suggest_test SOURCES suggest_test.cpp LIBS agrimap_pipeline)
 agrimap_add_test(pipeline_preset_test SOURCES preset_test.cpp LIBS agrimap_pipeline)

@@ -1,6 +1,17 @@
 #include "pipeline/pipeline.h"
 
+#include "pipeline/suggest.h"
+
 namespace agrimap::pipeline {
+namespace {
+
+std::vector<std::string> param_keys(const std::vector<ParamSpec>& params) {
+  std::vector<std::string> keys;
+  for (const auto& p : params) keys.push_back(p.key);
+  return keys;
+}
+
+}  // namespace
 
 const ParamSpec* PipelineDef::find_param(const std::string& key) const {
   for (const auto& p : params) {
@@ -27,7 +38,8 @@ std::vector<Issue> PipelineDef::validate(const ParamValues& values) const {
   for (const auto& [key, value] : values) {
     const ParamSpec* spec = find_param(key);
     if (!spec) {
-      issues.push_back({key, "unknown parameter for pipeline '" + id + "'"});
+      issues.push_back({key, "unknown parameter for pipeline '" + id + "'" +
+                                 did_you_mean(key, param_keys(params))});
       continue;
     }
     auto found = check_value(*spec, value);
@@ -55,7 +67,8 @@ std::vector<Issue> PipelineDef::apply_overrides(const std::vector<std::string>& 
     const std::string key = a.substr(0, eq);
     const ParamSpec* spec = find_param(key);
     if (!spec) {
-      issues.push_back({key, "unknown parameter for pipeline '" + id + "'"});
+      issues.push_back({key, "unknown parameter for pipeline '" + id + "'" +
+                                 did_you_mean(key, param_keys(params))});
       continue;
     }
     auto v = parse_value(*spec, a.substr(eq + 1));

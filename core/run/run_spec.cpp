@@ -1,7 +1,10 @@
 #include "run/run_spec.h"
 
+#include <algorithm>
+
 #include "edit/edit_json.h"
 #include "pipeline/hash.h"
+#include "pipeline/suggest.h"
 
 namespace agrimap::run {
 
@@ -50,10 +53,32 @@ Status choose_preset(RunSpec& spec, const std::string& name,
     }
   }
   std::string known;
-  for (const pipeline::Preset* p : available) known += (known.empty() ? "" : ", ") + p->name;
+  std::vector<std::string> names;
+  for (const pipeline::Preset* p : available) {
+    known += (known.empty() ? "" : ", ") + p->name;
+    names.push_back(p->name);
+  }
   return Error{"--preset: pipeline '" + (spec.pipeline ? spec.pipeline->id : std::string()) +
-               "' has no preset '" + name + "' (" +
+               "' has no preset '" + name + "'" + pipeline::did_you_mean(name, names) + " (" +
                (known.empty() ? std::string("it has none") : "installed: " + known) + ")"};
+}
+
+Status check_exports(const RunSpec& spec) {
+  if (!spec.pipeline) return Error{"no pipeline"};
+  std::vector<std::string> products;
+  for (const auto& in : spec.pipeline->inputs) products.push_back(in.name);
+  for (const auto& step : spec.pipeline->steps) {
+    products.insert(products.end(), step.outputs.begin(), step.outputs.end());
+  }
+  for (const auto& name : spec.export_names()) {
+    if (std::find(products.begin(), products.end(), name) != products.end()) continue;
+    std::string known;
+    for (const auto& p : spec.pipeline->exports) known += (known.empty() ? "" : ", ") + p;
+    return Error{"export '" + name + "': pipeline '" + spec.pipeline->id +
+                 "' makes no such product" + pipeline::did_you_mean(name, products) +
+                 " (its exports: " + known + ")"};
+  }
+  return {};
 }
 
 Expected<pipeline::ParamValues> resolve_params(const RunSpec& spec) {

@@ -56,6 +56,11 @@ Expected<RunSpec> open_project(const std::string& path, const PipelineLookup& lo
 Status choose_preset(RunSpec& spec, const std::string& name,
                      const std::vector<const pipeline::Preset*>& available);
 
+// Every name in export_names() is a product of the pipeline (an input or a step's output);
+// the error names the first that is not, with the closest name. Checked before a run, so a
+// typo does not cost the whole run.
+Status check_exports(const RunSpec& spec);
+
 // The complete parameter values of `spec`: the pipeline's defaults, then the preset's, then
 // `values`, then `sets`, validated together. The one place a value's layers are resolved. Errors
 // name the key: "--set KEY: ..." for a bad override, "parameter 'KEY': ..." for a bad value.

@@ -125,10 +125,17 @@ Status run_global_slam(const GlobalSlamOptions& o, StepIO& io, Context& ctx) {
            std::to_string(state->submaps.size()) + " submaps, " + std::to_string(g.loop_closures) +
            " loop closures");
   std::vector<double> shares;
+  double share_sum = 0.0;
   for (const auto& n : state->nodes) {
     shares.push_back(scan_degeneracy(n.range_data->returns).weak_share);
+    share_sum += shares.back();
   }
   if (const std::string w = degeneracy_warning(shares); !w.empty()) ctx.warn(w);
+  ctx.metric("nodes", static_cast<double>(state->nodes.size()));
+  ctx.metric("submaps", static_cast<double>(state->submaps.size()));
+  ctx.metric("loop_closures", g.loop_closures);
+  ctx.metric("optimiser_converged", g.converged ? 1.0 : 0.0);
+  ctx.metric("mean_weak_scan_share", shares.empty() ? 0.0 : share_sum / shares.size());
   io.output("trajectory", assemble_trajectory(*state, g));
   io.output("pose_graph", std::move(g));
   return {};

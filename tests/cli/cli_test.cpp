@@ -103,7 +103,7 @@ TEST(Cli, ErrorsAreOneLineNamingTheFileOrKey) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err,
             "agrimap-cli: error: --set voxelsize: unknown parameter for pipeline "
-            "'cloud_preprocess'\n");
+            "'cloud_preprocess' (did you mean 'voxel_size'?)\n");
   r = run("run --pipeline no_such_pipeline" + in);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown pipeline 'no_such_pipeline'"), std::string::npos);

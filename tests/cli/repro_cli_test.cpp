@@ -21,6 +21,8 @@ using nlohmann::json;
 // report.json without what legitimately differs between runs: timings.
 json without_timings(json report) {
   report.erase("wall_time_s");
+  report["metrics"].erase("run.wall_time_s");  // docs/cli.md: the only metrics that differ
+  report["metrics"].erase("run.frames_per_s");
   for (auto& s : report["steps"]) {
     s.erase("total_ms");
     s.erase("mean_ms");

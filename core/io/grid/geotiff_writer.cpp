@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/grid/grid_map_io.h"
 #include "pipeline/version.h"
 
 namespace agrimap::io {
@@ -108,7 +109,50 @@ Status write_to(const OccupancyGrid& grid, const std::string& tmp,
   return s;
 }
 
+// PNG has no Create() in GDAL: the image is built in a MEM dataset and copied.
+Status write_png_to(const OccupancyGrid& grid, const std::string& tmp) {
+  static std::once_flag registered;
+  std::call_once(registered, [] { GDALAllRegister(); });
+  GdalErrorTrap trap;
+  GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
+  GDALDriver* png = GetGDALDriverManager()->GetDriverByName("PNG");
+  if (!mem || !png) return Error{"GDAL has no MEM or PNG driver"};
+  GDALDataset* ds = mem->Create("", grid.width(), grid.height(), 1, GDT_Byte, nullptr);
+  if (!ds) return Error{trap.message()};
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(grid.width()));
+  Status s;
+  for (int r = 0; s.ok() && r < grid.height(); ++r) {
+    const int cy = grid.height() - 1 - r;
+    for (int cx = 0; cx < grid.width(); ++cx) {
+      row[static_cast<std::size_t>(cx)] = pgm_pixel(grid.at(cx, cy));
+    }
+    if (ds->GetRasterBand(1)->RasterIO(GF_Write, 0, r, grid.width(), 1, row.data(), grid.width(), 1,
+                                       GDT_Byte, 0, 0, nullptr) != CE_None) {
+      s = Error{trap.message()};
+    }
+  }
+  if (s.ok()) {
+    GDALDataset* out = png->CreateCopy(tmp.c_str(), ds, FALSE, nullptr, nullptr, nullptr);
+    if (!out) s = Error{trap.message()};
+    if (out) GDALClose(out);
+  }
+  GDALClose(ds);
+  if (s.ok() && trap.failed()) s = Error{trap.message()};
+  return s;
+}
+
 }  // namespace
+
+Status write_map_png(const OccupancyGrid& grid, const std::string& path) {
+  if (!grid.valid() || grid.width() <= 0 || grid.height() <= 0) {
+    return Error{path + ": occupancy grid is empty or its data does not match its size"};
+  }
+  return write_atomically(path, [&](const std::string& tmp) -> Status {
+    Status s = write_png_to(grid, tmp);
+    if (!s.ok()) return Error{path + ": cannot write PNG (" + s.error() + ")"};
+    return {};
+  });
+}
 
 std::array<double, 6> grid_geotransform(const GridGeometry& g) {
   const double c = std::cos(g.origin.yaw), s = std::sin(g.origin.yaw), r = g.resolution;

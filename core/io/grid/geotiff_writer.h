@@ -29,4 +29,9 @@ std::array<double, 6> grid_geotransform(const GridGeometry& geometry);
 Status write_geotiff(const OccupancyGrid& grid, const std::string& path,
                      const ExportProvenance& provenance = {});
 
+// The grid as a greyscale PNG (GDAL's PNG driver) with the Nav2 PGM's pixels (free white,
+// occupied black, unknown grey, top row the largest y): a picture for reports and web pages,
+// not a map file (no geometry). Atomic like write_geotiff.
+Status write_map_png(const OccupancyGrid& grid, const std::string& path);
+
 }  // namespace agrimap::io
