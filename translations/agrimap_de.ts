@@ -43,6 +43,10 @@
         <source>Before the screenshot, put the timeline cursor on frame N (from 1).</source>
         <translation>Vor dem Screenshot den Zeitleisten-Cursor auf Frame N setzen (ab 1).</translation>
     </message>
+    <message>
+        <source>The view the screenshot shows: 3d (default) or map.</source>
+        <translation>Die Ansicht im Bildschirmfoto: 3d (Standard) oder map.</translation>
+    </message>
 </context>
 <context>
     <name>EditCommand</name>
@@ -425,6 +429,10 @@
         <source>The colour each point was recorded with (LAS, PCD or PLY colours)</source>
         <translation>Die Farbe, mit der jeder Punkt aufgenommen wurde (Farben aus LAS, PCD oder PLY)</translation>
     </message>
+    <message>
+        <source>Colour %1 by</source>
+        <translation>%1 färben nach</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>
@@ -546,6 +554,10 @@
     <message>
         <source>%1%2 — agrimap workbench</source>
         <translation>%1%2 — agrimap-Werkbank</translation>
+    </message>
+    <message>
+        <source>&amp;Simulate</source>
+        <translation>&amp;Simulieren</translation>
     </message>
 </context>
 <context>
@@ -779,6 +791,10 @@
     <message>
         <source>%1 (yours)</source>
         <translation>%1 (eigenes)</translation>
+    </message>
+    <message>
+        <source>%1 (simulator)</source>
+        <translation>%1 (Simulator)</translation>
     </message>
 </context>
 <context>

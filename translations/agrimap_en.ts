@@ -43,6 +43,10 @@
         <source>Before the screenshot, put the timeline cursor on frame N (from 1).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The view the screenshot shows: 3d (default) or map.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>EditCommand</name>
@@ -425,6 +429,10 @@
         <source>The colour each point was recorded with (LAS, PCD or PLY colours)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Colour %1 by</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>
@@ -545,6 +553,10 @@
     </message>
     <message>
         <source>%1%2 — agrimap workbench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Simulate</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -778,6 +790,10 @@
     </message>
     <message>
         <source>%1 (yours)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (simulator)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -43,6 +43,10 @@
         <source>Before the screenshot, put the timeline cursor on frame N (from 1).</source>
         <translation>截图前将时间轴光标移到第 N 帧（从 1 开始）。</translation>
     </message>
+    <message>
+        <source>The view the screenshot shows: 3d (default) or map.</source>
+        <translation>截图显示的视图：3d（默认）或 map。</translation>
+    </message>
 </context>
 <context>
     <name>EditCommand</name>
@@ -424,6 +428,10 @@
         <source>The colour each point was recorded with (LAS, PCD or PLY colours)</source>
         <translation>每个点记录时的颜色（LAS、PCD 或 PLY 颜色）</translation>
     </message>
+    <message>
+        <source>Colour %1 by</source>
+        <translation>%1 着色依据</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>
@@ -545,6 +553,10 @@
     <message>
         <source>%1%2 — agrimap workbench</source>
         <translation>%1%2 — agrimap 工作台</translation>
+    </message>
+    <message>
+        <source>&amp;Simulate</source>
+        <translation>模拟(&amp;S)</translation>
     </message>
 </context>
 <context>
@@ -778,6 +790,10 @@
     <message>
         <source>%1 (yours)</source>
         <translation>%1（您的）</translation>
+    </message>
+    <message>
+        <source>%1 (simulator)</source>
+        <translation>%1（模拟器）</translation>
     </message>
 </context>
 <context>

@@ -7,6 +7,16 @@ namespace agrimap::workbench {
 
 QStringList supported_languages() { return {"en", "zh_CN", "de"}; }
 
+bool asks_help_or_version(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QString a = QString::fromLocal8Bit(argv[i]);
+    if (a == "--help" || a == "-h" || a == "--help-all" || a == "--version" || a == "-v") {
+      return true;
+    }
+  }
+  return false;
+}
+
 Expected<CommandLine> parse_command_line(const QStringList& arguments) {
   QCommandLineParser p;
   p.setApplicationDescription(
@@ -42,9 +52,14 @@ Expected<CommandLine> parse_command_line(const QStringList& arguments) {
                                   "Before the screenshot, put the timeline cursor on frame N "
                                   "(from 1)."),
       "N");
+  const QCommandLineOption tab(
+      "tab",
+      QCoreApplication::translate("CommandLine",
+                                  "The view the screenshot shows: 3d (default) or map."),
+      "NAME");
   const QCommandLineOption lang(
       "lang", QCoreApplication::translate("CommandLine", "Language: en, zh_CN or de."), "LANG");
-  p.addOptions({project, open, pipeline, preset, set, run, screenshot, frame, lang});
+  p.addOptions({project, open, pipeline, preset, set, run, screenshot, frame, tab, lang});
   p.process(arguments);  // exits on --help, --version
 
   CommandLine c;
@@ -67,6 +82,12 @@ Expected<CommandLine> parse_command_line(const QStringList& arguments) {
     if (!ok || c.frame < 0) {
       return Error{"--frame expects a frame number from 1, got '" + p.value(frame).toStdString() +
                    "'"};
+    }
+  }
+  if (p.isSet(tab)) {
+    c.tab = p.value(tab);
+    if (c.tab != "3d" && c.tab != "map") {
+      return Error{"--tab: unknown view '" + c.tab.toStdString() + "' (use 3d or map)"};
     }
   }
   c.lang = p.value(lang);

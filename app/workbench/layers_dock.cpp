@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
+#include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -36,7 +37,9 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
                        Qt::ToolTipRole);
   colour_->setEnabled(false);
   auto* form = new QFormLayout;
-  form->addRow(tr("Colour by"), colour_);
+  colour_label_ = new QLabel(tr("Colour by"));
+  colour_label_->setObjectName("colour_label");
+  form->addRow(colour_label_, colour_);
   roi_edit_ = new QCheckBox(tr("Drag the ROI box faces"));
   roi_edit_->setObjectName("roi_editing");
   roi_edit_->setToolTip(
@@ -76,16 +79,33 @@ void LayersDock::refresh() {
     item->setCheckState(view_.layer_visible(id) ? Qt::Checked : Qt::Unchecked);
     if (item->text() == current) list_->setCurrentItem(item);
   }
-  // Keep a layer selected so that "Colour by" always says what it applies to.
+  // Keep a layer selected so that "Colour by" always applies to something the user sees: a
+  // hidden one (after a run the input is hidden under the map) gives way to the first visible
+  // layer that can be coloured.
+  QListWidgetItem* now = list_->currentItem();
+  if (!now || now->checkState() != Qt::Checked) {
+    for (int i = 0; i < list_->count(); ++i) {
+      QListWidgetItem* item = list_->item(i);
+      const std::string id = item->data(Qt::UserRole).toString().toStdString();
+      if (item->checkState() == Qt::Checked && view_.layer_color_mode(id)) {
+        list_->setCurrentItem(item);
+        break;
+      }
+    }
+  }
   if (!list_->currentItem() && list_->count() > 0) list_->setCurrentRow(0);
   on_selection();
 }
+
+QString LayersDock::colour_label() const { return colour_label_->text(); }
 
 void LayersDock::on_selection() {
   QListWidgetItem* item = list_->currentItem();
   const auto mode = item ? view_.layer_color_mode(item->data(Qt::UserRole).toString().toStdString())
                          : std::nullopt;
   colour_->setEnabled(mode.has_value());
+  // Which layer the choice colours, by name.
+  colour_label_->setText(item ? tr("Colour %1 by").arg(item->text()) : tr("Colour by"));
   // RGB only for a cloud that has recorded colours.
   const bool rgb = item && view_.layer_has_rgb(item->data(Qt::UserRole).toString().toStdString());
   if (auto* model = qobject_cast<QStandardItemModel*>(colour_->model())) {

@@ -7,6 +7,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QLabel;
 class QListWidget;
 
 namespace agrimap::render {
@@ -22,6 +23,7 @@ class LayersDock : public QDockWidget {
   LayersDock(render::VtkView& view, QWidget* parent = nullptr);
   QListWidget* list() const { return list_; }        // (tests)
   QComboBox* colour_box() const { return colour_; }  // (tests)
+  QString colour_label() const;                      // (tests)
   QCheckBox* roi_editing_box() const { return roi_edit_; }
 
  signals:
@@ -34,6 +36,7 @@ class LayersDock : public QDockWidget {
   render::VtkView& view_;
   QListWidget* list_;
   QComboBox* colour_;
+  QLabel* colour_label_;  // "Colour <layer> by"
   QCheckBox* roi_edit_;
 };
 

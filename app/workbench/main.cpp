@@ -1,5 +1,6 @@
 // agrimap: the Qt6 workbench. See command_line.h for the options.
 #include <QApplication>
+#include <QCoreApplication>
 #include <QLibraryInfo>
 #include <QTimer>
 #include <QTranslator>
@@ -29,6 +30,14 @@ void install_translations(QApplication& app, const QString& lang) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (agrimap::workbench::asks_help_or_version(argc, argv)) {  // no display needed for these
+    QCoreApplication core(argc, argv);
+    QCoreApplication::setApplicationName("agrimap");
+    QCoreApplication::setApplicationVersion(AGRIMAP_VERSION);
+    auto cl = agrimap::workbench::parse_command_line(QCoreApplication::arguments());
+    if (!cl.ok()) std::fprintf(stderr, "agrimap: error: %s\n", cl.error().c_str());
+    return cl.ok() ? 0 : 2;
+  }
   agrimap::render::set_default_surface_format();  // before QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("agrimap");

@@ -26,6 +26,7 @@
 #include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
 #include "workbench/status_panel.h"
+#include "workbench/timeline.h"
 #include "workbench/view_controller.h"
 
 namespace agrimap::workbench {
@@ -69,12 +70,12 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
   connect(worker_.get(), &SessionWorker::progress, this, [this](const SessionSnapshot& s) {
     last_ = s;
     map_editor_->show_products(s.products, s.shown, false);
-    status_->show_snapshot(s);
+    status_->show_snapshot(s, dataset_dock_->timeline()->start());
   });
   connect(worker_.get(), &SessionWorker::stopped, this, [this](const SessionSnapshot& s) {
     last_ = s;
     map_editor_->show_products(s.products, s.shown, s.finished);
-    status_->show_snapshot(s);
+    status_->show_snapshot(s, dataset_dock_->timeline()->start());
   });
   connect(map_editor_, &MapEditor::log, log_dock_, &LogDock::append);
   connect(map_editor_->view(), &render::MapView::cursor_moved, status_, &StatusPanel::show_cursor);
@@ -115,6 +116,20 @@ void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open…"), this, &MainWindow::choose_file);
   open->setShortcut(QKeySequence::Open);
+  // The simulators make a recording with ground truth (agrisim): chosen here, run as a method.
+  QMenu* simulate = file->addMenu(tr("&Simulate"));
+  for (const auto& entry : registry_.plugins()) {
+    for (const auto& def : entry.pipelines) {
+      if (!def->inputs.empty()) continue;
+      const std::string id = def->id;
+      QAction* a = simulate->addAction(QString::fromStdString(def->label), this, [this, id] {
+        pipeline_dock_->select_pipeline(id);
+        pipeline_dock_->raise();
+      });
+      a->setToolTip(QString::fromStdString(def->description));
+    }
+  }
+  simulate->setEnabled(!simulate->isEmpty());
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);

@@ -7,11 +7,13 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStandardItemModel>
 #include <QVBoxLayout>
 
 #include <algorithm>
 #include <set>
 
+#include "run/pipeline_fit.h"
 #include "workbench/param_panel.h"
 #include "workbench/step_list.h"
 
@@ -27,8 +29,21 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
   auto* body = new QWidget;
   auto* layout = new QVBoxLayout(body);
   choice_ = new QComboBox;
+  choice_->setObjectName("pipeline");
+  // The methods first; the simulators (no input: they make a recording) after a separator.
+  std::vector<std::shared_ptr<const pipeline::PipelineDef>> simulators;
   for (const auto& entry : registry_.plugins()) {
-    for (const auto& def : entry.pipelines) choice_->addItem(q(def->label), q(def->id));
+    for (const auto& def : entry.pipelines) {
+      if (def->inputs.empty()) {
+        simulators.push_back(def);
+      } else {
+        choice_->addItem(q(def->label), q(def->id));
+      }
+    }
+  }
+  if (!simulators.empty() && choice_->count() > 0) choice_->insertSeparator(choice_->count());
+  for (const auto& def : simulators) {
+    choice_->addItem(tr("%1 (simulator)").arg(q(def->label)), q(def->id));
   }
   preset_ = new QComboBox;
   preset_->setObjectName("preset");
@@ -81,6 +96,7 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
   setWidget(body);
 
   connect(choice_, &QComboBox::currentIndexChanged, this, &PipelineDock::on_pipeline_chosen);
+  connect(choice_, &QComboBox::activated, this, [this] { chosen_ = true; });
   connect(preset_, &QComboBox::activated, this, &PipelineDock::on_preset_chosen);
   connect(panel_, &ParamPanel::edited, this, &PipelineDock::on_edited);
   connect(step_, &QPushButton::clicked, &worker_, &SessionWorker::step);
@@ -100,13 +116,37 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
 
 void PipelineDock::set_dataset(std::shared_ptr<io::Dataset> dataset) {
   dataset_ = std::move(dataset);
-  streams_.clear();  // stream choices name another recording's streams
+  streams_.clear();                          // stream choices name another recording's streams
+  if (dataset_ && offer_runnable()) return;  // another pipeline chosen: its session is open
   open_session();
+}
+
+bool PipelineDock::offer_runnable() {
+  auto* model = qobject_cast<QStandardItemModel*>(choice_->model());
+  std::vector<std::shared_ptr<const pipeline::PipelineDef>> defs;
+  for (int i = 0; i < choice_->count(); ++i) {
+    auto def = registry_.find_pipeline(choice_->itemData(i).toString().toStdString());
+    if (!def) continue;  // the separator
+    defs.push_back(def);
+    const run::PipelineFit fit = run::pipeline_fit(*def, *dataset_);
+    if (QStandardItem* item = model ? model->item(i) : nullptr) {
+      item->setEnabled(fit.runnable || def->inputs.empty());  // simulators stay choosable
+      item->setToolTip(fit.runnable ? q(def->description) : q(fit.reason));
+    }
+  }
+  // A chosen pipeline (by the user, a project or --pipeline) stands while it can run.
+  if (chosen_ && def_ && run::pipeline_fit(*def_, *dataset_).runnable) return false;
+  const std::string best = run::best_pipeline(defs, *dataset_);
+  const int index = choice_->findData(q(best));
+  if (best.empty() || best == pipeline_id() || index < 0) return false;
+  choice_->setCurrentIndex(index);  // on_pipeline_chosen opens the session
+  return true;
 }
 
 bool PipelineDock::select_pipeline(const std::string& id) {
   const int index = choice_->findData(q(id));
   if (index < 0) return false;
+  chosen_ = true;
   choice_->setCurrentIndex(index);  // emits on_pipeline_chosen when it changes
   return true;
 }

@@ -61,6 +61,10 @@ class PipelineDock : public QDockWidget {
   bool session_ready() const { return ready_; }
 
  private:
+  // Greys the pipelines that cannot run on dataset_ (the reason as tooltip) and, unless a
+  // pipeline that can run was chosen (by the user, a project or --pipeline), selects the best
+  // fit. True when it changed the pipeline.
+  bool offer_runnable();
   void on_pipeline_chosen();
   void on_preset_chosen();
   void fill_presets();
@@ -80,6 +84,7 @@ class PipelineDock : public QDockWidget {
   pipeline::ParamValues values_;
   std::map<std::string, std::string> streams_;  // a project's choices; empty: first of each type
   bool ready_ = false;                          // the worker holds a session for def_ on dataset_
+  bool chosen_ = false;                         // a pipeline was chosen, not preselected
 
   QComboBox* choice_;
   QComboBox* preset_;  // "no preset", then the pipeline's presets

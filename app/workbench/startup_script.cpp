@@ -3,6 +3,8 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
+#include <QTabWidget>
+#include <QTimer>
 #include <cstdio>
 
 #include "render/vtk_view.h"
@@ -86,6 +88,11 @@ void StartupScript::capture() {
     return;
   }
   if (cl_.frame >= 0) window_.dataset_dock()->timeline()->set_frame(cl_.frame);
+  if (cl_.tab == "map") {  // a widget, painted by grab(): no GL frame to wait for
+    window_.views()->setCurrentIndex(1);
+    QTimer::singleShot(0, this, &StartupScript::save);
+    return;
+  }
   // The products are already layers (MainWindow handles `stopped` first); ask for a frame
   // and take the first one drawn in full after this point.
   capturing_ = true;
@@ -108,7 +115,9 @@ void StartupScript::on_frame() {
 void StartupScript::save() {
   const QImage shot = window_.screenshot();
   // The 3D area must show VTK's picture: an all-black area means the GL hand-over failed.
-  const QRect area(window_.view()->mapTo(&window_, QPoint(0, 0)), window_.view()->size());
+  const QRect area = cl_.tab == "map" ? shot.rect()
+                                      : QRect(window_.view()->mapTo(&window_, QPoint(0, 0)),
+                                              window_.view()->size());
   std::size_t dark = 0, total = 0;
   for (int y = area.top(); y <= area.bottom(); y += 4) {
     for (int x = area.left(); x <= area.right(); x += 4) {

@@ -45,10 +45,10 @@ StatusPanel::StatusPanel(QStatusBar* bar) : QObject(bar) {
   clear();
 }
 
-void StatusPanel::show_snapshot(const SessionSnapshot& s) {
+void StatusPanel::show_snapshot(const SessionSnapshot& s, double start) {
   frame_->setText(tr("frame %1/%2").arg(s.frames_done).arg(s.frames_total));
   if (const auto t = latest_stamp(s.products)) {
-    time_->setText(tr("t = %1 s").arg(plain_number(*t, 2)));
+    time_->setText(tr("t = %1 s").arg(plain_number(*t - start, 2)));
   }
 }
 

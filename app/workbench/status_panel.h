@@ -22,7 +22,8 @@ class StatusPanel : public QObject {
 
  public:
   explicit StatusPanel(QStatusBar* bar);
-  void show_snapshot(const SessionSnapshot& s);
+  // `start` [s]: the recording's first stamp; the time shown is seconds since it.
+  void show_snapshot(const SessionSnapshot& s, double start);
   void show_cursor(QPointF map);  // [m]
   void clear_cursor();
   void clear();

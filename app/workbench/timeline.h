@@ -21,7 +21,9 @@ class Timeline : public QWidget {
   void set_stamps(std::vector<double> stamps);
   bool has_span() const { return !stamps_.empty(); }
   double cursor() const { return cursor_; }  // [s]
-  int frame() const;                         // at the cursor, -1 when none
+  // [s] the first frame's stamp: times shown to the user are seconds since it (0 when empty)
+  double start() const { return stamps_.empty() ? 0.0 : stamps_.front(); }
+  int frame() const;  // at the cursor, -1 when none
   // Moves the cursor to `stamp` [s] (clamped to the span) and emits cursor_moved.
   void set_cursor(double stamp);
   // Moves the cursor to frame `index` (0-based, clamped) and emits cursor_moved.

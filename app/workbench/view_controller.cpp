@@ -112,6 +112,10 @@ void ViewController::on_opened(const QString& error) {
   p_.timeline.set_stamps(frame_stamps());
   p_.pipeline.set_cursor(p_.timeline.has_span() ? std::optional<double>(p_.timeline.cursor())
                                                 : std::nullopt);
+  // A freshly opened recording shows its first frame at once, before anything runs (a laser
+  // scan as points); the pipeline's input type chooses the stream.
+  raw_frame_ = -1;
+  if (p_.timeline.has_span()) show_raw_frame(p_.timeline.frame());
   p_.inspector.set_submaps({});
   show_roi();
 }
@@ -171,16 +175,17 @@ void ViewController::show_raw_frame(int frame) {
     auto product = dataset_->read(s.name, static_cast<std::size_t>(frame), ctx);
     if (!product.ok()) return;
     std::shared_ptr<const PointCloudFrame> pc = product->shared<PointCloudFrame>();
-    if (!pc) {
-      if (const auto* scan = product->get<LaserScan>()) {
-        auto f = std::make_shared<PointCloudFrame>();
-        f->cloud = scan_cloud(*scan);
-        pc = f;
-      }
+    const bool planar = !pc && product->get<LaserScan>();
+    if (planar) {
+      auto f = std::make_shared<PointCloudFrame>();
+      f->cloud = scan_cloud(*product->get<LaserScan>());
+      pc = f;
     }
     if (!pc || !pc->cloud) return;
     raw_frame_ = frame;
-    const auto mode = p_.view.layer_color_mode("input").value_or(render::default_color_mode(*pc));
+    // A scan is flat: by height it would be one colour, the darkest; a solid light one shows.
+    const auto mode = p_.view.layer_color_mode("input").value_or(
+        planar ? render::ColorMode::kSolid : render::default_color_mode(*pc));
     p_.view.set_cloud_layer("input", pc, mode);
     return;
   }
@@ -204,8 +209,8 @@ void ViewController::show_cursor_frame() {
   const double yaw = std::atan2(T.rotation()(1, 0), T.rotation()(0, 0)) * 180.0 / M_PI;
   p_.inspector.set_ghost_text(tr("Frame %1 at %2 s: matched at x %3 m, y %4 m, yaw %5°; "
                                  "%6 points in magenta over the map.")
-                                  .arg(f->index)
-                                  .arg(f->stamp, 0, 'f', 2)
+                                  .arg(f->index + 1)  // numbered from 1, as the timeline
+                                  .arg(f->stamp - p_.timeline.start(), 0, 'f', 2)
                                   .arg(T.translation().x(), 0, 'f', 2)
                                   .arg(T.translation().y(), 0, 'f', 2)
                                   .arg(yaw, 0, 'f', 1)

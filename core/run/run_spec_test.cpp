@@ -195,6 +195,28 @@ TEST_F(RunSpecTest, APresetSitsBetweenTheDefaultsAndTheProjectsValues) {
             with_preset + ": preset 'fine' of pipeline 'p' is not installed");
   EXPECT_EQ(choose_preset(*spec, "coarse", {&fine}).error(),
             "--preset: pipeline 'p' has no preset 'coarse' (installed: fine)");
+  EXPECT_EQ(choose_preset(*spec, "fnie", {&fine}).error(),
+            "--preset: pipeline 'p' has no preset 'fnie' (did you mean 'fine'?) (installed: fine)");
+}
+
+TEST(RunSpecChecks, TyposInExportsAndParametersAreFoundBeforeARun) {
+  auto d = std::make_shared<pipeline::PipelineDef>(*def());
+  pipeline::StepDef step;
+  step.id = "filter";
+  step.outputs = {"filtered", "map"};
+  d->steps.push_back(step);
+  RunSpec spec;
+  spec.pipeline = d;
+  EXPECT_TRUE(check_exports(spec).ok());  // the pipeline's own
+  spec.exports = {"map", "cloud"};        // a step's product and the input
+  EXPECT_TRUE(check_exports(spec).ok());
+  spec.exports = {"filtered", "mapp"};
+  EXPECT_EQ(check_exports(spec).error(),
+            "export 'mapp': pipeline 'p' makes no such product (did you mean 'map'?) (its "
+            "exports: filtered)");
+  spec.sets = {"voxle=0.2"};
+  EXPECT_EQ(resolve_params(spec).error(),
+            "--set voxle: unknown parameter for pipeline 'p' (did you mean 'voxel'?)");
 }
 
 }  // namespace

@@ -11,5 +11,6 @@ std::unique_ptr<QObject> make_workbench_test();  // workbench_test.cpp: the main
 std::unique_ptr<QObject> make_viewing_test();    // viewing_test.cpp: timeline, layers, inspector
 std::unique_ptr<QObject> make_preset_test();     // preset_test.cpp: presets in the Pipeline dock
 std::unique_ptr<QObject> make_inspector_images_test();  // inspector_images_test.cpp
+std::unique_ptr<QObject> make_first_contact_test();     // first_contact_test.cpp
 
 }  // namespace agrimap::gui_test

@@ -59,6 +59,10 @@ class ViewingTest : public QObject {
   }
 
   bool select_and_wait(const std::string& id) {
+    if (window_->pipeline_dock()->pipeline_id() == id) {  // preselected when the file opened
+      while (window_->worker()->busy()) QTest::qWait(20);
+      return window_->pipeline_dock()->session_ready();
+    }
     QSignalSpy opened(window_->worker(), &workbench::SessionWorker::opened);
     if (!window_->pipeline_dock()->select_pipeline(id)) return false;
     if (opened.isEmpty() && !opened.wait(60000)) return false;
@@ -285,6 +289,7 @@ class ViewingTest : public QObject {
     const QPoint to = (*face + (*centre_lo - *face) * 0.25).toPoint();
     QSignalSpy edited(&view, &render::VtkView::roi_edited);
     QSignalSpy stopped(window_->worker(), &workbench::SessionWorker::stopped);
+    QSignalSpy checked(window_->worker(), &workbench::SessionWorker::param_checked);
     QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, from);
     for (int i = 1; i <= 10; ++i) {
       QTest::mouseMove(&view, from + (to - from) * i / 10);
@@ -297,8 +302,14 @@ class ViewingTest : public QObject {
     QCOMPARE(moved.min_x, before.min_x);
     QCOMPARE(moved.min_y, before.min_y);
     QCOMPARE(moved.max_z, before.max_z);
-    // The panel shows the new value and the session re-runs with it.
-    QVERIFY(stopped.wait(300000));
+    // The panel shows the new value and the session re-runs with it (a rejected value would
+    // not: say why instead of waiting for a run that never comes).
+    QVERIFY(!checked.isEmpty() || checked.wait(60000));
+    const auto result = checked.last().at(0).value<workbench::ParamResult>();
+    QVERIFY2(result.issues.empty(),
+             result.issues.empty() ? "" : (result.key + ": " + result.issues[0].message).c_str());
+    qInfo("dragged ROI max_x %.3f -> %.3f m", before.max_x, moved.max_x);
+    QVERIFY(!stopped.isEmpty() || stopped.wait(120000));
     while (window_->worker()->busy()) QTest::qWait(20);
     QCOMPARE(std::get<Roi>(dock.values().at(*key)).max_x, moved.max_x);
     shot("view-roi-edited.png");

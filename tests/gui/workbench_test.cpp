@@ -217,12 +217,17 @@ class WorkbenchTest : public QObject {
          {"t = 1282836406,79 s", "x 383012,25 m, y 5813456,50 m"}}};
     for (const auto& [locale, want] : cases) {
       QLocale::setDefault(locale);
-      status.show_snapshot(s);
+      status.show_snapshot(s, 0.0);
       status.show_cursor(QPointF(383012.25, 5813456.5));
       QCOMPARE(status.time_text(), want[0]);
       QCOMPARE(status.cursor_text(), want[1]);
     }
     QLocale::setDefault(saved);
+    // In the workbench the time is seconds since the recording's first frame, as on the
+    // timeline.
+    status.show_snapshot(s, 1282836400.0);
+    QCOMPARE(status.time_text(),
+             QLocale().decimalPoint() == "," ? QString("t = 6,79 s") : QString("t = 6.79 s"));
   }
 
   void ghost_caption_is_not_clipped_at_1400_by_900() {
