@@ -1,5 +1,7 @@
 #include "topology.h"
 
+#include <boost/graph/connected_components.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -73,6 +75,10 @@ std::vector<std::uint8_t> free_space_skeleton(const OccupancyGrid& map,
   }
   return out;
 }
+
+namespace {
+TopoGraph largest_component(const TopoGraph& g, std::size_t* dropped);
+}  // namespace
 
 Expected<TopologyResult> compute_topology(const OccupancyGrid& map, const TopologyOptions& o) {
   if (!map.valid() || map.width() < 3 || map.height() < 3)
@@ -216,8 +222,41 @@ Expected<TopologyResult> compute_topology(const OccupancyGrid& map, const Topolo
     for (const auto& p : e.pixels) te.polyline.push_back(map.geometry.cell_centre(p.x, p.y));
     boost::add_edge(vertex_of(e.a), vertex_of(e.b), te, out.graph);
   }
+  if (boost::num_edges(out.graph) > 0) out.graph = largest_component(out.graph, &out.islands);
   return out;
 }
+
+namespace {
+
+// The connected part of `g` with the largest total edge length: what pruning leaves of
+// clutter (islands of free space between leaves) is not routable to the lanes anyway.
+TopoGraph largest_component(const TopoGraph& g, std::size_t* dropped) {
+  std::vector<int> comp(boost::num_vertices(g));
+  const int n = boost::connected_components(g, comp.data());
+  std::vector<double> length(static_cast<std::size_t>(n), 0.0);
+  for (auto e : boost::make_iterator_range(boost::edges(g))) {
+    length[comp[boost::source(e, g)]] += g[e].length;
+  }
+  const int best =
+      static_cast<int>(std::max_element(length.begin(), length.end()) - length.begin());
+  TopoGraph out;
+  std::vector<int> id(comp.size(), -1);
+  for (std::size_t v = 0; v < comp.size(); ++v) {
+    if (comp[v] == best) id[v] = static_cast<int>(boost::add_vertex(g[v], out));
+  }
+  *dropped = 0;
+  for (auto e : boost::make_iterator_range(boost::edges(g))) {
+    const auto a = boost::source(e, g), b = boost::target(e, g);
+    if (id[a] < 0) {
+      ++*dropped;
+      continue;
+    }
+    boost::add_edge(id[a], id[b], g[e], out);
+  }
+  return out;
+}
+
+}  // namespace
 
 LaneGraph to_lane_graph(const TopoGraph& g, const std::string& frame, double spacing) {
   LaneGraph lg;

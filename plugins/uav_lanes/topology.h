@@ -38,9 +38,10 @@ std::vector<std::uint8_t> free_space_skeleton(const OccupancyGrid& map,
 struct TopologyResult {
   TopoGraph graph;
   std::size_t pruned_ends = 0, pruned_narrow = 0;  // edges removed by each rule
+  std::size_t islands = 0;  // edges dropped with parts not connected to the largest one
 };
 
-// Errors: an invalid map, or no free space.
+// Keeps the connected part with the most edge length. Errors: an invalid map, no free space.
 Expected<TopologyResult> compute_topology(const OccupancyGrid& map, const TopologyOptions& options);
 
 // The graph as a LaneGraph (both directions of every edge, polyline vertices about

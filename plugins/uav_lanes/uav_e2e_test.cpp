@@ -76,6 +76,17 @@ TEST(UavE2e, BerrySceneGridStructureAndLanes) {
   EXPECT_GE(st->rows.size(), scene->rows);
   EXPECT_LE(st->rows.size(), scene->rows + 1);
   EXPECT_LT(mae->mae, 1.0);
+  // Along the lanes that have a reference (samples within 1 m of one): the paper's accuracy.
+  eval::LaneDeviationOptions near;
+  near.max_distance = 1.0;
+  auto inside = eval::compute_lane_deviation(lanes, reference, near);
+  ASSERT_TRUE(inside.ok()) << inside.error();
+  std::printf("within 1 m: MAE %.3f m RMSE %.3f m, %zu of %zu samples left out\n", inside->mae,
+              inside->rmse, inside->beyond_max, inside->beyond_max + inside->distances.count);
+  EXPECT_LT(inside->mae, 0.10);
+  EXPECT_LT(inside->rmse, 0.12);
+  // The hedge's lane (no reference) and the lane ends past the last poles.
+  EXPECT_LT(inside->beyond_max, inside->distances.count / 2);
 }
 
 }  // namespace
