@@ -34,10 +34,12 @@ Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& frame, const csf::
   std::vector<std::uint32_t> ground(g.cell_count(), 0), other(g.cell_count(), 0);
   for (const auto& p : pts) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    const Eigen::Vector2i c = g.world_to_cell(to_map(frame.georef, p.x, p.y));
-    if (!g.contains(c.x(), c.y())) continue;
+    const Eigen::Vector2d m = to_map(frame.georef, p.x, p.y);  // the grid has no yaw
+    const int cx = static_cast<int>(std::floor((m.x() - g.origin.x) / res));
+    const int cy = static_cast<int>(std::floor((m.y() - g.origin.y) / res));
+    if (!g.contains(cx, cy)) continue;
     const bool high = p.z - cloth.height_at(p.x, p.y) > o.height_threshold;
-    ++(high ? other : ground)[g.index(c.x(), c.y())];
+    ++(high ? other : ground)[g.index(cx, cy)];
   }
   OccupancyGrid grid = OccupancyGrid::make(g);
   for (std::size_t i = 0; i < grid.data.size(); ++i) {

@@ -26,12 +26,16 @@ void to_mats(const OccupancyGrid& g, cv::Mat* value, cv::Mat* known) {
 }
 
 // Dominant line direction [rad, grid frame, 0..pi) of the occupied cells by Hough lines on a
-// copy reduced to at most ~800 px a side (`res` [m] the grid's cell); nullopt when no line has
+// window of at most 800 px a side (`res` [m] the grid's cell); nullopt when no line has
 // enough votes.
 std::optional<double> hough_direction(const cv::Mat& value, double res) {
-  const double f = std::min(1.0, 800.0 / std::max(value.cols, value.rows));
+  // The middle 800 x 800 cells at full resolution: shrinking a large field's raster instead
+  // blurs 0.6 m rows away and leaves the field's outline as the strongest line.
+  const double f = 1.0;
+  const int cw = std::min(value.cols, 800), ch = std::min(value.rows, 800);
+  const cv::Mat middle = value(cv::Rect((value.cols - cw) / 2, (value.rows - ch) / 2, cw, ch));
   cv::Mat small, binary;
-  cv::resize(value, small, cv::Size(), f, f, cv::INTER_AREA);
+  middle.copyTo(small);
   cv::threshold(small, binary, 0.35, 255, cv::THRESH_BINARY);
   binary.convertTo(binary, CV_8U);
   std::vector<cv::Vec2f> lines;
@@ -40,26 +44,41 @@ std::optional<double> hough_direction(const cv::Mat& value, double res) {
   cv::HoughLines(binary, lines, 1.0, kPi / 180.0, votes);
   if (lines.empty()) return std::nullopt;
   std::vector<int> hist(180, 0);  // theta of the strongest lines, 1 deg bins
-  for (std::size_t i = 0; i < std::min<std::size_t>(lines.size(), 60); ++i) {
+  for (std::size_t i = 0; i < std::min<std::size_t>(lines.size(), 200); ++i) {
     ++hist[static_cast<int>(std::lround(lines[i][1] * 180.0 / kPi)) % 180];
   }
-  const int best = static_cast<int>(std::max_element(hist.begin(), hist.end()) - hist.begin());
-  // Refined to 0.025 deg: the rotation whose column profile is sharpest, searched +-3 deg
-  // around the Hough peak (thick rows give lines a few degrees off), then +-0.25 deg (a 1 deg
-  // error shifts a 50 m row by 0.9 m, more than a berry lane's half width).
-  double dir = std::fmod(best * kPi / 180.0 + kPi / 2.0, kPi);
+  // Sharpness of the column profile after turning direction `a` onto the columns: rows
+  // along the columns give all-row and all-lane columns. The profile's trend over 10 m is
+  // taken out first, so that the field's outline (how much field a column crosses) does not
+  // count.
+  const int trend = 2 * static_cast<int>(5.0 / res) + 1;
+  auto sharpness = [&](double a) {
+    cv::Mat rot, profile, smooth, mean, dev;
+    const cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(small.cols / 2.0f, small.rows / 2.0f),
+                                              (kPi / 2.0 - a) * -180.0 / kPi, 1.0);
+    cv::warpAffine(small, rot, m, small.size());
+    cv::reduce(rot, profile, 0, cv::REDUCE_SUM, CV_64F);
+    cv::blur(profile, smooth, cv::Size(trend, 1), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+    cv::meanStdDev(profile - smooth, mean, dev);
+    return dev.at<double>(0);
+  };
+  // The Hough peaks are candidates (plants in a lattice also line up diagonally); the
+  // sharpest profile among the 8 strongest picks the rows.
+  double dir = 0.0, best_dev = -1.0;
+  for (int k = 0; k < 8; ++k) {
+    const auto it = std::max_element(hist.begin(), hist.end());
+    if (*it == 0) break;
+    const double a = std::fmod((it - hist.begin()) * kPi / 180.0 + kPi / 2.0, kPi);
+    *it = 0;
+    if (const double d = sharpness(a); d > best_dev) best_dev = d, dir = a;
+  }
+  // Refined to 0.025 deg: +-3 deg around it (thick rows give lines a few degrees off), then
+  // +-0.25 deg (a 1 deg error shifts a 50 m row by 0.9 m, more than a berry lane's half width).
   for (const auto& [span, step] : {std::pair{3.0, 0.25}, std::pair{0.25, 0.025}}) {
     const double centre = dir;
-    double best_dev = -1.0;
     for (double d = -span; d <= span + 1e-9; d += step) {
       const double a = centre + d * kPi / 180.0;
-      cv::Mat rot, profile, mean, dev;
-      const cv::Mat m = cv::getRotationMatrix2D(cv::Point2f(small.cols / 2.0f, small.rows / 2.0f),
-                                                (kPi / 2.0 - a) * -180.0 / kPi, 1.0);
-      cv::warpAffine(small, rot, m, small.size());
-      cv::reduce(rot, profile, 0, cv::REDUCE_SUM, CV_64F);
-      cv::meanStdDev(profile, mean, dev);
-      if (dev.at<double>(0) > best_dev) best_dev = dev.at<double>(0), dir = a;
+      if (const double v = sharpness(a); v > best_dev) best_dev = v, dir = a;
     }
   }
   return std::fmod(dir + kPi, kPi);
