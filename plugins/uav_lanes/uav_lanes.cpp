@@ -107,8 +107,13 @@ Status run_lanes(const LaneOptions& o, StepIO& io, Context& ctx) {
     }
     Polyline lane = o.start_goal_file.empty() ? clip_to_row_ends(*path, s, a, b) : *path;
     if (lane.size() < 2) continue;
+    // The graph product keeps a vertex every 0.5 m (LaneGraph looks ids up linearly; the
+    // files keep every 0.1 m cell of the path).
     std::uint64_t prev = *out.add_node(lane.front());
+    Eigen::Vector2d last = lane.front();
     for (std::size_t i = 1; i < lane.size(); ++i) {
+      if (i + 1 < lane.size() && (lane[i] - last).norm() < 0.5) continue;
+      last = lane[i];
       const std::uint64_t id = *out.add_node(lane[i]);
       (void)out.add_edge(prev, id, LaneEdgeKind::kLane, 0.0);
       prev = id;
