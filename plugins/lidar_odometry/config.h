@@ -14,9 +14,9 @@ namespace agrimap::lidar_odometry {
 
 // The GICP pipeline's sweep filter.
 struct FilterOptions {
-  double range_min = 1.0;    // [m]
+  double range_min = 0.4;    // [m] the RS-LiDAR-32's minimum range
   double range_max = 100.0;  // [m]
-  double voxel_size = 0.2;   // [m] centroid per voxel before matching; 0 keeps every point
+  double voxel_size = 0.1;   // [m] centroid per voxel before matching; 0 keeps every point
 };
 
 struct Config {

@@ -10,14 +10,14 @@ GicpUpdate gicp_odometry_step(const GicpStatePtr& prev, XyzCloudPtr scan, const 
   if (n < static_cast<std::size_t>(o.min_points)) {
     up.warning = "sweep with " + std::to_string(n) + " usable points (fewer than min_points " +
                  std::to_string(o.min_points) + "): pose from the constant-velocity prior";
-    next->T_odom_lidar = next->T_odom_lidar * next->motion;
+    next->T_odom_lidar = rigid(next->T_odom_lidar * next->motion);
     return up;
   }
   PreparedCloudPtr prepared;
   if (o.solver == GicpSolver::kOwn) prepared = prepare_cloud(scan, o.covariance_neighbours);
   const bool has_target = prev && prev->cloud && (o.solver == GicpSolver::kPcl || prev->prepared);
   // The prediction; the target is the last usable sweep, which may lie several sweeps back.
-  const Eigen::Isometry3d predicted = next->T_odom_lidar * next->motion;
+  const Eigen::Isometry3d predicted = rigid(next->T_odom_lidar * next->motion);
   if (has_target) {
     const Eigen::Isometry3d guess = prev->T_odom_target.inverse() * predicted;
     up.match = o.solver == GicpSolver::kOwn ? align_own(*prepared, *prev->prepared, guess, o)
@@ -33,8 +33,8 @@ GicpUpdate gicp_odometry_step(const GicpStatePtr& prev, XyzCloudPtr scan, const 
          up.match.correspondences >= static_cast<std::size_t>(o.min_points));
     if (usable) {
       up.matched = true;
-      const Eigen::Isometry3d T = prev->T_odom_target * up.match.T_target_source;
-      next->motion = next->T_odom_lidar.inverse() * T;
+      const Eigen::Isometry3d T = rigid(prev->T_odom_target * up.match.T_target_source);
+      next->motion = rigid(next->T_odom_lidar.inverse() * T);
       next->T_odom_lidar = T;
     } else {
       up.warning = "GICP result rejected (" + std::to_string(up.match.correspondences) +

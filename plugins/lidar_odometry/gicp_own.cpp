@@ -124,17 +124,18 @@ GicpResult align_own(const PreparedCloud& source, const PreparedCloud& target,
     r.correspondences = ne.n;
     r.rmse = ne.n ? std::sqrt(ne.sq / static_cast<double>(ne.n)) : 0.0;
     if (ne.n < 6) break;
-    const Eigen::Matrix<double, 6, 1> delta = ne.H.ldlt().solve(-ne.b);
-    // A step longer than the correspondence gate is a degenerate system, not a match.
-    if (!delta.allFinite() || delta.tail<3>().norm() > o.max_correspondence_distance ||
-        delta.head<3>().norm() > 0.5) {
-      break;
-    }
+    Eigen::Matrix<double, 6, 1> delta = ne.H.ldlt().solve(-ne.b);
+    if (!delta.allFinite()) break;
+    // A trust region: steps of at most 0.2 m and 0.1 rad, so that a weakly constrained
+    // direction (a field's rows) cannot overshoot into other correspondences.
+    const double scale = std::min({1.0, 0.2 / std::max(delta.tail<3>().norm(), 1e-12),
+                                   0.1 / std::max(delta.head<3>().norm(), 1e-12)});
+    delta *= scale;
     Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
     const Eigen::Vector3d w = delta.head<3>();
     if (w.norm() > 0.0) step.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).matrix();
     step.translation() = delta.tail<3>();
-    r.T_target_source = r.T_target_source * step;
+    r.T_target_source = rigid(r.T_target_source * step);
     if (delta.head<3>().norm() < o.transformation_epsilon &&
         delta.tail<3>().norm() < o.transformation_epsilon) {
       r.converged = true;

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <iostream>
 
-#include "config.h"
 #include "eval/trajectory.h"
 #include "gicp.h"
 #include "io/cloud/cloud_io.h"
@@ -65,10 +64,9 @@ XyzCloud::Ptr read_pair_cloud(const std::string& name, double voxel) {
   auto f = io::read_cloud_file(test::shared_data("cloud3d/gicp_pair/" + name));
   EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error());
   if (!f.ok()) return std::make_shared<XyzCloud>();
-  // The pipeline's filter: the ~5000 self-hits within 1 m of the sensor move with it.
-  const FilterOptions o;
+  // The ~5000 self-hits within 1 m of the sensor (the car) move with it: range_min 1 m.
   return std::make_shared<XyzCloud>(
-      voxel_downsample(finite_in_range(*f->cloud, o.range_min, o.range_max), voxel));
+      voxel_downsample(finite_in_range(*f->cloud, 1.0, 100.0), voxel));
 }
 
 // Bounds per voxel size [m]: translation [m], rotation [deg]. Both solvers measured 0.8 / 0.5

@@ -12,7 +12,7 @@
 namespace agrimap::lidar_odometry {
 
 struct FeatureOptions {
-  double range_min = 1.0;          // [m] closer points (the robot, the mount) are dropped
+  double range_min = 0.4;          // [m] closer points are dropped (RS-LiDAR-32: 0.4)
   double range_max = 100.0;        // [m]
   int neighbours = 5;              // points each side along the ring for the curvature
   int sectors = 6;                 // per ring, each gets its own quota (A-LOAM: 6)

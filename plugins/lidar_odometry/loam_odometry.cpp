@@ -26,7 +26,7 @@ OdometryUpdate scan_to_scan(const ScanToScanStatePtr& prev, const LoamFeatures& 
                             const ScanToScanOptions& o, ScanToScanStatePtr* next) {
   auto s = prev ? std::make_shared<ScanToScanState>(*prev) : std::make_shared<ScanToScanState>();
   OdometryUpdate up;
-  const Eigen::Isometry3d predicted = s->T_odom_lidar * s->motion;
+  const Eigen::Isometry3d predicted = rigid(s->T_odom_lidar * s->motion);
   if (!f.usable()) {
     up.warning = (f.warning.empty() ? std::string("no features") : f.warning) +
                  ": pose from the constant-velocity prior";
@@ -37,8 +37,8 @@ OdometryUpdate scan_to_scan(const ScanToScanStatePtr& prev, const LoamFeatures& 
     up.match = register_features(*f.sharp, *f.flat, *prev->last, guess, o.registration);
     if (up.match.ok) {
       up.matched = true;
-      const Eigen::Isometry3d T = prev->T_odom_last * up.match.T_target_source;
-      s->motion = s->T_odom_lidar.inverse() * T;
+      const Eigen::Isometry3d T = rigid(prev->T_odom_last * up.match.T_target_source);
+      s->motion = rigid(s->T_odom_lidar.inverse() * T);
       s->T_odom_lidar = T;
     } else {
       up.warning = prior_warning(up.match, "scan-to-scan matching");
@@ -61,7 +61,7 @@ OdometryUpdate map_sweep(const MappingStatePtr& prev, const LoamFeatures& f,
                          MappingStatePtr* next) {
   auto s = prev ? std::make_shared<MappingState>(*prev) : std::make_shared<MappingState>();
   OdometryUpdate up;
-  Eigen::Isometry3d T = s->T_map_odom * T_odom_lidar;
+  Eigen::Isometry3d T = rigid(s->T_map_odom * T_odom_lidar);
   const bool due = !prev || ++s->since >= o.every;
   if (due && f.usable()) {
     s->since = 0;
@@ -78,7 +78,7 @@ OdometryUpdate map_sweep(const MappingStatePtr& prev, const LoamFeatures& f,
       if (up.match.ok) {
         up.matched = true;
         T = up.match.T_target_source;
-        s->T_map_odom = T * T_odom_lidar.inverse();
+        s->T_map_odom = rigid(T * T_odom_lidar.inverse());
       } else {
         up.warning = prior_warning(up.match, "scan-to-map matching");
       }

@@ -15,6 +15,13 @@ TrackPtr append(const TrackPtr& prev, double stamp, const Eigen::Isometry3d& T_o
   return t;
 }
 
+Eigen::Isometry3d rigid(const Eigen::Isometry3d& T) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(T.linear()).normalized().toRotationMatrix();
+  out.translation() = T.translation();
+  return out;
+}
+
 Eigen::Isometry3d base_to_sensor(const SensorOptions& o) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation().z() = o.height;

@@ -27,6 +27,11 @@ struct Track {
 };
 using TrackPtr = std::shared_ptr<const Track>;
 
+// T with its rotation re-orthonormalised. Isometry3d::inverse() transposes the rotation, so
+// a chain of poses and motions that each inherit the last one's rounding drifts away from a
+// rotation exponentially (every sweep squares the error) unless each is projected back.
+Eigen::Isometry3d rigid(const Eigen::Isometry3d& T);
+
 // `prev` (may be null) with one more sweep.
 TrackPtr append(const TrackPtr& prev, double stamp, const Eigen::Isometry3d& T_odom_lidar,
                 XyzCloudPtr cloud);
