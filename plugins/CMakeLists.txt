@@ -1,7 +1,7 @@
 add_subdirectory(cloud_preprocess)
 add_subdirectory(agrisim)
 # Plugins under construction join the build once their CMakeLists.txt exists.
-foreach(p afpcp_slam phasecorr_slam hector_slam)
+foreach(p afpcp_slam phasecorr_slam hector_slam maize_loam)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${p}/CMakeLists.txt)
     add_subdirectory(${p})
   endif()

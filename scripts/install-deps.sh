@@ -11,7 +11,7 @@ PACKAGES=(
   libgl-dev libglx-dev
   # algorithms
   libvtk9-dev libpcl-dev libeigen3-dev libceres-dev libopencv-dev libgdal-dev gdal-bin
-  libboost-graph-dev libboost-program-options-dev libembree-dev
+  libboost-graph-dev libboost-program-options-dev libembree-dev libnanoflann-dev
   # ROS 1 bags and messages
   librosbag-storage-dev libroscpp-core-dev libstd-msgs-dev libsensor-msgs-dev
   libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev python3-rosbag
