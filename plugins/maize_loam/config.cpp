@@ -183,6 +183,13 @@ void declare_stalks(pipeline::ParamTable<Config>& t) {
           "Inlier distance of the stalk line; not in the paper: stalk radius (~1 cm) plus the "
           "2 cm range noise, so leaf points 5 cm out are outliers.")
       .bind(&C::stalks, &S::line_threshold);
+  t.param("vertical_lines", "Vertical stalk lines")
+      .help(
+          "The RANSAC line selects the stalk's points; the landmark is then the vertical line "
+          "through their mean. Not in the paper: from 2-3 rings 7 cm apart with 2 cm noise the "
+          "fitted direction is off by up to 15 deg, and a tilted reference line drags the "
+          "pose's pitch and roll; maize stalks stand within a few degrees of vertical.")
+      .bind(&C::stalks, &S::vertical_lines);
   t.param("max_line_tilt", "Stalk tilt limit")
       .range(0.0, 90.0)
       .degrees()

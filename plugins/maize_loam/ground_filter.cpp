@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kHalfPi = 1.57079632679489661923;
 constexpr std::size_t kMinSlicePoints = 10;  // fewer: the slice keeps the previous plane
+// [m] first accepted slice vs the level prior: 2-3 % slopes and 8 cm bumps under a 1.2 m
+// sensor, well below the 0.4 m of the shortest (20-day) maize canopy.
+constexpr double kPriorTolerance = 0.2;
 
 double horizontal_range(const Eigen::Vector3d& p) { return std::hypot(p.x(), p.y()); }
 
@@ -101,32 +104,37 @@ GroundResult filter_ground(const Cloud& level, const GroundOptions& o) {
     std::vector<Points> bins(edges.size() - 1);
     for (const auto& p : all) {
       const double r = horizontal_range(p);
+      if (r < edges[0]) continue;  // inside R_0 no beam reaches flat ground: plants only
       std::size_t k = 0;
       while (k + 1 < bins.size() && r >= edges[k + 1]) ++k;
       bins[k].push_back(p);
     }
     const double cos_max = std::cos(o.max_normal_angle);
+    bool anchored = false;  // a slice passed the check against the level prior
     for (std::size_t k = 0; k < bins.size(); ++k) {
       GroundSlice s;
-      s.r_min = k == 0 ? 0.0 : edges[k];
+      s.r_min = edges[k];
       s.r_max = k + 1 == bins.size() ? std::numeric_limits<double>::infinity() : edges[k + 1];
       s.points = bins[k].size();
-      const Plane previous = k == 0 ? prior : res.slices.back().plane;
+      const Plane previous = res.slices.empty() ? prior : res.slices.back().plane;
       s.plane = previous;
       Plane p;
       if (bins[k].size() >= kMinSlicePoints && fit(bins[k], o, o.seed + k, &p)) {
-        // Validation near to far: the nearest slice is trusted; later ones must continue it.
-        // The height step is taken where the slices meet, in the direction of the slice's
-        // points (at its centroid a bend in the ground would count as a step).
+        // Validation near to far. The height step is taken where the slices meet, in the
+        // direction of the slice's points (at its centroid a bend would count as a step).
+        // Until one slice is accepted the reference is the level prior, with a tolerance for
+        // the robot's pitch, roll and bumps: the nearest slices between two maize rows can
+        // hold more leaves than ground, and a canopy "plane" must not be trusted.
         Eigen::Vector2d c = Eigen::Vector2d::Zero();
         for (const auto& q : bins[k]) c += q.head<2>();
         c = c.norm() > 1e-6 ? Eigen::Vector2d(c.normalized() * s.r_min) : c;
-        const bool ok =
-            k == 0 || (p.n.dot(previous.n) >= cos_max &&
-                       std::abs(p.z_at(c.x(), c.y()) - previous.z_at(c.x(), c.y())) < o.max_offset);
+        const double tolerance = anchored ? o.max_offset : kPriorTolerance;
+        const bool ok = p.n.dot(previous.n) >= cos_max &&
+                        std::abs(p.z_at(c.x(), c.y()) - previous.z_at(c.x(), c.y())) < tolerance;
         if (ok) {
           s.plane = p;
           s.fitted = true;
+          anchored = true;
         }
       }
       res.slices.push_back(s);

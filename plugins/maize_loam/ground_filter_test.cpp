@@ -28,6 +28,9 @@ TEST(SliceEdges, FollowTheBeamGeometry) {
   EXPECT_NEAR(e[0], 1.2 * std::tan((90.0 - 35.0) * M_PI / 180.0), 1e-6);  // R_0 = 1.714 m
   EXPECT_NEAR(e[1], 1.2 * std::tan((55.0 + 3 * 40.0 / 31.0) * M_PI / 180.0), 1e-4);
   EXPECT_NEAR(e.back(), std::hypot(10.0, 5.0), 1e-9);
+  const auto r = filter_ground(Cloud{}, o);  // the slices start at R_0 (the blind zone)
+  ASSERT_EQ(r.slices.size(), e.size() - 1);
+  EXPECT_NEAR(r.slices[0].r_min, e[0], 1e-12);
   for (std::size_t i = 1; i < e.size(); ++i) EXPECT_GT(e[i], e[i - 1]);
 }
 
@@ -60,6 +63,23 @@ TEST(GroundFilter, PiecewiseFollowsAKinkThatOnePlaneMisses) {
   EXPECT_GT(piecewise.precision, 0.93);
   EXPECT_GT(piecewise.ap, plain.ap + 0.02);
   EXPECT_GT(piecewise.ap, lsq.ap + 0.02);
+}
+
+// Between two rows the nearest slices see more leaves than ground: a canopy plane 0.6 m up
+// is refused and the level prior kept until a slice continues the ground.
+TEST(GroundFilter, ACanopyInTheNearSlicesIsNotTakenForGround) {
+  testing::FieldSpec spec;
+  spec.slope_x = spec.slope_y = 0.0;
+  auto f = testing::make_field(spec);
+  for (int i = 0; i < 3000; ++i) {  // a leaf layer over 1.8-2.3 m at 0.6 m
+    const double x = 1.8 + 0.5 * (i % 50) / 50.0, y = -1.0 + 2.0 * (i / 50) / 60.0;
+    testing::add(&f, x, y, -0.6, testing::kLeaf);
+  }
+  const auto r = filter_ground(f.cloud, GroundOptions{});
+  const auto m = metrics(f, r);
+  EXPECT_GT(m.precision, 0.9);
+  EXPECT_GT(m.recall, 0.97);
+  EXPECT_NEAR(r.plane_at(5.0).z_at(5.0, 0.0), -1.2, 0.03);
 }
 
 TEST(GroundFilter, EmptyCloudGivesNoGroundAndTheLevelPrior) {

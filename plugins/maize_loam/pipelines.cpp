@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "eval/ground_filter.h"
 #include "map_products.h"
 #include "model/cloud.h"
 #include "model/odometry.h"
@@ -59,6 +60,20 @@ Status run_ground(const GroundOptions& o, StepIO& io, Context& ctx) {
                                                 : static_cast<double>(std::count(
                                                       g->ground.begin(), g->ground.end(), 1)) /
                                                       static_cast<double>(roi.cloud->size()));
+  // Table 3: per-point P / R / AP against the label field (1 ground), pooled over the sweeps.
+  eval::GroundFilterCounts counts;
+  if (const auto* before = io.state<eval::GroundFilterCounts>("ground_counts")) counts = *before;
+  if (roi.labels.size() == roi.cloud->size() && !roi.labels.empty()) {
+    std::vector<bool> pred(g->ground.begin(), g->ground.end()), truth;
+    for (const auto l : roi.labels) truth.push_back(l == 1);
+    if (eval::accumulate_ground_labels(pred, truth, &counts).ok()) {
+      const auto m = eval::ground_filter_metrics(counts);
+      ctx.metric("precision", m.precision);
+      ctx.metric("recall", m.recall);
+      ctx.metric("ap", m.ap);
+    }
+  }
+  io.output("ground_counts", counts);
   io.output("ground_cloud", select(roi, g->ground, 1));
   io.output("crop_cloud", select(roi, g->ground, 0));
   io.output("ground", GroundPtr(g));
@@ -209,7 +224,8 @@ std::shared_ptr<const pipeline::PipelineDef> make_maize_loam_pipeline() {
               .describe("Wheel odometry: the motion prior (else constant velocity)."));
   b.step(StepDef::per_frame("ground", "Piecewise ground filter")
              .reads({"cloud"})
-             .writes({"roi_cloud", "ground", "ground_cloud", "crop_cloud"})
+             .writes({"roi_cloud", "ground", "ground_cloud", "crop_cloud", "ground_counts"})
+             .keeps_state()
              .describe("ROI, range slices from the beam geometry, IQR gate, RANSAC plane per "
                        "slice, near-to-far validation (Sec. 2.3)."),
          run_ground, &Config::ground);

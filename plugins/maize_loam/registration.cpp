@@ -106,9 +106,21 @@ RegistrationResult register_stalks(const std::vector<StalkFeature>& cur,
   }
   if (ref_ground.ground && !ground_points.empty() && o.ground_weight > 0) {
     const Eigen::Isometry3d T_sweep_ref = ref_ground.T_ref_sweep.inverse();
-    const std::size_t step =
-        std::max<std::size_t>(1, ground_points.size() / std::max(1, o.ground_samples));
-    for (std::size_t k = 0; k < ground_points.size(); k += step) {
+    // Evenly over range (1 m bins), not over points: most ground returns lie within 3 m, and
+    // those alone leave the pitch about a point 2 m ahead free.
+    std::vector<std::vector<std::size_t>> bins(12);
+    for (std::size_t k = 0; k < ground_points.size(); ++k) {
+      const auto b = static_cast<std::size_t>(ground_points[k].head<2>().norm());
+      bins[std::min(b, bins.size() - 1)].push_back(k);
+    }
+    std::vector<std::size_t> picked;
+    const std::size_t quota =
+        static_cast<std::size_t>(std::max(1, o.ground_samples)) / bins.size() + 1;
+    for (const auto& bin : bins) {
+      const std::size_t step = std::max<std::size_t>(1, bin.size() / quota);
+      for (std::size_t j = 0; j < bin.size(); j += step) picked.push_back(bin[j]);
+    }
+    for (const std::size_t k : picked) {
       const Eigen::Vector3d in_sweep = T_sweep_ref * (prior * ground_points[k]);
       const Plane& pl = ref_ground.ground->plane_at(std::hypot(in_sweep.x(), in_sweep.y()));
       // The plane in the reference frame.

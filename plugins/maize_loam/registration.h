@@ -32,13 +32,13 @@ std::vector<int> associate(const std::vector<StalkFeature>& cur, const Eigen::Is
                            const std::vector<Line>& ref, const AssociationOptions& o);
 
 struct RegistrationOptions {
-  double huber = 0.05;          // [m] Huber loss scale of both terms
+  double huber = 0.1;           // [m] Huber loss scale of both terms
   int max_iterations = 15;      // LM iterations
-  double ground_weight = 0.5;   // ground point-to-plane residual weight (stalk points: 1)
+  double ground_weight = 20.0;  // ground point-to-plane residual weight (stalk points: 1)
   int ground_samples = 200;     // ground points used per sweep (evenly picked)
   int min_matches = 3;          // fewer matched stalks: the prior is kept
-  double max_correction = 0.3;  // [m] a solution farther from the prior is refused
-  double max_rotation = 0.15;   // [rad] likewise in rotation (~8.6 deg)
+  double max_correction = 0.1;  // [m] a solution farther from the prior is refused
+  double max_rotation = 0.035;  // [rad] likewise in rotation (2 deg)
 };
 
 struct RegistrationResult {

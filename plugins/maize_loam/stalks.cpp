@@ -175,6 +175,11 @@ StalkResult find_stalks(const Cloud& level, const GroundResult& ground, const St
       ++res.too_small;
       continue;
     }
+    if (o.vertical_lines) {  // the inliers' mean, straight up in the level frame
+      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+      for (int k : in) m += mp[static_cast<std::size_t>(k)];
+      s.line = {m / static_cast<double>(in.size()), Eigen::Vector3d::UnitZ()};
+    }
     // The line's point at the seed's height, and the inliers' extent.
     const double t = (static_cast<double>(centres[c].z()) - s.line.point.z()) / s.line.dir.z();
     s.line.point += t * s.line.dir;

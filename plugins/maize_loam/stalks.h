@@ -33,6 +33,7 @@ struct StalkOptions {
   int min_stalk_points = 5;      // fewer: no stalk
   double line_threshold = 0.03;  // [m] RANSAC line inlier distance
   int line_iterations = 40;
+  bool vertical_lines = true;   // the RANSAC line picks the inliers, the line stands straight up
   double max_line_tilt = 0.35;  // [rad] ~20 deg from vertical
   std::uint64_t seed = 1;
 };
