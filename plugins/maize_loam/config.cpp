@@ -233,6 +233,16 @@ void declare_odometry(pipeline::ParamTable<Config>& t) {
           "and pitch to vertical stalk lines that cannot fix them.")
       .bind(&C::odometry, &O::registration, &RegistrationOptions::ground_weight)
       .bind(&C::mapping, &M::registration, &RegistrationOptions::ground_weight);
+  t.param("tilt_weight", "Tilt prior weight")
+      .range(0.0, 1e4)
+      .unit("1/rad")
+      .help(
+          "Weight of the roll and pitch change from the motion prior; not in the paper. "
+          "Between tall rows the ground is seen only along the lane, which leaves the roll to "
+          "the stalks; at 60 days it drifted 40 deg in 6 s without this. 50: 1 deg costs "
+          "about as much as 10 stalk points 3 cm off their lines.")
+      .bind(&C::odometry, &O::registration, &RegistrationOptions::tilt_weight)
+      .bind(&C::mapping, &M::registration, &RegistrationOptions::tilt_weight);
   t.param("min_matches", "Matched stalks")
       .range(1, 100)
       .help(

@@ -52,6 +52,21 @@ struct PointToPlane {
   }
 };
 
+// w * (roll, pitch) of the rotation from the prior, in the prior's frame (small angles).
+struct TiltPrior {
+  Eigen::Quaterniond prior_inv;
+  double w;
+  template <class T>
+  bool operator()(const T* q, const T*, T* r) const {
+    Eigen::Map<const Eigen::Quaternion<T>> Q(q);
+    const Eigen::Quaternion<T> d = prior_inv.cast<T>() * Q;
+    const T s = d.w() < T(0) ? T(-2) : T(2);
+    r[0] = T(w) * s * d.x();
+    r[1] = T(w) * s * d.y();
+    return true;
+  }
+};
+
 }  // namespace
 
 std::vector<int> associate(const std::vector<StalkFeature>& cur, const Eigen::Isometry3d& T_ref_cur,
@@ -130,6 +145,11 @@ RegistrationResult register_stalks(const std::vector<StalkFeature>& cur,
                                    new PointToPlane{ground_points[k], n, d, o.ground_weight}),
                                new ceres::HuberLoss(o.huber), q.coeffs().data(), t.data());
     }
+  }
+  if (o.tilt_weight > 0) {
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TiltPrior, 2, 4, 3>(new TiltPrior{
+                                 Eigen::Quaterniond(prior.rotation()).inverse(), o.tilt_weight}),
+                             nullptr, q.coeffs().data(), t.data());
   }
   ceres::Solver::Options so;
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;

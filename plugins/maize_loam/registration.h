@@ -35,6 +35,7 @@ struct RegistrationOptions {
   double huber = 0.1;           // [m] Huber loss scale of both terms
   int max_iterations = 15;      // LM iterations
   double ground_weight = 20.0;  // ground point-to-plane residual weight (stalk points: 1)
+  double tilt_weight = 50.0;    // [1/rad] roll and pitch change from the prior
   int ground_samples = 200;     // ground points used per sweep (evenly picked)
   int min_matches = 3;          // fewer matched stalks: the prior is kept
   double max_correction = 0.1;  // [m] a solution farther from the prior is refused

@@ -61,6 +61,12 @@ for dd in ${DURATIONS:-48:69 60:30 95:106}; do
   days="${dd%%:*}"
   secs="${dd##*:}"
   sim="$(simulate "$days" "$secs")"
+  # The motion prior alone (agrisim's wheel odometry): maize_loam refusing every match.
+  dir="$(run maize_loam "$sim" "prior_${days}_${secs}s" --set min_matches=100)"
+  "$cli" eval traj --ref "$sim/ground_truth.tum" --est "$dir/trajectory.tum" --align origin \
+    --max-diff 0.06 --json >"$dir/ape.json" 2>/dev/null
+  python3 "$here/endpoint.py" "$sim/ground_truth.tum" "$dir/trajectory.tum" "$dir/report.json" \
+    "$dir/ape.json" "$days" "wheel odometry"
   for p in $pipelines; do
     dir="$(run "$p" "$sim" "${p}_${days}_${secs}s")"
     [[ -f "$dir/trajectory.tum" ]] || { echo "| $days | $p | failed: see $dir.log |"; continue; }
