@@ -14,6 +14,7 @@ row() {  # label sim_dir [--set ...]
   local dir="$out/run_$(echo "$label" | tr -c 'a-zA-Z0-9_.=-' '_')"
   [[ -f "$dir/report.json" ]] || "$cli" run --pipeline maize_loam --input "$sim/maize.bag" \
     --out "$dir" -q "$@" 2>"$dir.log" || true
+  [[ -f "$dir/trajectory.tum" ]] || { echo "| 48 | $label | failed: see $dir.log |"; return; }
   "$cli" eval traj --ref "$sim/ground_truth.tum" --est "$dir/trajectory.tum" --align origin \
     --max-diff 0.06 --json >"$dir/ape.json" 2>/dev/null || true
   python3 "$here/endpoint.py" "$sim/ground_truth.tum" "$dir/trajectory.tum" "$dir/report.json" \
@@ -39,7 +40,7 @@ row "vertical_lines=false" "$base" --set vertical_lines=false
 for w in 0 2 5; do row "ground_weight=$w" "$base" --set ground_weight=$w; done
 for h in 0.05 0.2; do row "huber=$h" "$base" --set huber=$h; done
 for g in 0.06 0.2; do row "association_gate=$g" "$base" --set association_gate=$g; done
-for m in 1 1000; do row "map_every=$m" "$base" --set map_every=$m; done
+for m in 1 100; do row "map_every=$m" "$base" --set map_every=$m; done
 row "ground_mode=iqr_ransac" "$base" --set ground_mode=iqr_ransac
 row "wind 0" "$(sim wind0 --set wind=0)"
 row "wind 0.2 m" "$(sim wind02 --set wind=0.2)"
