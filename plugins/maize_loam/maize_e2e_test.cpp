@@ -78,7 +78,7 @@ TEST(MaizeEndToEnd, RelativeEndPointErrorAndApe) {
             << " frames/s\n";
   for (const auto& [k, v] : s.context().metrics()) std::cout << k << " = " << v << "\n";
   EXPECT_GT(length, 8.0);
-  // The paper: 0.88 % at 48 days over 34 m. Measured here: 0.66 % and an APE of 0.08 m over
+  // The paper: 0.88 % at 48 days over 34 m. Measured here: 0.53 % and an APE of 0.07 m over
   // 10 m; the bounds leave room for other seeds, not for losing the ground or the stalks
   // (wheel odometry alone: 4.2 %, 0.12 m).
   EXPECT_LT(end_err / length, 0.015);

@@ -15,7 +15,6 @@ double wrap(double v, double spacing) { return v - spacing * std::round(v / spac
 
 struct Grower {
   const KdTree& tree;
-  const std::vector<double>& height;  // over the ground, per tree point
   const StalkOptions& o;
   std::vector<int> nb;
 
@@ -150,7 +149,7 @@ StalkResult find_stalks(const Cloud& level, const GroundResult& ground, const St
     fit_planting_lines(centres, o.row_spacing, o.row_tolerance, &on_row);
   }
   KdTree tree(pts);
-  Grower g{tree, height, o, {}};
+  Grower g{tree, o, {}};
   for (std::size_t c = 0; c < centres.size(); ++c) {
     const Eigen::Vector3f ext = hi[c] - lo[c];
     if (!on_row[c] || std::max(ext.x(), ext.y()) > o.max_seed_width) {
