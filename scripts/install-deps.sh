@@ -11,7 +11,7 @@ PACKAGES=(
   libgl-dev libglx-dev
   # algorithms
   libvtk9-dev libpcl-dev libeigen3-dev libceres-dev libopencv-dev libgdal-dev gdal-bin
-  libboost-graph-dev libboost-program-options-dev libembree-dev
+  libboost-graph-dev libboost-program-options-dev libembree-dev libnanoflann-dev
   # TBB: lidar_odometry's own GICP runs its covariances and normal equations in parallel
   libtbb-dev
   # ROS 1 bags and messages
