@@ -433,6 +433,14 @@
         <source>Colour %1 by</source>
         <translation>%1 färben nach</translation>
     </message>
+    <message>
+        <source>Class</source>
+        <translation>Klasse</translation>
+    </message>
+    <message>
+        <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
+        <translation>Die Klasse des Punkts (LAS-Klassifikation in ASPRS-Farben: Boden braun, Vegetation grün, ...; das Label-Feld einer Aufzeichnung)</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>

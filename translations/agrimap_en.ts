@@ -433,6 +433,14 @@
         <source>Colour %1 by</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>

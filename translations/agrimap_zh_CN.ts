@@ -432,6 +432,14 @@
         <source>Colour %1 by</source>
         <translation>%1 着色依据</translation>
     </message>
+    <message>
+        <source>Class</source>
+        <translation>类别</translation>
+    </message>
+    <message>
+        <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
+        <translation>点的类别（LAS 分类，ASPRS 配色：地面棕色、植被绿色……；或录制数据的 label 字段）</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::LogDock</name>

@@ -23,3 +23,4 @@ vtk_module_autoinit(TARGETS agrimap_render
   MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::InteractionWidgets)
 
 agrimap_add_test(render_point_budget_test SOURCES point_budget_test.cpp LIBS agrimap_render)
+agrimap_add_test(render_cloud_colors_test SOURCES cloud_colors_test.cpp LIBS agrimap_render)

@@ -58,6 +58,39 @@ float value_of(const PointXYZIRT& p, ColorMode mode) {
 
 Rgb8 category_colour(std::size_t k) { return kCategories[k % kCategories.size()]; }
 
+Rgb8 class_colour(std::uint8_t code) {
+  // ASPRS LAS 1.4 R15 Table 17, in the colours CloudCompare, QGIS and PDAL users know.
+  static constexpr std::array<Rgb8, 19> kAsprs{{{150, 150, 150},  // 0 created, never classified
+                                                {200, 200, 200},  // 1 unclassified
+                                                {170, 110, 40},   // 2 ground
+                                                {140, 210, 90},   // 3 low vegetation
+                                                {60, 170, 60},    // 4 medium vegetation
+                                                {20, 110, 30},    // 5 high vegetation
+                                                {230, 120, 40},   // 6 building
+                                                {255, 60, 200},   // 7 low point (noise)
+                                                {255, 230, 120},  // 8 reserved (model key)
+                                                {60, 120, 230},   // 9 water
+                                                {120, 80, 60},    // 10 rail
+                                                {90, 90, 100},    // 11 road surface
+                                                {255, 255, 255},  // 12 reserved (overlap)
+                                                {250, 250, 60},   // 13 wire guard
+                                                {250, 200, 60},   // 14 wire conductor
+                                                {200, 60, 60},    // 15 transmission tower
+                                                {250, 150, 150},  // 16 wire connector
+                                                {150, 120, 200},  // 17 bridge deck
+                                                {255, 0, 255}}};  // 18 high noise
+  return code < kAsprs.size() ? kAsprs[code] : category_colour(code);
+}
+
+PointColours class_colours(const std::vector<std::uint8_t>& labels) {
+  PointColours out(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const Rgb8 c = class_colour(labels[i]);
+    out[i] = {c.r, c.g, c.b};
+  }
+  return out;
+}
+
 ValueRange robust_range(const Cloud& cloud, ColorMode mode) {
   // A strided sample of at most ~64k values is plenty for percentiles and keeps this linear.
   const std::size_t n = cloud.size();
@@ -84,9 +117,11 @@ ColorMode default_color_mode(const PointCloudFrame& frame) {
 }
 
 std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std::uint32_t>& order,
-                                       ColorMode mode, Rgb8 solid, const PointColours* colours) {
+                                       ColorMode mode, Rgb8 solid, const PointColours* recorded,
+                                       const PointColours* classes) {
   std::vector<std::uint8_t> rgb(order.size() * 3);
-  if (mode == ColorMode::kRgb) {
+  if (mode == ColorMode::kRgb || mode == ColorMode::kClass) {
+    const PointColours* colours = mode == ColorMode::kRgb ? recorded : classes;
     if (colours && colours->size() == cloud.size()) {
       for (std::size_t k = 0; k < order.size(); ++k) {
         const auto& c = (*colours)[order[k]];

@@ -18,6 +18,7 @@ enum class ColorMode {
   kScanTime,   // the per-point `time` field [s] (sweep time; scan time in a map cloud)
   kSubmap,     // categorical colour of the `ring` field (the submap index in a map cloud)
   kRgb,        // the colour each point was recorded with (PointCloudFrame::rgb)
+  kClass,      // the point's class (PointCloudFrame::labels; ASPRS colours for LAS codes)
 };
 
 // One 8-bit sRGB colour per point, as PointCloudFrame::rgb holds them.
@@ -37,13 +38,21 @@ ValueRange robust_range(const Cloud& cloud, ColorMode mode);
 // A distinct colour for category `k` (a repeating 10-colour qualitative palette).
 Rgb8 category_colour(std::size_t k);
 
+// The colour of class `code`: the ASPRS LAS classes 0-18 as point-cloud tools draw them
+// (ground brown, vegetation greens by height, building orange, water blue, noise magenta,
+// ...), other codes from category_colour().
+Rgb8 class_colour(std::uint8_t code);
+// One class_colour() per label (PointCloudFrame::labels), for kClass.
+PointColours class_colours(const std::vector<std::uint8_t>& labels);
+
 // Colours for the points of `cloud` listed in `order` (one RGB triple per entry, in that
 // order). kIntensity or kScanTime on a cloud whose values are all equal falls back to
-// kHeight, as a flat colour would hide the geometry; so does kRgb without `rgb` (one colour
-// per point of `cloud`).
+// kHeight, as a flat colour would hide the geometry; so does kRgb without `rgb` and kClass
+// without `classes` (each one colour per point of `cloud`).
 std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std::uint32_t>& order,
                                        ColorMode mode, Rgb8 solid,
-                                       const PointColours* rgb = nullptr);
+                                       const PointColours* rgb = nullptr,
+                                       const PointColours* classes = nullptr);
 
 // What a cloud is first shown in: its recorded colours, else intensity where the sensor
 // really had it (on most scans it shows more structure than height), else height.

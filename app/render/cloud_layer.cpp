@@ -57,15 +57,20 @@ vtkSmartPointer<vtkActor> point_actor(vtkPolyData* data) {
 }  // namespace
 
 CloudLayer::CloudLayer(std::shared_ptr<const Cloud> cloud, ColorMode mode, Rgb8 solid,
-                       float point_px, std::shared_ptr<const PointColours> rgb)
+                       float point_px, std::shared_ptr<const PointColours> rgb,
+                       std::shared_ptr<const PointColours> classes)
     : cloud_(cloud ? std::move(cloud) : std::make_shared<const Cloud>()),
       rgb_colours_(rgb && rgb->size() == cloud_->size() && !rgb->empty() ? std::move(rgb)
                                                                          : nullptr),
+      class_colours_(classes && classes->size() == cloud_->size() && !classes->empty()
+                         ? std::move(classes)
+                         : nullptr),
       order_(shuffled_order(cloud_->size())),
       mode_(mode),
       solid_(solid) {
   // A mode carried over from the layer this one replaces may need colours it lacks.
   if (mode == ColorMode::kRgb && !rgb_colours_) mode = ColorMode::kHeight;
+  if (mode == ColorMode::kClass && !class_colours_) mode = ColorMode::kHeight;
   const Cloud& c = *cloud_;
   count_ = c.size();
 
@@ -132,9 +137,10 @@ void CloudLayer::set_point_size(float px) {
 
 bool CloudLayer::set_color_mode(ColorMode mode) {
   if (mode == ColorMode::kRgb && !rgb_colours_) return false;
+  if (mode == ColorMode::kClass && !class_colours_) return false;
   mode_ = mode;
   const std::vector<std::uint8_t> colors =
-      cloud_colors(*cloud_, order_, mode, solid_, rgb_colours_.get());
+      cloud_colors(*cloud_, order_, mode, solid_, rgb_colours_.get(), class_colours_.get());
   std::copy(colors.begin(), colors.end(), rgb_->GetPointer(0));
   // The polydata hold views of these bytes, not rgb_ itself: mark each view modified so
   // that both mappers upload the new colours.

@@ -23,7 +23,8 @@ class CloudLayer : public Layer {
   // `cloud` points are drawn in their own frame as world coordinates [m]; `solid` is used
   // for ColorMode::kSolid only, `rgb` (one colour per point, or null) for kRgb.
   CloudLayer(std::shared_ptr<const Cloud> cloud, ColorMode mode, Rgb8 solid, float point_px,
-             std::shared_ptr<const PointColours> rgb = nullptr);
+             std::shared_ptr<const PointColours> rgb = nullptr,
+             std::shared_ptr<const PointColours> classes = nullptr);
 
   std::size_t point_count() const override { return count_; }
   void set_budget(std::size_t points) override;
@@ -31,9 +32,10 @@ class CloudLayer : public Layer {
   std::size_t drawn_points() const override;
   bool bounds(double out[6]) const override;
   void set_point_size(float px) override;
-  // kRgb on a layer without colours is refused (false, mode unchanged).
+  // kRgb (kClass) on a layer without colours (classes) is refused (false, mode unchanged).
   bool set_color_mode(ColorMode mode) override;
   bool has_rgb() const override { return rgb_colours_ != nullptr; }
+  bool has_classes() const override { return class_colours_ != nullptr; }
   std::optional<ColorMode> color_mode() const override { return mode_; }
 
  protected:
@@ -43,8 +45,9 @@ class CloudLayer : public Layer {
   bool uses_subset() const { return interactive_ && subset_ < count_; }
 
   std::shared_ptr<const Cloud> cloud_;  // kept for recolouring; shared with the products
-  std::shared_ptr<const PointColours> rgb_colours_;  // null, or one per point of cloud_
-  std::vector<std::uint32_t> order_;                 // cloud index of each drawn point (shuffled)
+  std::shared_ptr<const PointColours> rgb_colours_;    // null, or one per point of cloud_
+  std::shared_ptr<const PointColours> class_colours_;  // null, or one per point of cloud_
+  std::vector<std::uint32_t> order_;                   // cloud index of each drawn point (shuffled)
   ColorMode mode_;
   Rgb8 solid_;
   std::size_t count_ = 0;

@@ -52,6 +52,7 @@ class Layer {
   virtual std::optional<ColorMode> color_mode() const { return std::nullopt; }
   // Whether the layer has recorded per-point colours (ColorMode::kRgb can be chosen).
   virtual bool has_rgb() const { return false; }
+  virtual bool has_classes() const { return false; }
   // Whether reset_camera() should frame this layer (a huge default ROI box should not).
   virtual bool frames_camera() const { return true; }
   // Axis-aligned bounds [m] in the view's world frame: xmin xmax ymin ymax zmin zmax; false

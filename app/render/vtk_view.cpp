@@ -122,10 +122,10 @@ void VtkView::drop(std::unique_ptr<Layer> layer) {
 }
 
 void VtkView::set_cloud_layer(const std::string& id, std::shared_ptr<const agrimap::Cloud> cloud,
-                              ColorMode mode, QColor solid,
-                              std::shared_ptr<const PointColours> rgb) {
+                              ColorMode mode, QColor solid, std::shared_ptr<const PointColours> rgb,
+                              std::shared_ptr<const PointColours> classes) {
   add_layer(id, std::make_unique<CloudLayer>(std::move(cloud), mode, to_rgb8(solid), d_->point_px,
-                                             std::move(rgb)));
+                                             std::move(rgb), std::move(classes)));
 }
 
 void VtkView::set_cloud_layer(const std::string& id,
@@ -135,7 +135,12 @@ void VtkView::set_cloud_layer(const std::string& id,
   // Shares the frame's colours (aliasing pointer: the frame stays alive with them).
   std::shared_ptr<const PointColours> rgb;
   if (frame->has_rgb()) rgb = std::shared_ptr<const PointColours>(frame, &frame->rgb);
-  set_cloud_layer(id, frame->cloud, mode, QColor(230, 230, 230), std::move(rgb));
+  std::shared_ptr<const PointColours> classes;
+  if (frame->cloud && !frame->labels.empty() && frame->labels.size() == frame->cloud->size()) {
+    classes = std::make_shared<const PointColours>(class_colours(frame->labels));
+  }
+  set_cloud_layer(id, frame->cloud, mode, QColor(230, 230, 230), std::move(rgb),
+                  std::move(classes));
 }
 
 void VtkView::set_polyline_layer(const std::string& id, const std::vector<Eigen::Vector3d>& points,
@@ -157,6 +162,11 @@ void VtkView::set_layer_color_mode(const std::string& id, ColorMode mode) {
 std::optional<ColorMode> VtkView::layer_color_mode(const std::string& id) const {
   auto it = d_->layers.find(id);
   return it == d_->layers.end() ? std::nullopt : it->second->color_mode();
+}
+
+bool VtkView::layer_has_classes(const std::string& id) const {
+  auto it = d_->layers.find(id);
+  return it != d_->layers.end() && it->second->has_classes();
 }
 
 bool VtkView::layer_has_rgb(const std::string& id) const {

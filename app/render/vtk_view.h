@@ -40,11 +40,13 @@ class VtkView : public QOpenGLWidget {
 
   // Adds or replaces the cloud layer `id`. Points [m] are drawn in the cloud's own frame,
   // which the view treats as its world frame (z up). `solid` is the colour of kSolid.
-  // `rgb`: one recorded colour per point for kRgb, or null.
+  // `rgb`: one recorded colour per point for kRgb, or null; `classes` the same for kClass.
   void set_cloud_layer(const std::string& id, std::shared_ptr<const agrimap::Cloud> cloud,
                        ColorMode mode, QColor solid = QColor(230, 230, 230),
-                       std::shared_ptr<const PointColours> rgb = nullptr);
-  // The frame's cloud, with its recorded colours when it has them (PointCloudFrame::has_rgb).
+                       std::shared_ptr<const PointColours> rgb = nullptr,
+                       std::shared_ptr<const PointColours> classes = nullptr);
+  // The frame's cloud, with its recorded colours when it has them (PointCloudFrame::has_rgb)
+  // and its classes (one label per point) for kClass.
   void set_cloud_layer(const std::string& id, std::shared_ptr<const agrimap::PointCloudFrame> frame,
                        ColorMode mode);
   // Adds or replaces a polyline layer (e.g. a trajectory): `points` [m], joined in order.
@@ -57,6 +59,7 @@ class VtkView : public QOpenGLWidget {
   void set_layer_color_mode(const std::string& id, ColorMode mode);
   std::optional<ColorMode> layer_color_mode(const std::string& id) const;
   bool layer_has_rgb(const std::string& id) const;
+  bool layer_has_classes(const std::string& id) const;
   void set_layer_visible(const std::string& id, bool visible);
   bool layer_visible(const std::string& id) const;
   void remove_layer(const std::string& id);

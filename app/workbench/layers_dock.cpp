@@ -29,6 +29,11 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
   colour_->addItem(tr("Submap"), static_cast<int>(ColorMode::kSubmap));
   colour_->addItem(tr("Solid"), static_cast<int>(ColorMode::kSolid));
   colour_->addItem(tr("RGB"), static_cast<int>(ColorMode::kRgb));
+  colour_->addItem(tr("Class"), static_cast<int>(ColorMode::kClass));
+  colour_->setItemData(6,
+                       tr("The point's class (LAS classification in ASPRS colours: ground brown, "
+                          "vegetation green, ...; a recording's label field)"),
+                       Qt::ToolTipRole);
   colour_->setItemData(5, tr("The colour each point was recorded with (LAS, PCD or PLY colours)"),
                        Qt::ToolTipRole);
   colour_->setItemData(2, tr("Per-point time; in the map cloud, the time of the point's scan"),
@@ -108,8 +113,11 @@ void LayersDock::on_selection() {
   colour_label_->setText(item ? tr("Colour %1 by").arg(item->text()) : tr("Colour by"));
   // RGB only for a cloud that has recorded colours.
   const bool rgb = item && view_.layer_has_rgb(item->data(Qt::UserRole).toString().toStdString());
+  const bool classes =
+      item && view_.layer_has_classes(item->data(Qt::UserRole).toString().toStdString());
   if (auto* model = qobject_cast<QStandardItemModel*>(colour_->model())) {
     model->item(colour_->findData(static_cast<int>(ColorMode::kRgb)))->setEnabled(rgb);
+    model->item(colour_->findData(static_cast<int>(ColorMode::kClass)))->setEnabled(classes);
   }
   if (mode) colour_->setCurrentIndex(colour_->findData(static_cast<int>(*mode)));
 }

@@ -112,6 +112,29 @@ class FirstContactTest : public QObject {
     QCOMPARE(window_->layers_dock()->colour_label(), "Colour " + layer->text() + " by");
   }
 
+  void a_las_tile_can_be_coloured_by_its_classes() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
+    // Item 8: mvk-thin.las carries ASPRS classes (ground 2, ...): "Class" is offered and
+    // ground points are drawn brown.
+    open(shared_data_path("aerial/mvk-thin.las"));
+    render::VtkView& view = *window_->view();
+    QVERIFY(view.layer_has_classes("input"));
+    auto* colour = window_->layers_dock()->colour_box();
+    auto* model = qobject_cast<QStandardItemModel*>(colour->model());
+    const int row = colour->findData(static_cast<int>(render::ColorMode::kClass));
+    QVERIFY(model && row >= 0 && model->item(row)->isEnabled());
+    colour->setCurrentIndex(row);
+    emit colour->activated(row);
+    QVERIFY(view.layer_color_mode("input") == render::ColorMode::kClass);
+    view.reset_camera();
+    QVERIFY(wait_full_frame(view));
+    save_screenshot(window_->screenshot(), "view-las-classes.png");
+    // A cloud without classes (the demo PCD) does not offer it.
+    open(AGRIMAP_DEMO_CLOUD);
+    QVERIFY(!view.layer_has_classes("input"));
+    QVERIFY(!model->item(row)->isEnabled());
+  }
+
   void help_needs_no_display() {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
