@@ -153,9 +153,6 @@ int run_command(const RunOptions& opt) {
   const pipeline::RunOutcome outcome = session.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  std::error_code ec;
-  fs::create_directories(opt.out, ec);
-  if (ec) return print_error(opt.out + ": cannot create output folder (" + ec.message() + ")"), 1;
   const auto input_hash = pipeline::file_hash_text(input);  // one pass over the input, used twice
   const std::string input_xxh3 = input_hash.ok() ? *input_hash : "";
   std::map<std::string, std::string> hashes;

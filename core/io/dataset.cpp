@@ -19,13 +19,12 @@ void Dataset::note_invalid_ranges(pipeline::Context& ctx, const std::string& str
                                   std::size_t index, const pipeline::Product& product) {
   const auto* scan = product.get<LaserScan>();
   if (!scan) return;
+  std::lock_guard<std::mutex> lock(noted_mutex_);
+  if (noted_streams_.count(stream)) return;  // warned once: no per-scan work after that
   const auto nan = std::count_if(scan->ranges.begin(), scan->ranges.end(),
                                  [](float r) { return std::isnan(r); });
   if (nan == 0) return;
-  {
-    std::lock_guard<std::mutex> lock(noted_mutex_);
-    if (!noted_streams_.insert(stream).second) return;
-  }
+  noted_streams_.insert(stream);
   ctx.warn(path() + ": " + stream + " #" + std::to_string(index) + ": " + std::to_string(nan) +
            " of " + std::to_string(scan->ranges.size()) +
            " ranges are NaN (invalid readings, REP 117: the methods skip them); later scans on " +
