@@ -15,6 +15,11 @@ if(AGRIMAP_BUILD_GUI)
            ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.py ${PROJECT_SOURCE_DIR}
            $<TARGET_FILE:Qt6::lupdate>)
   set_tests_properties(translations PROPERTIES LABELS gui)
+  # translations/plugin_strings.cpp still matches what the plugins' tables say.
+  add_test(NAME plugin_strings COMMAND /usr/bin/python3
+           ${PROJECT_SOURCE_DIR}/scripts/plugin_strings.py $<TARGET_FILE:agrimap-cli>
+           ${PROJECT_SOURCE_DIR}/translations/plugin_strings.cpp --check)
+  set_tests_properties(plugin_strings PROPERTIES LABELS gui)
 endif()
 
 # `agrimap-cli run` with a project's map edits (core/edit).

@@ -1,5 +1,7 @@
 #include "render/cloud_colors.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -111,6 +113,56 @@ ValueRange robust_range(const Cloud& cloud, ColorMode mode) {
   return {at(0.02), at(0.98)};
 }
 
+Rgb8 ramp_colour(ColorMode mode, float t) {
+  return mode == ColorMode::kIntensity  ? lookup(kIntensityStops, t)
+         : mode == ColorMode::kScanTime ? lookup(kTimeStops, t)
+                                        : lookup(kHeightStops, t);
+}
+
+ResolvedMode resolve_mode(const Cloud& cloud, ColorMode mode, const PointColours* recorded,
+                          const PointColours* classes) {
+  const PointColours* colours = mode == ColorMode::kRgb     ? recorded
+                                : mode == ColorMode::kClass ? classes
+                                                            : nullptr;
+  if (mode == ColorMode::kRgb || mode == ColorMode::kClass) {
+    if (colours && colours->size() == cloud.size()) return {mode, {}};
+    mode = ColorMode::kHeight;
+  }
+  if (mode == ColorMode::kSolid || mode == ColorMode::kSubmap) return {mode, {}};
+  ValueRange range = robust_range(cloud, mode);
+  if (mode != ColorMode::kHeight && !(range.hi > range.lo)) {
+    mode = ColorMode::kHeight;
+    range = robust_range(cloud, mode);
+  }
+  return {mode, range};
+}
+
+const char* asprs_class_name(std::uint8_t code) {
+  // Source strings for the legend (translated there, context agrimap::render::VtkView).
+  static constexpr std::array<const char*, 19> kNames{{
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "never classified"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "unclassified"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "ground"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "low vegetation"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "medium vegetation"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "high vegetation"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "building"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "low point"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "reserved"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "water"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "rail"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "road surface"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "overlap"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "wire guard"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "wire conductor"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "transmission tower"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "wire connector"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "bridge deck"),
+      QT_TRANSLATE_NOOP("agrimap::render::VtkView", "high noise"),
+  }};
+  return code < kNames.size() ? kNames[code] : nullptr;
+}
+
 ColorMode default_color_mode(const PointCloudFrame& frame) {
   if (frame.has_rgb()) return ColorMode::kRgb;
   return frame.has_field("intensity") ? ColorMode::kIntensity : ColorMode::kHeight;
@@ -120,26 +172,18 @@ std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std
                                        ColorMode mode, Rgb8 solid, const PointColours* recorded,
                                        const PointColours* classes) {
   std::vector<std::uint8_t> rgb(order.size() * 3);
+  const ResolvedMode resolved = resolve_mode(cloud, mode, recorded, classes);
+  mode = resolved.mode;
   if (mode == ColorMode::kRgb || mode == ColorMode::kClass) {
-    const PointColours* colours = mode == ColorMode::kRgb ? recorded : classes;
-    if (colours && colours->size() == cloud.size()) {
-      for (std::size_t k = 0; k < order.size(); ++k) {
-        const auto& c = (*colours)[order[k]];
-        std::copy(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * k));
-      }
-      return rgb;
+    const PointColours& colours = mode == ColorMode::kRgb ? *recorded : *classes;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const auto& c = colours[order[k]];
+      std::copy(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * k));
     }
-    mode = ColorMode::kHeight;
+    return rgb;
   }
-  ValueRange range;
+  const ValueRange range = resolved.range;
   const bool ramp = mode != ColorMode::kSolid && mode != ColorMode::kSubmap;
-  if (ramp) {
-    range = robust_range(cloud, mode);
-    if (mode != ColorMode::kHeight && !(range.hi > range.lo)) {
-      mode = ColorMode::kHeight;
-      range = robust_range(cloud, mode);
-    }
-  }
   const float span = range.hi > range.lo ? range.hi - range.lo : 1.f;
   for (std::size_t k = 0; k < order.size(); ++k) {
     Rgb8 c = solid;
@@ -147,10 +191,7 @@ std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std
     if (mode == ColorMode::kSubmap) {
       c = category_colour(p.ring);
     } else if (ramp) {
-      const float t = (value_of(p, mode) - range.lo) / span;
-      c = mode == ColorMode::kIntensity  ? lookup(kIntensityStops, t)
-          : mode == ColorMode::kScanTime ? lookup(kTimeStops, t)
-                                         : lookup(kHeightStops, t);
+      c = ramp_colour(mode, (value_of(p, mode) - range.lo) / span);
     }
     rgb[3 * k] = c.r;
     rgb[3 * k + 1] = c.g;

@@ -54,6 +54,20 @@ std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std
                                        const PointColours* rgb = nullptr,
                                        const PointColours* classes = nullptr);
 
+// The mode cloud_colors() really draws `mode` in, and the value range its ramp spans
+// (empty for kSolid, kSubmap, kRgb and kClass): the fall-backs described above, shared
+// with the colour legend so that the two never disagree.
+struct ResolvedMode {
+  ColorMode mode;
+  ValueRange range;
+};
+ResolvedMode resolve_mode(const Cloud& cloud, ColorMode mode, const PointColours* rgb,
+                          const PointColours* classes);
+// The colour of `t` in [0, 1] on the ramp of kHeight, kIntensity or kScanTime.
+Rgb8 ramp_colour(ColorMode mode, float t);
+// The ASPRS name of LAS class `code` ("ground", "high vegetation"), nullptr above 18.
+const char* asprs_class_name(std::uint8_t code);
+
 // What a cloud is first shown in: its recorded colours, else intensity where the sensor
 // really had it (on most scans it shows more structure than height), else height.
 ColorMode default_color_mode(const PointCloudFrame& frame);

@@ -5,6 +5,8 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 
+#include <array>
+
 #include "render/point_budget.h"
 
 namespace agrimap::render {
@@ -139,6 +141,7 @@ bool CloudLayer::set_color_mode(ColorMode mode) {
   if (mode == ColorMode::kRgb && !rgb_colours_) return false;
   if (mode == ColorMode::kClass && !class_colours_) return false;
   mode_ = mode;
+  legend_.reset();
   const std::vector<std::uint8_t> colors =
       cloud_colors(*cloud_, order_, mode, solid_, rgb_colours_.get(), class_colours_.get());
   std::copy(colors.begin(), colors.end(), rgb_->GetPointer(0));
@@ -148,6 +151,34 @@ bool CloudLayer::set_color_mode(ColorMode mode) {
   if (full_) full_->GetPointData()->GetScalars()->Modified();
   if (subset_data_) subset_data_->GetPointData()->GetScalars()->Modified();
   return true;
+}
+
+std::optional<LegendSpec> CloudLayer::legend() const {
+  if (legend_) return legend_;
+  const ResolvedMode r = resolve_mode(*cloud_, mode_, rgb_colours_.get(), class_colours_.get());
+  if (r.mode == ColorMode::kSolid || r.mode == ColorMode::kRgb) return std::nullopt;
+  LegendSpec spec{r.mode, r.range, {}};
+  if (r.mode == ColorMode::kClass && source_ && source_->labels.size() == count_) {
+    std::array<bool, 256> seen{};
+    for (std::uint8_t code : source_->labels) seen[code] = true;
+    for (int c = 0; c < 256; ++c) {
+      if (seen[static_cast<std::size_t>(c)]) spec.classes.push_back(static_cast<std::uint8_t>(c));
+    }
+  }
+  legend_ = spec;
+  return legend_;
+}
+
+std::optional<std::size_t> CloudLayer::picked_index(vtkProp* prop, long long id) const {
+  if (prop != full_actor_.Get() && prop != subset_actor_.Get()) return std::nullopt;
+  if (id < 0 || static_cast<std::size_t>(id) >= count_) return std::nullopt;
+  return order_[static_cast<std::size_t>(id)];  // both actors draw a prefix of order_
+}
+
+void CloudLayer::pickable_props(std::vector<vtkProp*>& out) const {
+  if (!visible_ || count_ == 0) return;
+  out.push_back(full_actor_.Get());  // whichever of the two is shown answers
+  out.push_back(subset_actor_.Get());
 }
 
 void CloudLayer::apply_visibility() {

@@ -11,7 +11,10 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <memory>
+#include <optional>
+#include <vector>
 
+#include "model/cloud.h"
 #include "model/point_types.h"
 #include "render/cloud_colors.h"
 #include "render/layer.h"
@@ -37,6 +40,14 @@ class CloudLayer : public Layer {
   bool has_rgb() const override { return rgb_colours_ != nullptr; }
   bool has_classes() const override { return class_colours_ != nullptr; }
   std::optional<ColorMode> color_mode() const override { return mode_; }
+  std::optional<LegendSpec> legend() const override;
+  std::optional<std::size_t> picked_index(vtkProp* prop, long long id) const override;
+  void pickable_props(std::vector<vtkProp*>& out) const override;
+  // The frame the cloud came from, for the attributes of a picked point and the classes of
+  // the legend (null when the layer was made from a bare cloud).
+  void set_source(std::shared_ptr<const PointCloudFrame> frame) { source_ = std::move(frame); }
+  const std::shared_ptr<const PointCloudFrame>& source() const { return source_; }
+  const std::shared_ptr<const Cloud>& cloud() const { return cloud_; }
 
  protected:
   void apply_visibility() override;
@@ -44,7 +55,9 @@ class CloudLayer : public Layer {
  private:
   bool uses_subset() const { return interactive_ && subset_ < count_; }
 
-  std::shared_ptr<const Cloud> cloud_;  // kept for recolouring; shared with the products
+  std::shared_ptr<const PointCloudFrame> source_;
+  mutable std::optional<LegendSpec> legend_;  // cached for mode_
+  std::shared_ptr<const Cloud> cloud_;        // kept for recolouring; shared with the products
   std::shared_ptr<const PointColours> rgb_colours_;    // null, or one per point of cloud_
   std::shared_ptr<const PointColours> class_colours_;  // null, or one per point of cloud_
   std::vector<std::uint32_t> order_;                   // cloud index of each drawn point (shuffled)

@@ -80,6 +80,7 @@ void MapView::fit() {
   }
   if (box.isEmpty() || width() <= 0 || height() <= 0) return;
   fitted_ = true;
+  navigated_ = false;
   centre_ = box.center();
   scale_ = 0.95 * std::min(width() / box.width(), height() / box.height());
   update();
@@ -146,6 +147,7 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
   if (pan_from_) {
     const QPointF d = e->position() - QPointF(*pan_from_);
     centre_ -= QPointF(d.x() / scale_, -d.y() / scale_);
+    navigated_ = true;
     pan_from_ = e->position().toPoint();
     update();
     return;
@@ -180,6 +182,7 @@ void MapView::wheelEvent(QWheelEvent* e) {
   const QPointF anchor = to_map(e->position());
   const double factor = std::pow(1.0015, e->angleDelta().y());
   scale_ = std::clamp(scale_ * factor, 1e-3, 1e5);
+  navigated_ = true;
   // Keep the map point under the cursor where it was.
   const QPointF moved = to_map(e->position());
   centre_ += anchor - moved;
@@ -200,7 +203,9 @@ void MapView::leaveEvent(QEvent*) {
 }
 
 void MapView::resizeEvent(QResizeEvent*) {
-  if (!fitted_) fit();
+  // A map fitted while its tab was hidden was fitted to the wrong size: fit it again on the
+  // first real size, and on every resize until the user pans or zooms.
+  if (!fitted_ || !navigated_) fit();
 }
 
 }  // namespace agrimap::render

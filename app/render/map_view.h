@@ -81,9 +81,10 @@ class MapView : public QWidget {
   std::vector<QPointF> trajectory_;
   std::vector<QPolygonF> outlines_;
   MapTool* tool_ = nullptr;
-  QPointF centre_{0, 0};  // map point at the widget's centre [m]
-  double scale_ = 50.0;   // [px/m]
-  bool fitted_ = false;   // fit() ran once with something to fit
+  QPointF centre_{0, 0};    // map point at the widget's centre [m]
+  double scale_ = 50.0;     // [px/m]
+  bool fitted_ = false;     // fit() ran once with something to fit
+  bool navigated_ = false;  // the user panned or zoomed since the last fit()
   std::optional<QPoint> pan_from_;
   bool tool_drag_ = false;
   std::optional<QPointF> cursor_;

@@ -58,6 +58,7 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<I
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   d_->interactor->SetInteractorStyle(style);
   d_->bridge = std::make_unique<VtkEventBridge>(d_->interactor);
+  d_->decor = std::make_unique<ViewDecor>(d_->renderer, d_->interactor);
   roi_widget_ = std::make_unique<RoiWidget>(d_->interactor, d_->renderer,
                                             [this](const Roi& roi) { emit roi_edited(roi); });
   static const bool registered = [] {
@@ -108,6 +109,7 @@ void VtkView::add_layer(const std::string& id, std::unique_ptr<Layer> layer) {
   d_->layers[id] = std::move(layer);
   apply_budget();
   if (!d_->camera_framed) reset_camera();
+  update_decor();
   emit layers_changed();
   update();
 }
@@ -139,8 +141,10 @@ void VtkView::set_cloud_layer(const std::string& id,
   if (frame->cloud && !frame->labels.empty() && frame->labels.size() == frame->cloud->size()) {
     classes = std::make_shared<const PointColours>(class_colours(frame->labels));
   }
-  set_cloud_layer(id, frame->cloud, mode, QColor(230, 230, 230), std::move(rgb),
-                  std::move(classes));
+  auto layer = std::make_unique<CloudLayer>(frame->cloud, mode, to_rgb8(QColor(230, 230, 230)),
+                                            d_->point_px, std::move(rgb), std::move(classes));
+  layer->set_source(frame);
+  add_layer(id, std::move(layer));
 }
 
 void VtkView::set_polyline_layer(const std::string& id, const std::vector<Eigen::Vector3d>& points,
@@ -156,7 +160,9 @@ void VtkView::set_box_layer(const std::string& id, const agrimap::Roi& roi, QCol
 
 void VtkView::set_layer_color_mode(const std::string& id, ColorMode mode) {
   auto it = d_->layers.find(id);
-  if (it != d_->layers.end() && it->second->set_color_mode(mode)) update();
+  if (it == d_->layers.end() || !it->second->set_color_mode(mode)) return;
+  update_decor();
+  update();
 }
 
 std::optional<ColorMode> VtkView::layer_color_mode(const std::string& id) const {
@@ -179,6 +185,7 @@ void VtkView::set_layer_visible(const std::string& id, bool visible) {
   if (it == d_->layers.end() || it->second->visible() == visible) return;
   it->second->set_visible(visible);
   apply_budget();  // hidden layers give their share of the budget to the others
+  update_decor();
   emit layers_changed();
   update();
 }
@@ -195,6 +202,7 @@ void VtkView::remove_layer(const std::string& id) {
   d_->layers.erase(it);
   d_->order.erase(std::find(d_->order.begin(), d_->order.end(), id));
   apply_budget();
+  update_decor();
   emit layers_changed();
   update();
 }
@@ -215,25 +223,6 @@ bool VtkView::scene_bounds(double all[6]) const {
     any = true;
   }
   return any;
-}
-
-void VtkView::reset_camera() {
-  double all[6];
-  if (!scene_bounds(all)) return;
-  const double c[3] = {(all[0] + all[1]) / 2, (all[2] + all[3]) / 2, (all[4] + all[5]) / 2};
-  // Oblique view from the south (-y), 40 deg above the horizon, z up: the usual way to
-  // look at a field or a street scan.
-  const double elev = 40.0 * M_PI / 180.0;
-  vtkCamera* cam = d_->renderer->GetActiveCamera();
-  cam->SetFocalPoint(c);
-  cam->SetPosition(c[0], c[1] - std::cos(elev), c[2] + std::sin(elev));
-  cam->SetViewUp(0, 0, 1);
-  d_->renderer->ResetCamera(all);
-  // ResetCamera fits the bounding sphere; the box's projection is smaller, so move closer.
-  cam->Dolly(1.4);
-  d_->renderer->ResetCameraClippingRange(all);
-  d_->camera_framed = true;
-  update();
 }
 
 void VtkView::orbit_camera(double degrees) {
@@ -341,6 +330,8 @@ void VtkView::end_interaction() {
 bool VtkView::event(QEvent* e) {
   switch (e->type()) {
     case QEvent::MouseButtonPress:
+      press_px_ = static_cast<QMouseEvent*>(e)->position();
+      [[fallthrough]];
     case QEvent::MouseButtonDblClick:
       buttons_down_ = true;
       begin_interaction();
@@ -349,10 +340,18 @@ bool VtkView::event(QEvent* e) {
       begin_interaction();
       settle_timer_.start();
       break;
-    case QEvent::MouseButtonRelease:
-      buttons_down_ = static_cast<QMouseEvent*>(e)->buttons() != Qt::NoButton;
+    case QEvent::MouseButtonRelease: {
+      auto* m = static_cast<QMouseEvent*>(e);
+      buttons_down_ = m->buttons() != Qt::NoButton;
       if (!buttons_down_) settle_timer_.start();
+      if (m->button() == Qt::LeftButton && (m->position() - press_px_).manhattanLength() < 4) {
+        const QPointF at = m->position();
+        const Qt::KeyboardModifiers mods = m->modifiers();
+        // After VTK saw the release, so the camera style has finished with the button.
+        QTimer::singleShot(0, this, [this, at, mods] { emit clicked(at, mods); });
+      }
       break;
+    }
     default:
       break;
   }

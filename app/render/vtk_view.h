@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "model/cloud.h"
 #include "model/point_types.h"
 #include "model/roi.h"
 #include "render/cloud_colors.h"
@@ -65,14 +66,40 @@ class VtkView : public QOpenGLWidget {
   void remove_layer(const std::string& id);
   bool has_layer(const std::string& id) const;
   std::vector<std::string> layer_ids() const;  // in the order they were first added
-  // Frames all visible cloud and polyline layers, looking down at them obliquely, z up.
+  // Frames all visible cloud and polyline layers, looking down at them obliquely, z up;
+  // both the width and the height of the view fit (a wide aerial tile is not cut).
   void reset_camera();
+  // Looks straight down (x right, y up) at the whole scene.
+  void view_top_down();
   // Bounds [m] of the visible layers reset_camera() frames: xmin xmax ymin ymax zmin zmax;
   // false when there is none.
   bool scene_bounds(double out[6]) const;
   // Turns the camera about the focal point by `degrees` as a mouse drag would: the point
   // budget applies until settle_ms() after the last call (benchmarks, tests).
   void orbit_camera(double degrees);
+
+  // The ground grid under the scene (on by default) and its spacing [m] (0: none yet).
+  void set_ground_grid_visible(bool on);
+  bool ground_grid_visible() const;
+  double ground_grid_step() const;
+  // The colour legend follows layer `id` ("" : the last added visible cloud layer that is
+  // coloured by a value or a class). legend_text() is what it shows (empty: hidden).
+  void set_legend_layer(const std::string& id);
+  std::string legend_text() const;
+
+  // The point of a visible cloud layer under `widget_px` (within a few pixels), nearest the
+  // eye: the layer, its index in the layer's cloud and the frame it came from (when the
+  // layer was set from a frame).
+  struct PointPick {
+    std::string layer;
+    std::size_t index = 0;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  // [m] in the view's world frame
+    std::shared_ptr<const agrimap::Cloud> cloud;
+    std::shared_ptr<const agrimap::PointCloudFrame> frame;  // may be null
+  };
+  std::optional<PointPick> pick_point(QPointF widget_px);
+  // Where world point `p` [m] is on the widget [px], nullopt behind the eye.
+  std::optional<QPointF> world_to_widget(const Eigen::Vector3d& p) const;
 
   // The ROI as a box whose faces can be dragged; shown clipped to `limits` [m] (xmin xmax
   // ymin ymax zmin zmax). After each drag roi_edited() gives the ROI with the moved faces.
@@ -112,6 +139,8 @@ class VtkView : public QOpenGLWidget {
   void layers_changed();
   // The user dragged a face of the ROI box.
   void roi_edited(agrimap::Roi roi);
+  // A left click that did not move the camera (press and release within a few pixels).
+  void clicked(QPointF widget_px, Qt::KeyboardModifiers modifiers);
 
  protected:
   void initializeGL() override;
@@ -131,6 +160,7 @@ class VtkView : public QOpenGLWidget {
   void add_layer(const std::string& id, std::unique_ptr<Layer> layer);
   void release_graphics();
   void drop(std::unique_ptr<Layer> layer);  // detaches and frees it under our context
+  void update_decor();  // the grid grows with the scene, the legend follows its layer
 
   std::unique_ptr<Impl> d_;
   std::unique_ptr<RoiWidget> roi_widget_;
@@ -146,6 +176,7 @@ class VtkView : public QOpenGLWidget {
   bool last_frame_full_ = true;
   bool frame_pending_ = false;  // paintGL ran; frameSwapped will report its time
   QElapsedTimer frame_clock_;
+  QPointF press_px_;  // where the left button went down (click detection)
   QTimer settle_timer_;
   QColor background_{24, 26, 31};
 };

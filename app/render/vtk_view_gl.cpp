@@ -30,6 +30,7 @@ void VtkView::initializeGL() {
   w->OpenGLInitContext();
   d_->interactor->Initialize();
   d_->gl_ready = true;
+  d_->decor->enable_axes();
   // A reparented widget gets a new context: free VTK's resources with the old one.
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VtkView::release_graphics,
           Qt::UniqueConnection);

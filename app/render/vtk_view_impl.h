@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "render/layer.h"
+#include "render/view_decor.h"
 #include "render/vtk_event_bridge.h"
 #include "render/vtk_view.h"
 
@@ -24,10 +25,12 @@ struct VtkView::Impl {
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor;
   std::unique_ptr<VtkEventBridge> bridge;
   std::map<std::string, std::unique_ptr<Layer>> layers;
-  std::vector<std::string> order;  // ids in the order they were first added
-  bool camera_framed = false;      // reset_camera() ran once with something to frame
-  bool gl_ready = false;           // initializeGL ran and the context is alive
-  float point_px = 2.f;            // [device px] point size of cloud layers
+  std::vector<std::string> order;    // ids in the order they were first added
+  bool camera_framed = false;        // reset_camera() ran once with something to frame
+  bool gl_ready = false;             // initializeGL ran and the context is alive
+  float point_px = 2.f;              // [device px] point size of cloud layers
+  std::unique_ptr<ViewDecor> decor;  // ground grid, axes, legend
+  std::string legend_layer;          // the layer whose legend is shown ("" : automatic)
 };
 
 }  // namespace agrimap::render

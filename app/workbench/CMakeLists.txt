@@ -26,7 +26,8 @@ add_library(agrimap_workbench STATIC
   status_panel.cpp
   step_list.cpp
   timeline.cpp
-  view_controller.cpp)
+  view_controller.cpp
+  view_panel.cpp)
 set_target_properties(agrimap_workbench PROPERTIES AUTOMOC ON)
 target_include_directories(agrimap_workbench PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(agrimap_workbench PUBLIC agrimap_render agrimap_core Qt6::Widgets)
@@ -48,6 +49,8 @@ set(AGRIMAP_TS_FILES
 file(GLOB_RECURSE AGRIMAP_TR_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/app/workbench/*.cpp ${PROJECT_SOURCE_DIR}/app/workbench/*.h
   ${PROJECT_SOURCE_DIR}/app/render/*.cpp ${PROJECT_SOURCE_DIR}/app/render/*.h)
+# The plugins' labels and help, copied from their tables by scripts/plugin_strings.py.
+list(APPEND AGRIMAP_TR_SOURCES ${PROJECT_SOURCE_DIR}/translations/plugin_strings.cpp)
 qt_add_translations(agrimap
   TS_FILES ${AGRIMAP_TS_FILES}
   SOURCES ${AGRIMAP_TR_SOURCES}

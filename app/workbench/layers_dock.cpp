@@ -64,8 +64,9 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
   connect(list_, &QListWidget::currentItemChanged, this, &LayersDock::on_selection);
   connect(colour_, &QComboBox::activated, this, [this] {
     if (QListWidgetItem* item = list_->currentItem()) {
-      view_.set_layer_color_mode(item->data(Qt::UserRole).toString().toStdString(),
-                                 static_cast<ColorMode>(colour_->currentData().toInt()));
+      const std::string id = item->data(Qt::UserRole).toString().toStdString();
+      view_.set_layer_color_mode(id, static_cast<ColorMode>(colour_->currentData().toInt()));
+      view_.set_legend_layer(id);  // the legend explains the colours just chosen
     }
   });
   connect(roi_edit_, &QCheckBox::toggled, this, &LayersDock::roi_editing_toggled);

@@ -1,4 +1,5 @@
 #include "workbench/main_window.h"
+#include "workbench/plugin_text.h"
 
 #include <QAction>
 #include <QApplication>
@@ -28,6 +29,7 @@
 #include "workbench/status_panel.h"
 #include "workbench/timeline.h"
 #include "workbench/view_controller.h"
+#include "workbench/view_panel.h"
 
 namespace agrimap::workbench {
 
@@ -39,7 +41,8 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
   map_editor_ = new MapEditor;
   tabs_ = new QTabWidget;
   tabs_->setObjectName("views");
-  tabs_->addTab(view_, tr("3D"));
+  view_panel_ = new ViewPanel(view_);
+  tabs_->addTab(view_panel_, tr("3D"));
   tabs_->addTab(map_editor_, tr("Map"));
   setCentralWidget(tabs_);
   products_ = std::make_unique<ProductLayers>(*view_);
@@ -122,11 +125,11 @@ void MainWindow::build_menus() {
     for (const auto& def : entry.pipelines) {
       if (!def->inputs.empty()) continue;
       const std::string id = def->id;
-      QAction* a = simulate->addAction(QString::fromStdString(def->label), this, [this, id] {
+      QAction* a = simulate->addAction(plugin_text(def->label), this, [this, id] {
         pipeline_dock_->select_pipeline(id);
         pipeline_dock_->raise();
       });
-      a->setToolTip(QString::fromStdString(def->description));
+      a->setToolTip(plugin_text(def->description));
     }
   }
   simulate->setEnabled(!simulate->isEmpty());

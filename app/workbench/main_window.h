@@ -27,6 +27,7 @@ class LayersDock;
 class LogDock;
 class MapEditor;
 class PipelineDock;
+class ViewPanel;
 class ProjectController;
 class StatusPanel;
 class ProductLayers;
@@ -55,6 +56,7 @@ class MainWindow : public QMainWindow {
   QImage screenshot();
 
   render::VtkView* view() const { return view_; }
+  ViewPanel* view_panel() const { return view_panel_; }
   PipelineDock* pipeline_dock() const { return pipeline_dock_; }
   DatasetDock* dataset_dock() const { return dataset_dock_; }
   LayersDock* layers_dock() const { return layers_dock_; }
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<SessionWorker> worker_;
   std::shared_ptr<io::Dataset> dataset_;
   render::VtkView* view_;
+  ViewPanel* view_panel_;  // the 3D tab: view_ with its tool bar
   std::unique_ptr<ProductLayers> products_;
   DatasetDock* dataset_dock_;
   PipelineDock* pipeline_dock_;

@@ -1,4 +1,5 @@
 #include "workbench/param_panel.h"
+#include "workbench/plugin_text.h"
 
 #include <QCoreApplication>
 #include <QFormLayout>
@@ -19,7 +20,7 @@ QLabel* message_label() {
 }
 
 QString tooltip(const pipeline::ParamSpec& spec) {
-  QString tip = QString::fromStdString(spec.help);
+  QString tip = plugin_text(spec.help);
   if (!spec.unit.empty()) {
     tip += "\n" + ParamPanel::tr("Unit: %1").arg(QString::fromStdString(spec.unit));
   }
@@ -62,7 +63,7 @@ void ParamPanel::build(const pipeline::PipelineDef* def) {
     column->addWidget(row.editor);
     column->addWidget(row.message);
     // Labels come from the plugin; a translation can be supplied under the "params" context.
-    auto* label = new QLabel(QCoreApplication::translate("params", spec.label.c_str()));
+    auto* label = new QLabel(plugin_text(spec.label));
     row.tooltip = tooltip(spec);
     label->setToolTip(row.tooltip);
     row.editor->setToolTip(row.tooltip);

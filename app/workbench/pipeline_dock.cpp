@@ -1,4 +1,5 @@
 #include "workbench/pipeline_dock.h"
+#include "workbench/plugin_text.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -37,13 +38,13 @@ PipelineDock::PipelineDock(const pipeline::PluginRegistry& registry, SessionWork
       if (def->inputs.empty()) {
         simulators.push_back(def);
       } else {
-        choice_->addItem(q(def->label), q(def->id));
+        choice_->addItem(plugin_text(def->label), q(def->id));
       }
     }
   }
   if (!simulators.empty() && choice_->count() > 0) choice_->insertSeparator(choice_->count());
   for (const auto& def : simulators) {
-    choice_->addItem(tr("%1 (simulator)").arg(q(def->label)), q(def->id));
+    choice_->addItem(tr("%1 (simulator)").arg(plugin_text(def->label)), q(def->id));
   }
   preset_ = new QComboBox;
   preset_->setObjectName("preset");
@@ -131,7 +132,7 @@ bool PipelineDock::offer_runnable() {
     const run::PipelineFit fit = run::pipeline_fit(*def, *dataset_);
     if (QStandardItem* item = model ? model->item(i) : nullptr) {
       item->setEnabled(fit.runnable || def->inputs.empty());  // simulators stay choosable
-      item->setToolTip(fit.runnable ? q(def->description) : q(fit.reason));
+      item->setToolTip(fit.runnable ? plugin_text(def->description) : q(fit.reason));
     }
   }
   // A chosen pipeline (by the user, a project or --pipeline) stands while it can run.
@@ -196,7 +197,8 @@ void PipelineDock::on_pipeline_chosen() {
   def_ = registry_.find_pipeline(choice_->currentData().toString().toStdString());
   values_ = def_ ? def_->defaults() : pipeline::ParamValues{};
   streams_.clear();  // stream choices name another pipeline's inputs
-  description_->setText(def_ ? q(def_->description) : tr("No pipeline plugins were found."));
+  description_->setText(def_ ? plugin_text(def_->description)
+                             : tr("No pipeline plugins were found."));
   panel_->build(def_.get());
   fill_presets();
   steps_->set_pipeline(def_.get());
@@ -209,7 +211,9 @@ void PipelineDock::fill_presets() {
   if (def_) {
     for (const auto* p : registry_.presets(def_->id)) {
       preset_->addItem(p->user ? tr("%1 (yours)").arg(q(p->name)) : q(p->name), q(p->name));
-      preset_->setItemData(preset_->count() - 1, q(p->description), Qt::ToolTipRole);
+      preset_->setItemData(preset_->count() - 1,
+                           p->user ? q(p->description) : plugin_text(p->description),
+                           Qt::ToolTipRole);
     }
   }
   preset_->setEnabled(preset_->count() > 1);

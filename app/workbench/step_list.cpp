@@ -1,4 +1,5 @@
 #include "workbench/step_list.h"
+#include "workbench/plugin_text.h"
 
 #include <QHeaderView>
 
@@ -19,7 +20,8 @@ void StepList::set_pipeline(const pipeline::PipelineDef* def) {
   if (!def) return;
   for (const auto& step : def->steps) {
     auto* item = new QTreeWidgetItem(this);
-    item->setText(0, QString::fromStdString(step.label.empty() ? step.id : step.label));
+    item->setText(0,
+                  step.label.empty() ? QString::fromStdString(step.id) : plugin_text(step.label));
     item->setToolTip(0,
                      QString::fromStdString(step.id + (step.help.empty() ? "" : ": ") + step.help));
     item->setData(0, Qt::UserRole, QString::fromStdString(step.id));

@@ -230,7 +230,11 @@ void ViewController::show_roi() {
   const auto& values = p_.pipeline.values();
   const auto it = key ? values.find(*key) : values.end();
   const Roi* roi = it != values.end() ? std::get_if<Roi>(&it->second) : nullptr;
-  if (!roi) {
+  // A pipeline whose crop is switchable (cloud_preprocess's `crop_enabled`) and off crops
+  // nothing: its box would only be stray lines around the data.
+  const auto crop = values.find("crop_enabled");
+  const bool* crop_on = crop != values.end() ? std::get_if<bool>(&crop->second) : nullptr;
+  if (!roi || (crop_on && !*crop_on && !roi_editing_)) {
     p_.view.remove_layer("roi");
     p_.view.hide_roi_widget();
     return;

@@ -15,6 +15,7 @@
 #include "gui_test_classes.h"
 #include "gui_test_util.h"
 #include "render/vtk_view.h"
+#include "window_fixture.h"
 #include "workbench/layers_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/pipeline_dock.h"
@@ -43,10 +44,7 @@ class FirstContactTest : public QObject {
         !registry_.find_pipeline("cloud_preprocess") || !registry_.find_pipeline("agrisim_uav")) {
       QFAIL("the afpcp_slam, cloud_preprocess and agrisim plugins were not found");
     }
-    window_ = std::make_unique<workbench::MainWindow>(registry_);
-    window_->set_error_dialogs(false);
-    window_->resize(1400, 900);
-    window_->show();
+    window_ = make_window(registry_);
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
   void cleanupTestCase() { window_.reset(); }
@@ -103,7 +101,9 @@ class FirstContactTest : public QObject {
     // layer the user sees and names it.
     QSignalSpy stopped(window_->worker(), &workbench::SessionWorker::stopped);
     window_->pipeline_dock()->run();
-    QVERIFY(stopped.wait(120000));
+    // The spy's connection is direct: a run that ends before wait() starts is counted
+    // already, and wait() would wait for a second one.
+    QTRY_VERIFY_WITH_TIMEOUT(!stopped.isEmpty(), 120000);
     while (window_->worker()->busy()) QTest::qWait(20);
     QListWidgetItem* layer = window_->layers_dock()->list()->currentItem();
     QVERIFY(layer);

@@ -12,5 +12,6 @@ std::unique_ptr<QObject> make_viewing_test();    // viewing_test.cpp: timeline, 
 std::unique_ptr<QObject> make_preset_test();     // preset_test.cpp: presets in the Pipeline dock
 std::unique_ptr<QObject> make_inspector_images_test();  // inspector_images_test.cpp
 std::unique_ptr<QObject> make_first_contact_test();     // first_contact_test.cpp
+std::unique_ptr<QObject> make_view_basics_test();       // view_basics_test.cpp
 
 }  // namespace agrimap::gui_test

@@ -264,13 +264,14 @@ class ViewingTest : public QObject {
     QCOMPARE(pipeline::state_name(wait_stopped([this] { window_->pipeline_dock()->run(); }).state),
              pipeline::state_name(pipeline::RunState::kDone));
     render::VtkView& view = *window_->view();
-    QVERIFY(view.has_layer("roi"));
+    QVERIFY(!view.has_layer("roi"));  // the crop is off by default: no stray box
     workbench::PipelineDock& dock = *window_->pipeline_dock();
     const auto key = window_->viewing()->roi_key();
     QVERIFY(key);
     // A box inside the demo cloud, so that every face can be seen and grabbed.
-    QVERIFY(dock.apply_overrides({"roi=1,-1,0.05,3,1,1.2,0.2,15"}).empty());
+    QVERIFY(dock.apply_overrides({"crop_enabled=true", "roi=1,-1,0.05,3,1,1.2,0.2,15"}).empty());
     while (window_->worker()->busy()) QTest::qWait(20);
+    QVERIFY(view.has_layer("roi"));
     const Roi before = std::get<Roi>(dock.values().at(*key));
     window_->layers_dock()->roi_editing_box()->setChecked(true);
     QVERIFY(view.roi_widget_visible());

@@ -22,6 +22,7 @@
 #include "model/cloud.h"
 #include "render/vtk_view.h"
 #include "test_pipeline.h"
+#include "window_fixture.h"
 #include "workbench/dataset_dock.h"
 #include "workbench/inspector_dock.h"
 #include "workbench/layers_dock.h"
@@ -44,10 +45,7 @@ class WorkbenchTest : public QObject {
   void initTestCase() { add_test_plugin(registry_); }
 
   void init() {
-    window_ = std::make_unique<MainWindow>(registry_);
-    window_->set_error_dialogs(false);
-    window_->resize(1400, 900);
-    window_->show();
+    window_ = make_window(registry_);
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
   void cleanup() { window_.reset(); }
