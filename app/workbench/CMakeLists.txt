@@ -35,16 +35,19 @@ agrimap_set_warnings(agrimap_workbench)
 add_executable(agrimap main.cpp)
 target_link_libraries(agrimap PRIVATE agrimap_workbench)
 target_compile_definitions(agrimap PRIVATE AGRIMAP_VERSION="${PROJECT_VERSION}")
-set_target_properties(agrimap PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(agrimap PROPERTIES INSTALL_RPATH "$ORIGIN/../${AGRIMAP_LIB_INSTALL_DIR}")
 agrimap_set_warnings(agrimap)
 install(TARGETS agrimap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Translations: lupdate reads only app/ (by default it follows every include into PCL, Eigen
-# and Boost and runs for minutes). The .qm files are embedded under :/i18n.
+# and Boost and runs for minutes). The .qm files go to build/share/agrimap/translations, where
+# main.cpp looks for them relative to the executable, and are installed to the same place.
 set(AGRIMAP_TS_FILES
   ${PROJECT_SOURCE_DIR}/translations/agrimap_en.ts
   ${PROJECT_SOURCE_DIR}/translations/agrimap_zh_CN.ts
   ${PROJECT_SOURCE_DIR}/translations/agrimap_de.ts)
+set_source_files_properties(${AGRIMAP_TS_FILES} PROPERTIES
+  OUTPUT_LOCATION ${PROJECT_BINARY_DIR}/share/agrimap/translations)
 file(GLOB_RECURSE AGRIMAP_TR_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/app/workbench/*.cpp ${PROJECT_SOURCE_DIR}/app/workbench/*.h
   ${PROJECT_SOURCE_DIR}/app/render/*.cpp ${PROJECT_SOURCE_DIR}/app/render/*.h)
@@ -52,4 +55,6 @@ qt_add_translations(agrimap
   TS_FILES ${AGRIMAP_TS_FILES}
   SOURCES ${AGRIMAP_TR_SOURCES}
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/app
-  LUPDATE_OPTIONS -no-obsolete -locations none)
+  LUPDATE_OPTIONS -no-obsolete -locations none
+  QM_FILES_OUTPUT_VARIABLE AGRIMAP_QM_FILES)
+install(FILES ${AGRIMAP_QM_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/agrimap/translations)

@@ -94,9 +94,19 @@ Expected<CommandLine> parse_command_line(const QStringList& arguments) {
   if (!c.lang.isEmpty() && !supported_languages().contains(c.lang)) {
     return Error{"--lang: unknown language '" + c.lang.toStdString() + "' (use en, zh_CN or de)"};
   }
-  if (!p.positionalArguments().isEmpty()) {
-    return Error{"unexpected argument '" + p.positionalArguments().first().toStdString() +
-                 "' (use --open FILE)"};
+  // One bare FILE (what the desktop entry passes on a double-click): a *.agrimap.json is a
+  // project, anything else is opened.
+  const QStringList bare = p.positionalArguments();
+  if (bare.size() > 1 || (bare.size() == 1 && (!c.project.isEmpty() || !c.open.isEmpty()))) {
+    return Error{"unexpected argument '" + bare.back().toStdString() + "' (use --open FILE)"};
+  }
+  if (bare.size() == 1 && bare.front().endsWith(".agrimap.json")) {
+    if (p.isSet(pipeline)) {
+      return Error{"a project names the input and pipeline: give no --pipeline with it"};
+    }
+    c.project = bare.front();
+  } else if (bare.size() == 1) {
+    c.open = bare.front();
   }
   if (c.run && c.open.isEmpty() && c.project.isEmpty()) {
     return Error{"--run needs --open FILE or --project FILE"};

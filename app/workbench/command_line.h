@@ -1,8 +1,10 @@
 // The workbench's command line:
-//   agrimap [--project FILE.json] [--open FILE] [--pipeline ID] [--preset NAME]
+//   agrimap [FILE] [--project FILE.json] [--open FILE] [--pipeline ID] [--preset NAME]
 //           [--set key=value ...] [--run]
 //   [--screenshot PNG] [--frame N] [--tab 3d|map]
 //           [--lang en|zh_CN|de]
+// A bare FILE is a project when it ends in .agrimap.json (the desktop entry passes it), else
+// --open.
 #pragma once
 
 #include <QStringList>

@@ -1,6 +1,7 @@
 // agrimap: the Qt6 workbench. See command_line.h for the options.
 #include <QApplication>
 #include <QCoreApplication>
+#include <QDir>
 #include <QLibraryInfo>
 #include <QTimer>
 #include <QTranslator>
@@ -15,12 +16,20 @@
 
 namespace {
 
-// Our strings from the embedded .qm files, Qt's own (dialog buttons) from Qt's folder.
+// Our strings from the .qm files beside the executable (<exe>/../share/agrimap/translations:
+// build/ and /usr alike), Qt's own (dialog buttons) from Qt's folder.
 void install_translations(QApplication& app, const QString& lang) {
   const QLocale locale = lang.isEmpty() ? QLocale::system() : QLocale(lang);
   QLocale::setDefault(locale);
+  const QString ours_dir =
+      QDir(QCoreApplication::applicationDirPath()).filePath("../share/agrimap/translations");
   auto* ours = new QTranslator(&app);
-  if (ours->load(locale, "agrimap", "_", ":/i18n")) app.installTranslator(ours);
+  if (ours->load(locale, "agrimap", "_", QDir::cleanPath(ours_dir))) {
+    app.installTranslator(ours);
+  } else if (locale.language() != QLocale::English && locale.language() != QLocale::C) {
+    std::fprintf(stderr, "agrimap: warning: no %s translation in %s\n", qPrintable(locale.name()),
+                 qPrintable(QDir::cleanPath(ours_dir)));
+  }
   auto* qt = new QTranslator(&app);
   if (qt->load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
     app.installTranslator(qt);

@@ -132,11 +132,27 @@ std::vector<std::string> PluginRegistry::pipeline_ids() const {
 }
 
 std::string default_plugin_dir() {
-  if (const char* env = std::getenv("AGRIMAP_PLUGIN_PATH"); env && *env) return env;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return "lib/agrimap/plugins";
+  if (ec || !exe.is_absolute()) return {};
   return (exe.parent_path().parent_path() / "lib" / "agrimap" / "plugins").string();
+}
+
+PluginPath plugin_path_dirs(const std::string& list) {
+  PluginPath out;
+  std::size_t begin = 0;
+  while (begin <= list.size()) {
+    std::size_t end = list.find(':', begin);
+    if (end == std::string::npos) end = list.size();
+    const std::string entry = list.substr(begin, end - begin);
+    if (fs::path(entry).is_absolute()) {
+      out.dirs.push_back(entry);
+    } else if (!list.empty()) {
+      out.rejected.push_back(entry);
+    }
+    begin = end + 1;
+  }
+  return out;
 }
 
 }  // namespace agrimap::pipeline

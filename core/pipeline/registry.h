@@ -32,8 +32,9 @@ class PluginRegistry {
   // missing folder is no failure. A preset that does not parse, or whose name its pipeline
   // already has, is a failure with its path and reason. Returns the number loaded.
   std::size_t load_presets(const std::string& dir, bool user);
-  // What the programs load: the plugins (and their presets) of default_plugin_dir(), then the
-  // user's presets (user_preset_dir()).
+  // What the programs load: the plugins (and their presets) of default_plugin_dir(), then those
+  // of each folder in $AGRIMAP_PLUGIN_PATH (plugin_path_dirs()), then the user's presets
+  // (user_preset_dir()). A relative entry of the path is a failure, never loaded.
   void load_installed();
   // Loads one plugin file; false (and a recorded failure) when it cannot be used.
   bool load_file(const std::string& path);
@@ -61,7 +62,17 @@ class PluginRegistry {
   std::vector<void*> handles_;  // dlopen handles, closed after the objects are destroyed
 };
 
-// The directory agrimap looks in: $AGRIMAP_PLUGIN_PATH if set, else <exe>/../lib/agrimap/plugins.
+// The shipped plugins: <exe>/../lib/agrimap/plugins, found from the running executable
+// (/proc/self/exe), so the build tree (build/bin) and an installed tree (/usr/bin) both work.
+// Never relative to the working directory: empty when the executable cannot be located.
 std::string default_plugin_dir();
+
+// The folders of a PATH-style list (':'-separated, as $AGRIMAP_PLUGIN_PATH): absolute ones in
+// order; relative or empty entries (which would name the working directory) go to `rejected`.
+struct PluginPath {
+  std::vector<std::string> dirs;
+  std::vector<std::string> rejected;
+};
+PluginPath plugin_path_dirs(const std::string& list);
 
 }  // namespace agrimap::pipeline

@@ -1,5 +1,6 @@
 // The registry's presets: shipped ones from the plugin folder, the user's from their folder.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
 #include "pipeline/registry.h"
@@ -37,7 +38,21 @@ std::size_t PluginRegistry::load_presets(const std::string& dir, bool user) {
 }
 
 void PluginRegistry::load_installed() {
-  load_directory(default_plugin_dir());
+  const std::string shipped = default_plugin_dir();
+  if (shipped.empty()) {
+    failures_.push_back(
+        {"/proc/self/exe", "cannot locate the agrimap executable, so not its plugin folder"});
+  } else {
+    load_directory(shipped);
+  }
+  const char* env = std::getenv("AGRIMAP_PLUGIN_PATH");
+  const PluginPath path = plugin_path_dirs(env ? env : "");
+  for (const auto& dir : path.dirs) load_directory(dir);
+  for (const auto& entry : path.rejected) {
+    failures_.push_back({entry.empty() ? "(empty entry)" : entry,
+                         "AGRIMAP_PLUGIN_PATH entries must be absolute folders: agrimap never "
+                         "loads plugins from the working directory"});
+  }
   load_presets(user_preset_dir(), true);
 }
 

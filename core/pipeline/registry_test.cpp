@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace agrimap::pipeline {
 namespace {
@@ -50,6 +53,44 @@ TEST(Registry, MissingDirectoryIsAFailureNotACrash) {
   EXPECT_EQ(registry.load_directory("/nonexistent/agrimap/plugins"), 0u);
   ASSERT_EQ(registry.failures().size(), 1u);
   EXPECT_EQ(registry.failures()[0].reason, "plugin directory does not exist");
+}
+
+TEST(Registry, ShippedPluginsAreFoundBesideTheExecutableNotTheWorkingDirectory) {
+  // The test runs from build/tests/: its plugin folder is build/lib/agrimap/plugins.
+  const fs::path exe = fs::read_symlink("/proc/self/exe");
+  EXPECT_EQ(default_plugin_dir(),
+            (exe.parent_path().parent_path() / "lib" / "agrimap" / "plugins").string());
+  const fs::path cwd = fs::current_path();
+  fs::current_path("/");
+  EXPECT_EQ(default_plugin_dir(),
+            (exe.parent_path().parent_path() / "lib" / "agrimap" / "plugins").string());
+  fs::current_path(cwd);
+}
+
+TEST(Registry, PluginPathKeepsAbsoluteFoldersAndRejectsWorkingDirectoryEntries) {
+  const PluginPath p = plugin_path_dirs("/opt/a::plugins:/home/u/.agrimap/plugins:./x");
+  EXPECT_EQ(p.dirs, (std::vector<std::string>{"/opt/a", "/home/u/.agrimap/plugins"}));
+  EXPECT_EQ(p.rejected, (std::vector<std::string>{"", "plugins", "./x"}));
+  EXPECT_TRUE(plugin_path_dirs("").dirs.empty());
+  EXPECT_TRUE(plugin_path_dirs("").rejected.empty());
+  EXPECT_EQ(plugin_path_dirs("/a:").rejected, (std::vector<std::string>{""}));
+}
+
+TEST(Registry, RelativePluginPathEntryIsAFailureWithItsReason) {
+  const fs::path dir = fs::temp_directory_path() / ("agrimap_ppath_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path built = fs::path(AGRIMAP_BINARY_DIR) / "tests" / "plugins";
+  fs::copy_file(built / "test_good.so", dir / "good.so", fs::copy_options::overwrite_existing);
+  setenv("AGRIMAP_PLUGIN_PATH", (dir.string() + ":lib").c_str(), 1);
+  PluginRegistry registry;
+  registry.load_installed();
+  unsetenv("AGRIMAP_PLUGIN_PATH");
+  EXPECT_NE(registry.find_pipeline("test_good_pipeline"), nullptr);  // added to the shipped ones
+  ASSERT_FALSE(registry.failures().empty());
+  EXPECT_EQ(registry.failures().back().path, "lib");
+  EXPECT_NE(registry.failures().back().reason.find("never loads plugins from the working"),
+            std::string::npos);
+  fs::remove_all(dir);
 }
 
 }  // namespace
