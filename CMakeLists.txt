@@ -25,7 +25,12 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(AGRIMAP_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/agrimap/plugins)
 include(GNUInstallDirs)
-set(AGRIMAP_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/agrimap/plugins)
+# Installed layout: the core libraries are private to agrimap (no SONAME versioning, no
+# headers), so they live in lib/agrimap/ beside the plugins, not in the multiarch libdir.
+# RUNPATHs are $ORIGIN-relative: bin/ -> ../lib/agrimap, libraries -> $ORIGIN, plugins -> ..
+set(AGRIMAP_LIB_INSTALL_DIR lib/agrimap)
+set(AGRIMAP_PLUGIN_INSTALL_DIR ${AGRIMAP_LIB_INSTALL_DIR}/plugins)
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(AgrimapDependencies)
@@ -42,4 +47,4 @@ add_subdirectory(resources)
 if(AGRIMAP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-add_subdirectory(packaging)
+include(Packaging)

@@ -83,7 +83,7 @@ function(agrimap_add_plugin name)
   target_link_libraries(${module} PRIVATE ${lib})
   set_target_properties(${module} PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${AGRIMAP_PLUGIN_OUTPUT_DIR}
-    OUTPUT_NAME ${name} PREFIX "" CXX_VISIBILITY_PRESET hidden)
+    OUTPUT_NAME ${name} PREFIX "" CXX_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN/..")
   agrimap_set_warnings(${module})
   install(TARGETS ${module} LIBRARY DESTINATION ${AGRIMAP_PLUGIN_INSTALL_DIR})
   set_property(GLOBAL APPEND PROPERTY AGRIMAP_PLUGINS ${module})

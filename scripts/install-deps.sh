@@ -30,6 +30,9 @@ PACKAGES=(
   fonts-wqy-microhei
   # GNU time: the benchmarks' peak RSS of a child process (scripts/bench-afpcp.sh)
   time
+  # the Debian package (scripts/package.sh): PNG icons from the SVG, man pages from
+  # docs/cli.md and docs/agrimap.1.md, the package checker its test runs
+  librsvg2-bin pandoc lintian
 )
 
 # npm packages of the MCAP cross-check test (tests/mcap_js: @mcap/core,

@@ -5,6 +5,6 @@ add_executable(agrimap-cli main.cpp cancel.cpp eval_command.cpp info_command.cpp
 # PCL I/O reads per-point label fields of PCD / PLY files for `eval ground`.
 target_link_libraries(agrimap-cli PRIVATE agrimap_core CLI11::CLI11 nlohmann_json::nlohmann_json
   ${PCL_IO_LIBRARIES})
-set_target_properties(agrimap-cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(agrimap-cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${AGRIMAP_LIB_INSTALL_DIR}")
 agrimap_set_warnings(agrimap-cli)
 install(TARGETS agrimap-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,7 +4,7 @@ target_include_directories(agrimap_edit PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(agrimap_edit PUBLIC agrimap_model agrimap_pipeline
                       nlohmann_json::nlohmann_json)
 agrimap_set_warnings(agrimap_edit)
-install(TARGETS agrimap_edit LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS agrimap_edit LIBRARY DESTINATION ${AGRIMAP_LIB_INSTALL_DIR})
 
 agrimap_add_test(edit_grid_edit_test SOURCES grid_edit_test.cpp LIBS agrimap_edit)
 agrimap_add_test(edit_edit_json_test SOURCES edit_json_test.cpp LIBS agrimap_edit)

@@ -13,7 +13,7 @@ add_library(agrimap_eval SHARED
 target_include_directories(agrimap_eval PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(agrimap_eval PUBLIC agrimap_model)
 agrimap_set_warnings(agrimap_eval)
-install(TARGETS agrimap_eval LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS agrimap_eval LIBRARY DESTINATION ${AGRIMAP_LIB_INSTALL_DIR})
 
 foreach(name statistics association alignment trajectory relative_error crop_row grid_labels
              path_metrics ground_filter)

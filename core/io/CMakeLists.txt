@@ -25,7 +25,7 @@ target_link_libraries(agrimap_io PUBLIC agrimap_model agrimap_pipeline PRIVATE $
   ${rosbag_storage_LIBRARIES} PkgConfig::ROS1 ZLIB::ZLIB GDAL::GDAL
   PkgConfig::ROS2DEPS PkgConfig::LZ4 yaml-cpp)
 agrimap_set_warnings(agrimap_io)
-install(TARGETS agrimap_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS agrimap_io LIBRARY DESTINATION ${AGRIMAP_LIB_INSTALL_DIR})
 
 agrimap_add_test(io_cloud_io_test SOURCES cloud/cloud_io_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_transform_tree_test SOURCES transform_tree_test.cpp LIBS agrimap_io)

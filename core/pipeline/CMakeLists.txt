@@ -5,7 +5,7 @@ add_library(agrimap_pipeline SHARED
 target_include_directories(agrimap_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(agrimap_pipeline PUBLIC agrimap_model nlohmann_json::nlohmann_json PRIVATE PkgConfig::XXHASH ${CMAKE_DL_LIBS})
 agrimap_set_warnings(agrimap_pipeline)
-install(TARGETS agrimap_pipeline LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS agrimap_pipeline LIBRARY DESTINATION ${AGRIMAP_LIB_INSTALL_DIR})
 
 agrimap_add_test(pipeline_param_test SOURCES param_test.cpp LIBS agrimap_pipeline)
 agrimap_add_test(pipeline_session_test SOURCES session_test.cpp LIBS agrimap_pipeline Threads::Threads)
