@@ -130,8 +130,10 @@ else
 fi
 
 start=$SECONDS
-lintian --tag-display-limit 0 --fail-on error,warning \
-  --suppress-tags "$(IFS=,; echo "${accepted[*]}")" "$deb" >"$scratch/lintian.log" 2>&1
+suppress=()
+[ ${#accepted[@]} -gt 0 ] && suppress=(--suppress-tags "$(IFS=,; echo "${accepted[*]}")")
+lintian --tag-display-limit 0 --fail-on error,warning "${suppress[@]}" "$deb" \
+  >"$scratch/lintian.log" 2>&1
 lintian_status=$?
 grep -v 'running with root privileges' "$scratch/lintian.log" | sed 's/^/lintian: /'
 [ "$lintian_status" -eq 0 ] || fail "lintian exit status $lintian_status (errors or warnings)"
