@@ -5,7 +5,8 @@
 # libraries: agrimap-cli --version, plugins --json (every plugin from the scratch root, none
 # from the working directory), the demo project headless through `check` with its thresholds,
 # the workbench under Xvfb photographed (the PNG must not be blank, the German translation
-# must load), then lintian with no errors and no warnings but the accepted ones below.
+# must load), the bash completion, then lintian with no errors and no warnings but the
+# accepted ones below.
 # Usage: package_test.sh BUILD_DIR SOURCE_DIR. Exit 77 (ctest: skipped) when a tool is missing.
 set -uo pipefail
 build="$(cd "$1" && pwd)"
@@ -102,6 +103,25 @@ if problems:
     sys.exit(1)
 print("plugins --json: %d plugins from the scratch root, no failures" % len(got))
 PY
+
+# The bash completion, with bash-completion's two helpers stubbed (it may not be installed).
+complete_words() {
+  bash -c '_init_completion() { words=("${COMP_WORDS[@]}"); cword=$COMP_CWORD
+      cur=${words[cword]}; prev=${words[cword - 1]}; }
+    _filedir() { COMPREPLY=(FILES); }
+    source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _agrimap_cli
+    echo "${COMPREPLY[*]}"' sh "$root/usr/share/bash-completion/completions/agrimap-cli" "$@"
+}
+got="$(complete_words "$cli" ru)"
+[ "$got" = "run" ] || fail "completion of 'ru' is '$got', not 'run'"
+got="$(complete_words "$cli" eval t)"
+[ "$got" = "traj" ] || fail "completion of 'eval t' is '$got', not 'traj'"
+got="$(complete_words "$cli" run --pipeline cartographer2d)"
+[ "$got" = "cartographer2d cartographer2d_scan" ] ||
+  fail "completion of '--pipeline cartographer2d' is '$got'"
+got="$(complete_words "$cli" check --ex)"
+[ "$got" = "--expect" ] || fail "completion of 'check --ex' is '$got', not '--expect'"
+echo "bash completion: subcommand, eval kind, pipeline id and flag cases checked"
 
 demo="$root/usr/share/agrimap/demo"
 start=$SECONDS
