@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Fails when a UI string has no German or Simplified Chinese translation.
 
-Runs Qt's lupdate over app/workbench and app/render into scratch copies of the .ts files,
+Runs Qt's lupdate over app/workbench, app/render and the plugins' texts
+(translations/plugin_strings.cpp) into scratch copies of the .ts files,
 so a tr() string added to the code but not yet translated is caught as well as an entry
 left "unfinished" in the committed files. Usage: check_translations.py SOURCE_DIR LUPDATE
 """
@@ -37,6 +38,7 @@ def main():
     lupdate = sys.argv[2]
     sources = sorted(str(p) for folder in ("app/workbench", "app/render")
                      for p in (source_dir / folder).glob("*") if p.suffix in (".cpp", ".h"))
+    sources.append(str(source_dir / "translations" / "plugin_strings.cpp"))  # plugins' texts
     failed = False
     with tempfile.TemporaryDirectory() as scratch:
         for lang in LANGUAGES:

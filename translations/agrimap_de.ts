@@ -1,4 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
+<?xml version='1.0' encoding='utf-8'?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
@@ -36,7 +36,7 @@
         <translation>Ein Projekt öffnen: seine Eingabe, Pipeline und Parameter.</translation>
     </message>
     <message>
-        <source>Apply the pipeline&apos;s preset NAME before --set.</source>
+        <source>Apply the pipeline's preset NAME before --set.</source>
         <translation>Das Preset NAME der Pipeline vor --set anwenden.</translation>
     </message>
     <message>
@@ -232,7 +232,7 @@
         <translation>CSV</translation>
     </message>
     <message>
-        <source>The plugin&apos;s files</source>
+        <source>The plugin's files</source>
         <translation>Die Dateien des Plugins</translation>
     </message>
     <message>
@@ -284,7 +284,7 @@
         <translation>Exportieren nach</translation>
     </message>
     <message>
-        <source>Nothing to export: tick a product&apos;s formats first.</source>
+        <source>Nothing to export: tick a product's formats first.</source>
         <translation>Nichts zu exportieren: zuerst die Formate eines Produkts ankreuzen.</translation>
     </message>
     <message>
@@ -374,11 +374,11 @@
         <translation>Als B behalten</translation>
     </message>
     <message>
-        <source>Keep the current run&apos;s trajectory and map as run A</source>
+        <source>Keep the current run's trajectory and map as run A</source>
         <translation>Trajektorie und Karte des aktuellen Laufs als Lauf A behalten</translation>
     </message>
     <message>
-        <source>Keep the current run&apos;s trajectory and map as run B</source>
+        <source>Keep the current run's trajectory and map as run B</source>
         <translation>Trajektorie und Karte des aktuellen Laufs als Lauf B behalten</translation>
     </message>
     <message>
@@ -509,11 +509,11 @@
         <translation>Submap</translation>
     </message>
     <message>
-        <source>Per-point time; in the map cloud, the time of the point&apos;s scan</source>
+        <source>Per-point time; in the map cloud, the time of the point's scan</source>
         <translation>Zeit pro Punkt; in der Kartenwolke die Zeit des Scans des Punktes</translation>
     </message>
     <message>
-        <source>In the map cloud, the submap of the point&apos;s scan; else the ring</source>
+        <source>In the map cloud, the submap of the point's scan; else the ring</source>
         <translation>In der Kartenwolke die Submap des Scans des Punktes; sonst der Ring</translation>
     </message>
     <message>
@@ -541,7 +541,7 @@
         <translation>Klasse</translation>
     </message>
     <message>
-        <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
+        <source>The point's class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording's label field)</source>
         <translation>Die Klasse des Punkts (LAS-Klassifikation in ASPRS-Farben: Boden braun, Vegetation grün, ...; das Label-Feld einer Aufzeichnung)</translation>
     </message>
 </context>
@@ -985,7 +985,7 @@
 <context>
     <name>agrimap::workbench::SessionWorker</name>
     <message>
-        <source>parameter &apos;%1&apos;: %2</source>
+        <source>parameter '%1': %2</source>
         <translation>Parameter „%1“: %2</translation>
     </message>
     <message>
@@ -1019,7 +1019,7 @@
         <translation>Zeitüberschreitung beim Warten auf Pipeline oder Ansicht</translation>
     </message>
     <message>
-        <source>unknown pipeline &apos;%1&apos;</source>
+        <source>unknown pipeline '%1'</source>
         <translation>unbekannte Pipeline „%1“</translation>
     </message>
     <message>
@@ -1039,7 +1039,7 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <source>--preset: pipeline &apos;%1&apos; has no preset &apos;%2&apos;</source>
+        <source>--preset: pipeline '%1' has no preset '%2'</source>
         <translation>--preset: Pipeline „%1“ hat kein Preset „%2“</translation>
     </message>
 </context>
@@ -1237,2199 +1237,2199 @@
     <name>plugins</name>
     <message>
         <source>AF-PCP SLAM</source>
-        <translation type="unfinished"></translation>
+        <translation>AF-PCP SLAM</translation>
     </message>
     <message>
         <source>AF-PCP SLAM (height-band projection of a 16-ring LiDAR, odometry deskew) and its Cartographer 2D control group.</source>
-        <translation type="unfinished"></translation>
+        <translation>AF-PCP SLAM (Höhenband-Projektion eines 16-Ring-LiDAR, Entzerrung per Odometrie) und seine Cartographer-2D-Kontrollgruppe.</translation>
     </message>
     <message>
-        <source>The afpcp greenhouse paper&apos;s SLAM: height-band ROI, odometry deskew and adaptive vertical projection of a multi-ring cloud, then Cartographer-style local and global SLAM.</source>
-        <translation type="unfinished"></translation>
+        <source>The afpcp greenhouse paper's SLAM: height-band ROI, odometry deskew and adaptive vertical projection of a multi-ring cloud, then Cartographer-style local and global SLAM.</source>
+        <translation>Das SLAM aus dem afpcp-Gewächshaus-Paper: Höhenband-ROI, Entzerrung per Odometrie und adaptive vertikale Projektion einer Mehrring-Punktwolke, danach lokales und globales SLAM im Stil von Cartographer.</translation>
     </message>
     <message>
         <source>The multi-ring LiDAR sweeps (x y z intensity ring time).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Umläufe des Mehrring-LiDAR (x y z intensity ring time).</translation>
     </message>
     <message>
         <source>Wheel odometry (odom -&gt; base_link): the motion prior, and the deskew poses.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rad-Odometrie (odom -&gt; base_link): der Bewegungsprior und die Posen für die Entzerrung.</translation>
     </message>
     <message>
         <source>ROI filter</source>
-        <translation type="unfinished"></translation>
+        <translation>ROI-Filter</translation>
     </message>
     <message>
         <source>Motion deskew</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegungsentzerrung</translation>
     </message>
     <message>
         <source>Vertical projection</source>
-        <translation type="unfinished"></translation>
+        <translation>Vertikale Projektion</translation>
     </message>
     <message>
         <source>Local SLAM</source>
-        <translation type="unfinished"></translation>
+        <translation>Lokales SLAM</translation>
     </message>
     <message>
         <source>Global SLAM</source>
-        <translation type="unfinished"></translation>
+        <translation>Globales SLAM</translation>
     </message>
     <message>
         <source>Map</source>
-        <translation type="unfinished">Karte</translation>
+        <translation>Karte</translation>
     </message>
     <message>
         <source>Sensor height</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensorhöhe</translation>
     </message>
     <message>
         <source>LiDAR origin above base_link (the floor); heights are measured from there.</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR-Ursprung über base_link (dem Boden); Höhen werden von dort gemessen.</translation>
     </message>
     <message>
         <source>Height band</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhenband</translation>
     </message>
     <message>
         <source>Keep only points between min_height and max_height (AF-PCP); the control group keeps every height.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur Punkte zwischen min_height und max_height behalten (AF-PCP); die Kontrollgruppe behält alle Höhen.</translation>
     </message>
     <message>
         <source>Minimum height</source>
-        <translation type="unfinished"></translation>
+        <translation>Min. Höhe</translation>
     </message>
     <message>
         <source>Lowest point kept, above the floor (paper: 0.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Niedrigster behaltener Punkt über dem Boden (Paper: 0.5).</translation>
     </message>
     <message>
         <source>Maximum height</source>
-        <translation type="unfinished"></translation>
+        <translation>Max. Höhe</translation>
     </message>
     <message>
         <source>Highest point kept, above the floor (paper: 1.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Höchster behaltener Punkt über dem Boden (Paper: 1.5).</translation>
     </message>
     <message>
         <source>Minimum range</source>
-        <translation type="unfinished"></translation>
+        <translation>Min. Reichweite</translation>
     </message>
     <message>
         <source>Closer points (horizontal range from the sensor) are dropped.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nähere Punkte (horizontale Entfernung vom Sensor) werden verworfen.</translation>
     </message>
     <message>
         <source>Maximum range</source>
-        <translation type="unfinished"></translation>
+        <translation>Max. Reichweite</translation>
     </message>
     <message>
         <source>Farther points (horizontal range from the sensor) are dropped.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fernere Punkte (horizontale Entfernung vom Sensor) werden verworfen.</translation>
     </message>
     <message>
         <source>Rings</source>
-        <translation type="unfinished"></translation>
+        <translation>Ringe</translation>
     </message>
     <message>
-        <source>&apos;all&apos; rings (AF-PCP) or only the ring nearest 0 deg elevation, what a 2D laser at sensor height sees (control group).</source>
-        <translation type="unfinished"></translation>
+        <source>'all' rings (AF-PCP) or only the ring nearest 0 deg elevation, what a 2D laser at sensor height sees (control group).</source>
+        <translation>'all' Ringe (AF-PCP) oder nur der Ring nächst 0 deg Elevation – das, was ein 2D-Laser in Sensorhöhe sieht (Kontrollgruppe).</translation>
     </message>
     <message>
         <source>Move every point into the base frame at the sweep start with linearly interpolated wheel odometry (formulas 5-6b).</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeden Punkt mit linear interpolierter Rad-Odometrie in den Basis-Frame zum Umlaufbeginn verschieben (Formeln 5-6b).</translation>
     </message>
     <message>
         <source>Scan time</source>
-        <translation type="unfinished">Scanzeit</translation>
+        <translation>Scan-Dauer</translation>
     </message>
     <message>
         <source>Duration of one sweep (paper: 0.1); odometry must cover it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer eines Umlaufs (Paper: 0.1); die Odometrie muss ihn abdecken.</translation>
     </message>
     <message>
         <source>Angular bins</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkel-Bins</translation>
     </message>
     <message>
         <source>Bins of the vertical projection over 360 deg (formula 4, paper: 1800).</source>
-        <translation type="unfinished"></translation>
+        <translation>Bins der vertikalen Projektion über 360 deg (Formel 4, Paper: 1800).</translation>
     </message>
     <message>
         <source>Submap resolution</source>
-        <translation type="unfinished"></translation>
+        <translation>Teilkarten-Auflösung</translation>
     </message>
     <message>
         <source>Cell size of the local submaps.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellgröße der lokalen Teilkarten.</translation>
     </message>
     <message>
         <source>Scan voxel size</source>
-        <translation type="unfinished"></translation>
+        <translation>Scan-Voxelgröße</translation>
     </message>
     <message>
         <source>Scan points are merged per voxel before matching and insertion; 0 keeps all.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scanpunkte werden vor Matching und Einfügen je Voxel zusammengefasst; 0 behält alle.</translation>
     </message>
     <message>
         <source>Hit probability</source>
-        <translation type="unfinished"></translation>
+        <translation>Treffer-Wahrsch.</translation>
     </message>
     <message>
         <source>Occupancy a hit gives an unknown cell (odds multiply on later hits).</source>
-        <translation type="unfinished"></translation>
+        <translation>Belegung, die ein Treffer einer unbekannten Zelle gibt (Odds multiplizieren sich bei weiteren Treffern).</translation>
     </message>
     <message>
         <source>Miss probability</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehl-Wahrsch.</translation>
     </message>
     <message>
         <source>Occupancy a miss gives an unknown cell (odds multiply on later misses).</source>
-        <translation type="unfinished"></translation>
+        <translation>Belegung, die ein Fehlschlag einer unbekannten Zelle gibt (Odds multiplizieren sich bei weiteren Fehlschlägen).</translation>
     </message>
     <message>
         <source>Scans per submap</source>
-        <translation type="unfinished"></translation>
+        <translation>Scans je Teilkarte</translation>
     </message>
     <message>
         <source>Insertions into a submap before the next one starts; two are active.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einfügungen in eine Teilkarte, bevor die nächste beginnt; zwei sind aktiv.</translation>
     </message>
     <message>
         <source>Missing-data ray</source>
-        <translation type="unfinished"></translation>
+        <translation>Strahl ohne Echo</translation>
     </message>
     <message>
         <source>Free-space ray inserted for a beam without a return; 0 inserts none.</source>
-        <translation type="unfinished"></translation>
+        <translation>Freiraum-Strahl, der für einen Strahl ohne Echo eingefügt wird; 0 fügt keinen ein.</translation>
     </message>
     <message>
         <source>Odometry prior</source>
-        <translation type="unfinished"></translation>
+        <translation>Odometrie-Prior</translation>
     </message>
     <message>
         <source>Predict each pose with the odometry motion since the previous frame.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jede Pose mit der Odometrie-Bewegung seit dem vorigen Frame vorhersagen.</translation>
     </message>
     <message>
         <source>Real-time correlative matching</source>
-        <translation type="unfinished"></translation>
+        <translation>Echtzeit-CSM</translation>
     </message>
     <message>
         <source>Search a window around the prediction before the Ceres refinement.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Fenster um die Vorhersage vor der Ceres-Verfeinerung durchsuchen.</translation>
     </message>
     <message>
         <source>Branch-and-bound window search</source>
-        <translation type="unfinished"></translation>
+        <translation>Branch-and-Bound-Suche</translation>
     </message>
     <message>
         <source>Search the correlative window exactly by branch and bound on precomputed max grids (for wide windows, e.g. scan-only logs); the match, not the prediction, then anchors the Ceres translation term.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Korrelationsfenster exakt per Branch and Bound auf vorberechneten Max-Gittern durchsuchen (für große Fenster, z. B. reine Scan-Logs); dann verankert das Matching-Ergebnis, nicht die Vorhersage, den Ceres-Translationsterm.</translation>
     </message>
     <message>
         <source>Match score</source>
-        <translation type="unfinished"></translation>
+        <translation>Matching-Score</translation>
     </message>
     <message>
-        <source>What the scan matchers score a point by: the cell&apos;s &apos;probability&apos; (Cartographer), or a &apos;likelihood&apos; field of the distance to the nearest occupied cell (Olson), for logs that keep only a scan every 0.5-1 m.</source>
-        <translation type="unfinished"></translation>
+        <source>What the scan matchers score a point by: the cell's 'probability' (Cartographer), or a 'likelihood' field of the distance to the nearest occupied cell (Olson), for logs that keep only a scan every 0.5-1 m.</source>
+        <translation>Wonach die Scan-Matcher einen Punkt bewerten: die 'probability' der Zelle (Cartographer) oder ein 'likelihood'-Feld über den Abstand zur nächsten belegten Zelle (Olson), für Logs, die nur alle 0.5-1 m einen Scan behalten.</translation>
     </message>
     <message>
         <source>Likelihood sigma</source>
-        <translation type="unfinished"></translation>
+        <translation>Likelihood-Sigma</translation>
     </message>
     <message>
         <source>Standard deviation of the likelihood field around occupied cells. About the gap between neighbouring beams 9 m away (0.15 m for 1 deg beams, 0.075 m for 0.5 deg): a wall seen at a glancing angle is a row of isolated hits, and a narrower field leaves the gaps scoring nothing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Standardabweichung des Likelihood-Felds um belegte Zellen. Etwa der Abstand benachbarter Strahlen in 9 m Entfernung (0.15 m bei 1-deg-Strahlen, 0.075 m bei 0.5 deg): Eine streifend gesehene Wand ist eine Reihe einzelner Treffer, und ein schmaleres Feld lässt die Lücken ohne Score.</translation>
     </message>
     <message>
         <source>Likelihood unknown score</source>
-        <translation type="unfinished"></translation>
+        <translation>Likelihood-Score unbek.</translation>
     </message>
     <message>
         <source>Score of a point in space the submap has not seen as free (free space scores 0): keeps scans from being pulled back into the mapped area.</source>
-        <translation type="unfinished"></translation>
+        <translation>Score eines Punkts in einem Bereich, den die Teilkarte nicht als frei gesehen hat (Freiraum zählt 0): verhindert, dass Scans in den kartierten Bereich zurückgezogen werden.</translation>
     </message>
     <message>
         <source>Beam conflict share</source>
-        <translation type="unfinished"></translation>
+        <translation>Strahlkonflikt-Anteil</translation>
     </message>
     <message>
-        <source>With branch and bound: when more than this share of a matched scan&apos;s beams would pass through walls of the submap, search for other poses and keep the one with the best score times free share; 1 turns it off.</source>
-        <translation type="unfinished"></translation>
+        <source>With branch and bound: when more than this share of a matched scan's beams would pass through walls of the submap, search for other poses and keep the one with the best score times free share; 1 turns it off.</source>
+        <translation>Mit Branch and Bound: Wenn mehr als dieser Anteil der Strahlen eines gematchten Scans durch Wände der Teilkarte ginge, nach anderen Posen suchen und die mit dem besten Produkt aus Score und Freianteil behalten; 1 schaltet dies ab.</translation>
     </message>
     <message>
         <source>Conflict alternatives</source>
-        <translation type="unfinished"></translation>
+        <translation>Konflikt-Alternativen</translation>
     </message>
     <message>
         <source>How many other poses that search tries (each outside 0.3 m / 10 deg of the ones before).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie viele andere Posen diese Suche probiert (jede außerhalb von 0.3 m / 10 deg der vorherigen).</translation>
     </message>
     <message>
         <source>CSM linear window</source>
-        <translation type="unfinished"></translation>
+        <translation>CSM-Linearfenster</translation>
     </message>
     <message>
         <source>Half size of the correlative search in x and y.</source>
-        <translation type="unfinished"></translation>
+        <translation>Halbe Größe der Korrelationssuche in x und y.</translation>
     </message>
     <message>
         <source>CSM angular window</source>
-        <translation type="unfinished"></translation>
+        <translation>CSM-Winkelfenster</translation>
     </message>
     <message>
         <source>Half size of the correlative search in yaw.</source>
-        <translation type="unfinished"></translation>
+        <translation>Halbe Größe der Korrelationssuche im Gierwinkel.</translation>
     </message>
     <message>
         <source>CSM translation cost</source>
-        <translation type="unfinished"></translation>
+        <translation>CSM-Translationskosten</translation>
     </message>
     <message>
         <source>Score penalty per metre away from the prediction.</source>
-        <translation type="unfinished"></translation>
+        <translation>Score-Abzug pro Meter Abstand von der Vorhersage.</translation>
     </message>
     <message>
         <source>CSM rotation cost</source>
-        <translation type="unfinished"></translation>
+        <translation>CSM-Rotationskosten</translation>
     </message>
     <message>
         <source>Score penalty per radian away from the prediction.</source>
-        <translation type="unfinished"></translation>
+        <translation>Score-Abzug pro Radiant Abstand von der Vorhersage.</translation>
     </message>
     <message>
         <source>Occupied-space weight</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewicht belegter Raum</translation>
     </message>
     <message>
         <source>Weight of the occupied-space cost (bicubic grid).</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewicht der Kosten für belegten Raum (bikubisches Gitter).</translation>
     </message>
     <message>
         <source>Translation weight</source>
-        <translation type="unfinished"></translation>
+        <translation>Translationsgewicht</translation>
     </message>
     <message>
         <source>Weight pulling x, y towards the odometry prediction.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewicht, das x, y zur Odometrie-Vorhersage zieht.</translation>
     </message>
     <message>
         <source>Rotation weight</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotationsgewicht</translation>
     </message>
     <message>
         <source>Weight pulling yaw towards the correlative result.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewicht, das den Gierwinkel zum Korrelationsergebnis zieht.</translation>
     </message>
     <message>
         <source>Ceres iterations</source>
-        <translation type="unfinished"></translation>
+        <translation>Ceres-Iterationen</translation>
     </message>
     <message>
         <source>Maximum iterations of the Ceres scan matcher.</source>
-        <translation type="unfinished"></translation>
+        <translation>Maximale Iterationen des Ceres-Scan-Matchers.</translation>
     </message>
     <message>
         <source>Motion filter distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegungsfilter Distanz</translation>
     </message>
     <message>
         <source>A scan is inserted when the robot moved farther since the last insertion.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Scan wird eingefügt, wenn der Roboter sich seit dem letzten Einfügen weiter bewegt hat.</translation>
     </message>
     <message>
         <source>Motion filter angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegungsfilter Winkel</translation>
     </message>
     <message>
         <source>A scan is inserted when the robot turned more since the last insertion.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Scan wird eingefügt, wenn der Roboter sich seit dem letzten Einfügen stärker gedreht hat.</translation>
     </message>
     <message>
         <source>Motion filter time</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegungsfilter Zeit</translation>
     </message>
     <message>
         <source>A scan is inserted when this long has passed since the last insertion.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Scan wird eingefügt, wenn seit dem letzten Einfügen so viel Zeit vergangen ist.</translation>
     </message>
     <message>
         <source>Loop closure</source>
-        <translation type="unfinished"></translation>
+        <translation>Schleifenschluss</translation>
     </message>
     <message>
         <source>Search loop closures by branch and bound; off only assembles local SLAM.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schleifenschlüsse per Branch and Bound suchen; aus setzt nur das lokale SLAM zusammen.</translation>
     </message>
     <message>
         <source>Loop minimum score</source>
-        <translation type="unfinished"></translation>
+        <translation>Min. Schleifen-Score</translation>
     </message>
     <message>
         <source>Mean probability of the matched points a loop closure needs.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlere Wahrscheinlichkeit der gematchten Punkte, die ein Schleifenschluss braucht.</translation>
     </message>
     <message>
         <source>Loop linear window</source>
-        <translation type="unfinished"></translation>
+        <translation>Schleife Linearfenster</translation>
     </message>
     <message>
         <source>Half size of the loop-closure search in x and y.</source>
-        <translation type="unfinished"></translation>
+        <translation>Halbe Größe der Schleifenschluss-Suche in x und y.</translation>
     </message>
     <message>
         <source>Loop angular window</source>
-        <translation type="unfinished"></translation>
+        <translation>Schleife Winkelfenster</translation>
     </message>
     <message>
         <source>Half size of the loop-closure search in yaw.</source>
-        <translation type="unfinished"></translation>
+        <translation>Halbe Größe der Schleifenschluss-Suche im Gierwinkel.</translation>
     </message>
     <message>
         <source>Loop search distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Schleife Suchdistanz</translation>
     </message>
     <message>
         <source>Submaps whose origin is farther from the node are not searched.</source>
-        <translation type="unfinished"></translation>
+        <translation>Teilkarten, deren Ursprung weiter vom Knoten entfernt ist, werden nicht durchsucht.</translation>
     </message>
     <message>
         <source>Branch-and-bound depth</source>
-        <translation type="unfinished"></translation>
+        <translation>Branch-and-Bound-Tiefe</translation>
     </message>
     <message>
         <source>Levels of the precomputed max grids.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ebenen der vorberechneten Max-Gitter.</translation>
     </message>
     <message>
         <source>Loop node stride</source>
-        <translation type="unfinished"></translation>
+        <translation>Schleife Knotenschritt</translation>
     </message>
     <message>
         <source>Only every n-th node is matched against finished submaps.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur jeder n-te Knoten wird gegen fertige Teilkarten gematcht.</translation>
     </message>
     <message>
         <source>Loop search rounds</source>
-        <translation type="unfinished"></translation>
+        <translation>Schleife Suchrunden</translation>
     </message>
     <message>
         <source>Search, optimise, and search again from the optimised poses, until a round finds nothing new or this many rounds ran.</source>
-        <translation type="unfinished"></translation>
+        <translation>Suchen, optimieren und von den optimierten Posen erneut suchen, bis eine Runde nichts Neues findet oder so viele Runden gelaufen sind.</translation>
     </message>
     <message>
         <source>Constraint translation weight</source>
-        <translation type="unfinished"></translation>
+        <translation>Constr.-Transl.-Gewicht</translation>
     </message>
     <message>
         <source>Square root information of constraint translations.</source>
-        <translation type="unfinished"></translation>
+        <translation>Quadratwurzel-Information der Constraint-Translationen.</translation>
     </message>
     <message>
         <source>Constraint rotation weight</source>
-        <translation type="unfinished"></translation>
+        <translation>Constr.-Rot.-Gewicht</translation>
     </message>
     <message>
         <source>Square root information of constraint rotations.</source>
-        <translation type="unfinished"></translation>
+        <translation>Quadratwurzel-Information der Constraint-Rotationen.</translation>
     </message>
     <message>
         <source>Huber scale</source>
-        <translation type="unfinished"></translation>
+        <translation>Huber-Skala</translation>
     </message>
     <message>
         <source>Scale of the Huber loss on loop-closure residuals.</source>
-        <translation type="unfinished"></translation>
+        <translation>Skala des Huber-Loss auf Schleifenschluss-Residuen.</translation>
     </message>
     <message>
         <source>Optimisation iterations</source>
-        <translation type="unfinished"></translation>
+        <translation>Optim.-Iterationen</translation>
     </message>
     <message>
         <source>Ceres iterations of the sparse pose adjustment.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ceres-Iterationen der Sparse Pose Adjustment.</translation>
     </message>
     <message>
         <source>Map resolution</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartenauflösung</translation>
     </message>
     <message>
         <source>Cell size of the final occupancy grid.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellgröße des endgültigen Belegungsgitters.</translation>
     </message>
     <message>
         <source>Map hit probability</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte Treffer-Wahrsch.</translation>
     </message>
     <message>
-        <source>Occupancy a hit gives an unknown cell of the final map (one hit makes it occupied under Nav2&apos;s 0.65).</source>
-        <translation type="unfinished"></translation>
+        <source>Occupancy a hit gives an unknown cell of the final map (one hit makes it occupied under Nav2's 0.65).</source>
+        <translation>Belegung, die ein Treffer einer unbekannten Zelle der endgültigen Karte gibt (ein Treffer macht sie unter Nav2s 0.65 belegt).</translation>
     </message>
     <message>
         <source>Map miss probability</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte Fehl-Wahrsch.</translation>
     </message>
     <message>
-        <source>Occupancy a miss gives an unknown cell of the final map (four misses make it free under Nav2&apos;s 0.196).</source>
-        <translation type="unfinished"></translation>
+        <source>Occupancy a miss gives an unknown cell of the final map (four misses make it free under Nav2's 0.196).</source>
+        <translation>Belegung, die ein Fehlschlag einer unbekannten Zelle der endgültigen Karte gibt (vier Fehlschläge machen sie unter Nav2s 0.196 frei).</translation>
     </message>
     <message>
         <source>Cartographer 2D (control group)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cartographer 2D (Kontrollgruppe)</translation>
     </message>
     <message>
-        <source>The paper&apos;s control group: the same SLAM on the single horizontal ring of the cloud, no height band, no deskew.</source>
-        <translation type="unfinished"></translation>
+        <source>The paper's control group: the same SLAM on the single horizontal ring of the cloud, no height band, no deskew.</source>
+        <translation>Die Kontrollgruppe des Papers: dasselbe SLAM auf dem einzelnen horizontalen Ring der Punktwolke, ohne Höhenband, ohne Entzerrung.</translation>
     </message>
     <message>
         <source>Cartographer 2D (laser scans)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cartographer 2D (Laserscans)</translation>
     </message>
     <message>
         <source>Local and global SLAM of AF-PCP / Cartographer 2D on a planar LaserScan stream; odometry is used when the recording has it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lokales und globales SLAM von AF-PCP / Cartographer 2D auf einem planaren LaserScan-Strom; Odometrie wird genutzt, wenn die Aufzeichnung sie enthält.</translation>
     </message>
     <message>
         <source>The planar laser scans.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die planaren Laserscans.</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log&apos;s useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg.</source>
-        <translation type="unfinished"></translation>
+        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg.</source>
+        <translation>Reine Scan-Logs eines 2D-Lasers mit 1-deg-Strahlen, die alle 0.7-1 m und 20-90 deg einen Scan behalten (die CARMEN-Benchmark-Logs, z. B. Intel): keine Odometrie, ein Echtzeitfenster von 1.5 m / 45 deg, per Branch and Bound auf dem Likelihood-Feld durchsucht (Sigma 0.15 m, etwa der Abstand von 1-deg-Strahlen in 9 m Entfernung), mit Strahlkonflikt-Prüfung, 20 Scans je Teilkarte, Schleifenschluss in fünf Runden (4 m / 30 deg, 15 m, Huber-Skala 3). range_max auf die nutzbare Reichweite des Logs setzen (30 m für Intel) und csm_angular_window=90, wo sich Schlüsselbilder um mehr als 45 deg drehen.</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field&apos;s sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log&apos;s useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there).</source>
-        <translation type="unfinished"></translation>
+        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there).</source>
+        <translation>Reine Scan-Logs eines 2D-Lasers mit 0.5-deg-Strahlen, die alle 0.7-1 m einen Scan behalten (CARMEN-Benchmark-Logs wie MIT CSAIL): die carmen-keyframes-Einstellungen mit auf 0.075 m halbiertem Sigma des Likelihood-Felds (der Abstand von 0.5-deg-Strahlen in 9 m Entfernung) und einem Echtzeitfenster von 90 deg für Schlüsselbilder, die sich um mehr als 45 deg drehen. range_max auf die nutzbare Reichweite des Logs setzen (30 m für CSAIL, 50 m für den Freiburger Campus, dort mit csm_angular_window=45).</translation>
     </message>
     <message>
         <source>agrisim scene simulator</source>
-        <translation type="unfinished"></translation>
+        <translation>agrisim Szenensimulator</translation>
     </message>
     <message>
         <source>Ray-cast agricultural scenes (Embree) written as real recordings with ground truth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Per Raycasting (Embree) simulierte Agrarszenen, geschrieben als echte Aufzeichnungen mit Ground Truth.</translation>
     </message>
     <message>
         <source>Simulated greenhouse</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuliertes Gewächshaus</translation>
     </message>
     <message>
-        <source>The afpcp paper&apos;s greenhouse: three suspended-crop rows, a 16-ring LiDAR on a differential-drive robot driving every aisle; writes a ROS 1 bag, the true trajectory and the scene.</source>
-        <translation type="unfinished"></translation>
+        <source>The afpcp paper's greenhouse: three suspended-crop rows, a 16-ring LiDAR on a differential-drive robot driving every aisle; writes a ROS 1 bag, the true trajectory and the scene.</source>
+        <translation>Das Gewächshaus aus dem afpcp-Paper: drei Reihen hängender Kulturen, ein 16-Ring-LiDAR auf einem Roboter mit Differentialantrieb, der jeden Gang abfährt; schreibt ein ROS-1-Bag, die wahre Trajektorie und die Szene.</translation>
     </message>
     <message>
         <source>Simulate</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulieren</translation>
     </message>
     <message>
         <source>Crop rows</source>
-        <translation type="unfinished"></translation>
+        <translation>Pflanzenreihen</translation>
     </message>
     <message>
         <source>Number of suspended-crop rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzahl der Reihen hängender Kulturen.</translation>
     </message>
     <message>
         <source>Row length</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenlänge</translation>
     </message>
     <message>
         <source>First to last leaf of a row.</source>
-        <translation type="unfinished"></translation>
+        <translation>Erstes bis letztes Blatt einer Reihe.</translation>
     </message>
     <message>
         <source>Row height</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenhöhe</translation>
     </message>
     <message>
         <source>Top of the canopy.</source>
-        <translation type="unfinished"></translation>
+        <translation>Oberkante des Bestands.</translation>
     </message>
     <message>
         <source>Row spacing</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenabstand</translation>
     </message>
     <message>
         <source>Row centre to row centre.</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenmitte zu Reihenmitte.</translation>
     </message>
     <message>
         <source>Plant pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>Pflanzabstand</translation>
     </message>
     <message>
         <source>Nominal plant-set spacing.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nomineller Abstand der Pflanzgruppen.</translation>
     </message>
     <message>
         <source>Row gap</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenlücke</translation>
     </message>
     <message>
         <source>Empty gap between plant sets.</source>
-        <translation type="unfinished"></translation>
+        <translation>Leere Lücke zwischen Pflanzgruppen.</translation>
     </message>
     <message>
         <source>Canopy width</source>
-        <translation type="unfinished"></translation>
+        <translation>Bestandsbreite</translation>
     </message>
     <message>
         <source>Canopy across the row.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bestand quer zur Reihe.</translation>
     </message>
     <message>
         <source>Leaf area density</source>
-        <translation type="unfinished"></translation>
+        <translation>Blattflächendichte</translation>
     </message>
     <message>
         <source>Leaf area per canopy volume; the afpcp paper uses 2.945 to 5.301.</source>
-        <translation type="unfinished"></translation>
+        <translation>Blattfläche pro Bestandsvolumen; das afpcp-Paper nutzt 2.945 bis 5.301.</translation>
     </message>
     <message>
         <source>Leaf area</source>
-        <translation type="unfinished"></translation>
+        <translation>Blattfläche</translation>
     </message>
     <message>
         <source>Mean area of one leaf.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlere Fläche eines Blatts.</translation>
     </message>
     <message>
         <source>LiDAR rings</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR-Ringe</translation>
     </message>
     <message>
         <source>Rings over -15..+15 deg.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ringe über -15..+15 deg.</translation>
     </message>
     <message>
         <source>Azimuth steps</source>
-        <translation type="unfinished"></translation>
+        <translation>Azimutschritte</translation>
     </message>
     <message>
         <source>Firings per turn.</source>
-        <translation type="unfinished"></translation>
+        <translation>Messungen pro Umdrehung.</translation>
     </message>
     <message>
         <source>LiDAR rate</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR-Rate</translation>
     </message>
     <message>
         <source>Turns per second.</source>
-        <translation type="unfinished"></translation>
+        <translation>Umdrehungen pro Sekunde.</translation>
     </message>
     <message>
         <source>Range noise</source>
-        <translation type="unfinished"></translation>
+        <translation>Entfernungsrauschen</translation>
     </message>
     <message>
         <source>Std of the range error.</source>
-        <translation type="unfinished"></translation>
+        <translation>Std.-Abw. des Entfernungsfehlers.</translation>
     </message>
     <message>
         <source>LiDAR above the floor.</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR über dem Boden.</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschwindigkeit</translation>
     </message>
     <message>
         <source>Constant driving speed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Konstante Fahrgeschwindigkeit.</translation>
     </message>
     <message>
         <source>Duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer</translation>
     </message>
     <message>
         <source>Driving time; 0 drives every aisle.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fahrzeit; 0 fährt jeden Gang ab.</translation>
     </message>
     <message>
         <source>Left wheel error</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler linkes Rad</translation>
     </message>
     <message>
         <source>Relative radius error of the left wheel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Relativer Radiusfehler des linken Rads.</translation>
     </message>
     <message>
         <source>Right wheel error</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler rechtes Rad</translation>
     </message>
     <message>
         <source>Relative radius error of the right wheel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Relativer Radiusfehler des rechten Rads.</translation>
     </message>
     <message>
         <source>Wheel slip</source>
-        <translation type="unfinished"></translation>
+        <translation>Radschlupf</translation>
     </message>
     <message>
         <source>Relative speed noise per wheel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Relatives Geschwindigkeitsrauschen je Rad.</translation>
     </message>
     <message>
         <source>Seed</source>
-        <translation type="unfinished"></translation>
+        <translation>Seed</translation>
     </message>
     <message>
         <source>Same seed, same bytes.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gleicher Seed, gleiche Bytes.</translation>
     </message>
     <message>
         <source>Bag compression</source>
-        <translation type="unfinished"></translation>
+        <translation>Bag-Kompression</translation>
     </message>
     <message>
         <source>Chunk compression.</source>
-        <translation type="unfinished"></translation>
+        <translation>Chunk-Kompression.</translation>
     </message>
     <message>
         <source>Simulated orchard row</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulierte Obstbaumreihe</translation>
     </message>
     <message>
         <source>Apple or vineyard rows either side of a lane, a planar laser at 0.4 or 1.2 m, optional noisy odometry; writes a ROS 1 bag and the true trajectory.</source>
-        <translation type="unfinished"></translation>
+        <translation>Apfel- oder Rebreihen beiderseits einer Fahrgasse, ein planarer Laser auf 0.4 oder 1.2 m, optional verrauschte Odometrie; schreibt ein ROS-1-Bag und die wahre Trajektorie.</translation>
     </message>
     <message>
         <source>Crop</source>
-        <translation type="unfinished"></translation>
+        <translation>Kultur</translation>
     </message>
     <message>
         <source>Apple orchard or vineyard.</source>
-        <translation type="unfinished"></translation>
+        <translation>Apfelplantage oder Weinberg.</translation>
     </message>
     <message>
         <source>The paper drives 16 or 32 m.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Paper fährt 16 oder 32 m.</translation>
     </message>
     <message>
         <source>Lane width</source>
-        <translation type="unfinished"></translation>
+        <translation>Fahrgassenbreite</translation>
     </message>
     <message>
         <source>Plant spacing</source>
-        <translation type="unfinished"></translation>
+        <translation>Pflanzabstand</translation>
     </message>
     <message>
         <source>Along the row.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entlang der Reihe.</translation>
     </message>
     <message>
         <source>Missing plants</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehlpflanzen</translation>
     </message>
     <message>
         <source>Share of gaps.</source>
-        <translation type="unfinished"></translation>
+        <translation>Anteil der Lücken.</translation>
     </message>
     <message>
         <source>Laser height</source>
-        <translation type="unfinished"></translation>
+        <translation>Laserhöhe</translation>
     </message>
     <message>
-        <source>0.4 m sees trunks, 1.2 m the canopy (the paper&apos;s two mountings).</source>
-        <translation type="unfinished"></translation>
+        <source>0.4 m sees trunks, 1.2 m the canopy (the paper's two mountings).</source>
+        <translation>0.4 m sieht Stämme, 1.2 m den Bestand (die zwei Montagehöhen des Papers).</translation>
     </message>
     <message>
         <source>Field of view</source>
-        <translation type="unfinished"></translation>
+        <translation>Sichtfeld</translation>
     </message>
     <message>
         <source>SICK TiM310: 270 deg.</source>
-        <translation type="unfinished"></translation>
+        <translation>SICK TiM310: 270 deg.</translation>
     </message>
     <message>
         <source>Angular step</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkelschritt</translation>
     </message>
     <message>
         <source>Between beams.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwischen den Strahlen.</translation>
     </message>
     <message>
         <source>Scan rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Scanrate</translation>
     </message>
     <message>
         <source>Scans per second.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scans pro Sekunde.</translation>
     </message>
     <message>
         <source>TiM310: 4 m.</source>
-        <translation type="unfinished"></translation>
+        <translation>TiM310: 4 m.</translation>
     </message>
     <message>
         <source>Record odometry</source>
-        <translation type="unfinished"></translation>
+        <translation>Odometrie aufzeichnen</translation>
     </message>
     <message>
         <source>Also record noisy wheel odometry on /odom.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zusätzlich verrauschte Rad-Odometrie auf /odom aufzeichnen.</translation>
     </message>
     <message>
         <source>Simulated maize field</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuliertes Maisfeld</translation>
     </message>
     <message>
-        <source>The semantic-LOAM paper&apos;s maize field: rows at 20-95 days of growth on uneven ground, a tilted 32-ring LiDAR at 1.2 m driving the lanes at 0.5 m/s, leaves swaying in the wind; writes a ROS 1 bag whose points carry their true class and plant id, the GNSS-like true trajectory and the scene.</source>
-        <translation type="unfinished"></translation>
+        <source>The semantic-LOAM paper's maize field: rows at 20-95 days of growth on uneven ground, a tilted 32-ring LiDAR at 1.2 m driving the lanes at 0.5 m/s, leaves swaying in the wind; writes a ROS 1 bag whose points carry their true class and plant id, the GNSS-like true trajectory and the scene.</source>
+        <translation>Das Maisfeld aus dem Semantic-LOAM-Paper: Reihen mit 20-95 Tagen Wachstum auf unebenem Boden, ein geneigtes 32-Ring-LiDAR auf 1.2 m, das die Fahrgassen mit 0.5 m/s abfährt, Blätter, die im Wind schwanken; schreibt ein ROS-1-Bag, dessen Punkte ihre wahre Klasse und Pflanzen-ID tragen, die GNSS-artige wahre Trajektorie und die Szene.</translation>
     </message>
     <message>
         <source>Growth stage</source>
-        <translation type="unfinished"></translation>
+        <translation>Wachstumsstadium</translation>
     </message>
     <message>
         <source>Days after sowing: mean plant height 0.40 / 0.73 / 0.82 / 2.12 m.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tage nach der Aussaat: mittlere Pflanzenhöhe 0.40 / 0.73 / 0.82 / 2.12 m.</translation>
     </message>
     <message>
         <source>Maize rows</source>
-        <translation type="unfinished"></translation>
+        <translation>Maisreihen</translation>
     </message>
     <message>
         <source>Number of rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzahl der Reihen.</translation>
     </message>
     <message>
         <source>Along the rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entlang der Reihen.</translation>
     </message>
     <message>
         <source>Headland</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorgewende</translation>
     </message>
     <message>
         <source>Bare ground beyond the row ends and the outer rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kahler Boden jenseits der Reihenenden und der äußeren Reihen.</translation>
     </message>
     <message>
         <source>Slope along rows</source>
-        <translation type="unfinished"></translation>
+        <translation>Gefälle längs</translation>
     </message>
     <message>
         <source>dz/dx of the ground.</source>
-        <translation type="unfinished"></translation>
+        <translation>dz/dx des Bodens.</translation>
     </message>
     <message>
         <source>Slope across rows</source>
-        <translation type="unfinished"></translation>
+        <translation>Gefälle quer</translation>
     </message>
     <message>
         <source>dz/dy of the ground.</source>
-        <translation type="unfinished"></translation>
+        <translation>dz/dy des Bodens.</translation>
     </message>
     <message>
         <source>Bumps</source>
-        <translation type="unfinished"></translation>
+        <translation>Unebenheiten</translation>
     </message>
     <message>
         <source>Bumps and hollows per 100 m2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Buckel und Mulden pro 100 m2.</translation>
     </message>
     <message>
         <source>Bump height</source>
-        <translation type="unfinished"></translation>
+        <translation>Buckelhöhe</translation>
     </message>
     <message>
         <source>Mean bump amplitude.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittlere Buckelamplitude.</translation>
     </message>
     <message>
         <source>Wind sway</source>
-        <translation type="unfinished"></translation>
+        <translation>Windbewegung</translation>
     </message>
     <message>
         <source>Leaf-tip sway amplitude.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schwingungsamplitude der Blattspitzen.</translation>
     </message>
     <message>
         <source>LiDAR tilt</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR-Neigung</translation>
     </message>
     <message>
         <source>Mounting pitch; down is negative.</source>
-        <translation type="unfinished"></translation>
+        <translation>Montage-Nickwinkel; nach unten ist negativ.</translation>
     </message>
     <message>
         <source>LiDAR above the ground.</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR über dem Boden.</translation>
     </message>
     <message>
         <source>Firings per turn (RS-LiDAR-32: 1800 at 10 Hz).</source>
-        <translation type="unfinished"></translation>
+        <translation>Messungen pro Umdrehung (RS-LiDAR-32: 1800 bei 10 Hz).</translation>
     </message>
     <message>
         <source>Passes</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchfahrten</translation>
     </message>
     <message>
         <source>Lanes driven (the middle ones).</source>
-        <translation type="unfinished"></translation>
+        <translation>Befahrene Fahrgassen (die mittleren).</translation>
     </message>
     <message>
         <source>Driving time; 0 drives every pass.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fahrzeit; 0 fährt jede Durchfahrt ab.</translation>
     </message>
     <message>
         <source>GNSS rate</source>
-        <translation type="unfinished"></translation>
+        <translation>GNSS-Rate</translation>
     </message>
     <message>
         <source>Ground-truth pose rate.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rate der Ground-Truth-Posen.</translation>
     </message>
     <message>
         <source>GNSS noise</source>
-        <translation type="unfinished"></translation>
+        <translation>GNSS-Rauschen</translation>
     </message>
     <message>
         <source>Std of the ground-truth position.</source>
-        <translation type="unfinished"></translation>
+        <translation>Std.-Abw. der Ground-Truth-Position.</translation>
     </message>
     <message>
         <source>Simulated UAV orchard survey</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulierte UAV-Obstanlagen-Befliegung</translation>
     </message>
     <message>
-        <source>The UAV lane-mapping paper&apos;s berry field or apple orchard as a photogrammetry-like coloured cloud (LAS 1.4 in a projected CRS) with missing plants, grass, overarching branches and trellis poles, plus its references: pole positions, a label raster and the centre lanes.</source>
-        <translation type="unfinished"></translation>
+        <source>The UAV lane-mapping paper's berry field or apple orchard as a photogrammetry-like coloured cloud (LAS 1.4 in a projected CRS) with missing plants, grass, overarching branches and trellis poles, plus its references: pole positions, a label raster and the centre lanes.</source>
+        <translation>Das Beerenfeld oder die Apfelplantage aus dem UAV-Fahrgassen-Paper als photogrammetrieartige farbige Punktwolke (LAS 1.4 in einem projizierten CRS) mit Fehlpflanzen, Gras, überhängenden Ästen und Spaliersäulen, dazu ihre Referenzen: Säulenpositionen, ein Label-Raster und die Fahrgassenmitten.</translation>
     </message>
     <message>
         <source>Mixed berries or apple trees.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemischte Beeren oder Apfelbäume.</translation>
     </message>
     <message>
         <source>Area</source>
-        <translation type="unfinished"></translation>
+        <translation>Fläche</translation>
     </message>
     <message>
         <source>Area of the rows (1.6 ha berry field).</source>
-        <translation type="unfinished"></translation>
+        <translation>Fläche der Reihen (1.6 ha Beerenfeld).</translation>
     </message>
     <message>
         <source>0: 2.0 m berry, 4.5 m apple.</source>
-        <translation type="unfinished"></translation>
+        <translation>0: 2.0 m Beeren, 4.5 m Apfel.</translation>
     </message>
     <message>
         <source>0: 0.6 m berry, 1.0 m apple.</source>
-        <translation type="unfinished"></translation>
+        <translation>0: 0.6 m Beeren, 1.0 m Apfel.</translation>
     </message>
     <message>
         <source>Point density</source>
-        <translation type="unfinished"></translation>
+        <translation>Punktdichte</translation>
     </message>
     <message>
         <source>Points per square metre (703 berry field, 1618 apple orchard).</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkte pro Quadratmeter (703 Beerenfeld, 1618 Apfelplantage).</translation>
     </message>
     <message>
         <source>Noise</source>
-        <translation type="unfinished"></translation>
+        <translation>Rauschen</translation>
     </message>
     <message>
         <source>Std of the reconstruction error per axis.</source>
-        <translation type="unfinished"></translation>
+        <translation>Std.-Abw. des Rekonstruktionsfehlers je Achse.</translation>
     </message>
     <message>
         <source>Share of empty slots.</source>
-        <translation type="unfinished"></translation>
+        <translation>Anteil leerer Pflanzplätze.</translation>
     </message>
     <message>
         <source>Grass cover</source>
-        <translation type="unfinished"></translation>
+        <translation>Grasbedeckung</translation>
     </message>
     <message>
         <source>Grass tufts per lane area.</source>
-        <translation type="unfinished"></translation>
+        <translation>Grasbüschel pro Fahrgassenfläche.</translation>
     </message>
     <message>
         <source>Overarching branches</source>
-        <translation type="unfinished"></translation>
+        <translation>Überhängende Äste</translation>
     </message>
     <message>
         <source>Share of plants with a branch reaching into the lane.</source>
-        <translation type="unfinished"></translation>
+        <translation>Anteil der Pflanzen mit einem Ast, der in die Fahrgasse ragt.</translation>
     </message>
     <message>
         <source>Pole spacing</source>
-        <translation type="unfinished"></translation>
+        <translation>Säulenabstand</translation>
     </message>
     <message>
         <source>Trellis poles along a row.</source>
-        <translation type="unfinished"></translation>
+        <translation>Spaliersäulen entlang einer Reihe.</translation>
     </message>
     <message>
         <source>Row bend</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenkrümmung</translation>
     </message>
     <message>
         <source>Sideways bend of the rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Seitliche Krümmung der Reihen.</translation>
     </message>
     <message>
         <source>Row bearing</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenausrichtung</translation>
     </message>
     <message>
         <source>Clockwise from grid north.</source>
-        <translation type="unfinished"></translation>
+        <translation>Im Uhrzeigersinn ab Gitternord.</translation>
     </message>
     <message>
         <source>Easting</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechtswert</translation>
     </message>
     <message>
         <source>Field corner in the CRS.</source>
-        <translation type="unfinished"></translation>
+        <translation>Feldecke im CRS.</translation>
     </message>
     <message>
         <source>Northing</source>
-        <translation type="unfinished"></translation>
+        <translation>Hochwert</translation>
     </message>
     <message>
         <source>Elevation</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe</translation>
     </message>
     <message>
         <source>Ground height at the corner.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bodenhöhe an der Ecke.</translation>
     </message>
     <message>
         <source>EPSG code</source>
-        <translation type="unfinished"></translation>
+        <translation>EPSG-Code</translation>
     </message>
     <message>
         <source>Projected CRS (25833: UTM 33N).</source>
-        <translation type="unfinished"></translation>
+        <translation>Projiziertes CRS (25833: UTM 33N).</translation>
     </message>
     <message>
         <source>Raster cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Rasterzelle</translation>
     </message>
     <message>
         <source>Label raster cell size.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellgröße des Label-Rasters.</translation>
     </message>
     <message>
         <source>Cloud preprocessing</source>
-        <translation type="unfinished"></translation>
+        <translation>Punktwolken-Vorverarbeitung</translation>
     </message>
     <message>
         <source>ROI crop, voxel downsampling and statistical outlier removal (PCL).</source>
-        <translation type="unfinished"></translation>
+        <translation>ROI-Zuschnitt, Voxel-Downsampling und statistische Ausreißerentfernung (PCL).</translation>
     </message>
     <message>
         <source>Crops a point cloud to a region of interest, downsamples it on a voxel grid and removes statistical outliers.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schneidet eine Punktwolke auf eine Region of Interest zu, dünnt sie auf einem Voxelgitter aus und entfernt statistische Ausreißer.</translation>
     </message>
     <message>
         <source>The cloud to clean.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu bereinigende Punktwolke.</translation>
     </message>
     <message>
         <source>ROI crop</source>
-        <translation type="unfinished"></translation>
+        <translation>ROI-Zuschnitt</translation>
     </message>
     <message>
         <source>Voxel downsampling</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxel-Downsampling</translation>
     </message>
     <message>
         <source>Outlier removal</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausreißerentfernung</translation>
     </message>
     <message>
         <source>Crop to ROI</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf ROI zuschneiden</translation>
     </message>
     <message>
         <source>Keep only the points inside the region of interest (off by default: keeps all).</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur die Punkte innerhalb der Region of Interest behalten (standardmäßig aus: behält alle).</translation>
     </message>
     <message>
         <source>Region of interest</source>
-        <translation type="unfinished"></translation>
+        <translation>Region of Interest</translation>
     </message>
     <message>
-        <source>Box (min/max x, y, z) and horizontal range band, in the cloud&apos;s frame: metres from the LAS min corner for a LAS file (feet are converted at open).</source>
-        <translation type="unfinished"></translation>
+        <source>Box (min/max x, y, z) and horizontal range band, in the cloud's frame: metres from the LAS min corner for a LAS file (feet are converted at open).</source>
+        <translation>Quader (min/max x, y, z) und horizontales Entfernungsband im Frame der Punktwolke: bei einer LAS-Datei Meter ab der LAS-Min.-Ecke (Fuß werden beim Öffnen umgerechnet).</translation>
     </message>
     <message>
         <source>Voxel size</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxelgröße</translation>
     </message>
     <message>
-        <source>Edge of the voxels whose points are merged into their centroid; 0 (the default) disables. A centroid takes the majority class, the mean colour and the other LAS fields of its voxel&apos;s first point.</source>
-        <translation type="unfinished"></translation>
+        <source>Edge of the voxels whose points are merged into their centroid; 0 (the default) disables. A centroid takes the majority class, the mean colour and the other LAS fields of its voxel's first point.</source>
+        <translation>Kantenlänge der Voxel, deren Punkte zu ihrem Schwerpunkt zusammengefasst werden; 0 (Standard) deaktiviert. Ein Schwerpunkt übernimmt die Mehrheitsklasse, die mittlere Farbe und die übrigen LAS-Felder des ersten Punkts seines Voxels.</translation>
     </message>
     <message>
         <source>Remove outliers</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausreißer entfernen</translation>
     </message>
     <message>
         <source>Apply statistical outlier removal (off by default: keeps all).</source>
-        <translation type="unfinished"></translation>
+        <translation>Statistische Ausreißerentfernung anwenden (standardmäßig aus: behält alle).</translation>
     </message>
     <message>
         <source>Neighbours</source>
-        <translation type="unfinished"></translation>
+        <translation>Nachbarn</translation>
     </message>
     <message>
         <source>Neighbours whose mean distance characterises a point.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nachbarn, deren mittlerer Abstand einen Punkt charakterisiert.</translation>
     </message>
     <message>
         <source>Std-dev ratio</source>
-        <translation type="unfinished"></translation>
+        <translation>Std.-Abw.-Faktor</translation>
     </message>
     <message>
         <source>A point is an outlier when its mean neighbour distance exceeds the cloud mean by this many standard deviations.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Punkt ist ein Ausreißer, wenn sein mittlerer Nachbarabstand den Mittelwert der Punktwolke um so viele Standardabweichungen übersteigt.</translation>
     </message>
     <message>
         <source>Hector SLAM</source>
-        <translation type="unfinished"></translation>
+        <translation>Hector SLAM</translation>
     </message>
     <message>
-        <source>Hector mapping&apos;s 2D SLAM without odometry, the baseline of the phase-correlation orchard paper.</source>
-        <translation type="unfinished"></translation>
+        <source>Hector mapping's 2D SLAM without odometry, the baseline of the phase-correlation orchard paper.</source>
+        <translation>2D-SLAM von Hector Mapping ohne Odometrie, die Baseline des Phasenkorrelations-Obstbau-Papers.</translation>
     </message>
     <message>
         <source>Hector SLAM (baseline)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hector SLAM (Baseline)</translation>
     </message>
     <message>
-        <source>Hector mapping (Kohlbrecher et al. 2011) on a planar LaserScan stream, no odometry: Gauss-Newton scan-to-map matching on a multi-resolution log-odds grid, no loop closure. The phase-correlation orchard paper&apos;s baseline.</source>
-        <translation type="unfinished"></translation>
+        <source>Hector mapping (Kohlbrecher et al. 2011) on a planar LaserScan stream, no odometry: Gauss-Newton scan-to-map matching on a multi-resolution log-odds grid, no loop closure. The phase-correlation orchard paper's baseline.</source>
+        <translation>Hector Mapping (Kohlbrecher et al. 2011) auf einem planaren LaserScan-Strom, ohne Odometrie: Gauss-Newton-Scan-to-Map-Matching auf einem mehrstufigen Log-Odds-Gitter, kein Schleifenschluss. Die Baseline des Phasenkorrelations-Obstbau-Papers.</translation>
     </message>
     <message>
         <source>Trajectory</source>
-        <translation type="unfinished"></translation>
+        <translation>Trajektorie</translation>
     </message>
     <message>
         <source>Returns at or below this range from the laser are dropped (hector_mapping: 0.4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Echos bei oder unter dieser Entfernung vom Laser werden verworfen (hector_mapping: 0.4).</translation>
     </message>
     <message>
         <source>Returns at or beyond this range from the laser are dropped (hector_mapping: 30).</source>
-        <translation type="unfinished"></translation>
+        <translation>Echos bei oder über dieser Entfernung vom Laser werden verworfen (hector_mapping: 30).</translation>
     </message>
     <message>
         <source>Cell size of the finest map level; each coarser level doubles it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellgröße der feinsten Kartenebene; jede gröbere Ebene verdoppelt sie.</translation>
     </message>
     <message>
         <source>Map levels</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartenebenen</translation>
     </message>
     <message>
         <source>Levels of the multi-resolution map, matched coarse to fine.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ebenen der mehrstufigen Karte, von grob nach fein gematcht.</translation>
     </message>
     <message>
         <source>Free update</source>
-        <translation type="unfinished"></translation>
+        <translation>Frei-Update</translation>
     </message>
     <message>
         <source>Probability one pass of a beam gives a cell (its log-odds are added).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wahrscheinlichkeit, die ein Strahldurchgang einer Zelle gibt (ihre Log-Odds werden addiert).</translation>
     </message>
     <message>
         <source>Occupied update</source>
-        <translation type="unfinished"></translation>
+        <translation>Belegt-Update</translation>
     </message>
     <message>
         <source>Probability one beam ending in a cell gives it (its log-odds are added).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wahrscheinlichkeit, die ein in einer Zelle endender Strahl ihr gibt (ihre Log-Odds werden addiert).</translation>
     </message>
     <message>
         <source>Iterations (finest level)</source>
-        <translation type="unfinished"></translation>
+        <translation>Iterationen (feinste Ebene)</translation>
     </message>
     <message>
         <source>Gauss-Newton iterations on the finest level after the first step (hector: 5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Gauss-Newton-Iterationen auf der feinsten Ebene nach dem ersten Schritt (hector: 5).</translation>
     </message>
     <message>
         <source>Iterations (coarser levels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Iterationen (gröbere Ebenen)</translation>
     </message>
     <message>
         <source>Gauss-Newton iterations on each coarser level after the first step (hector: 3).</source>
-        <translation type="unfinished"></translation>
+        <translation>Gauss-Newton-Iterationen auf jeder gröberen Ebene nach dem ersten Schritt (hector: 3).</translation>
     </message>
     <message>
         <source>Maximum turn per step</source>
-        <translation type="unfinished"></translation>
+        <translation>Max. Drehung je Schritt</translation>
     </message>
     <message>
         <source>A Gauss-Newton step turns the pose by at most this much (hector: 0.2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Gauss-Newton-Schritt dreht die Pose höchstens um diesen Betrag (hector: 0.2).</translation>
     </message>
     <message>
         <source>Map update distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Karten-Update Distanz</translation>
     </message>
     <message>
         <source>The map is updated when the robot moved farther since the last update.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Karte wird aktualisiert, wenn der Roboter sich seit dem letzten Update weiter bewegt hat.</translation>
     </message>
     <message>
         <source>Map update angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Karten-Update Winkel</translation>
     </message>
     <message>
-        <source>The map is updated when the robot turned more since the last update (hector_mapping&apos;s default 0.9; its mapping_default.launch sets 0.06).</source>
-        <translation type="unfinished"></translation>
+        <source>The map is updated when the robot turned more since the last update (hector_mapping's default 0.9; its mapping_default.launch sets 0.06).</source>
+        <translation>Die Karte wird aktualisiert, wenn der Roboter sich seit dem letzten Update stärker gedreht hat (Standard von hector_mapping 0.9; dessen mapping_default.launch setzt 0.06).</translation>
     </message>
     <message>
-        <source>A SICK TiM310 (270 deg, 1 deg beams, 15 Hz, 0.05-4 m) between crop rows, as in the phase-correlation orchard paper: the sensor&apos;s own range band instead of hector_mapping&apos;s 0.4-30 m. Hector&apos;s 0.4 m minimum does not cut the row hits (the rows stand about 1.5 m either side of the lane centre; only leaves reaching within 0.4 m of the laser are lost); its 30 m maximum lets the TiM&apos;s own 4 m limit decide. The paper names no Hector settings, so its runs most likely used hector_mapping&apos;s defaults, which this pipeline&apos;s defaults are; this preset only keeps the close returns a 0.05 m sensor gives.</source>
-        <translation type="unfinished"></translation>
+        <source>A SICK TiM310 (270 deg, 1 deg beams, 15 Hz, 0.05-4 m) between crop rows, as in the phase-correlation orchard paper: the sensor's own range band instead of hector_mapping's 0.4-30 m. Hector's 0.4 m minimum does not cut the row hits (the rows stand about 1.5 m either side of the lane centre; only leaves reaching within 0.4 m of the laser are lost); its 30 m maximum lets the TiM's own 4 m limit decide. The paper names no Hector settings, so its runs most likely used hector_mapping's defaults, which this pipeline's defaults are; this preset only keeps the close returns a 0.05 m sensor gives.</source>
+        <translation>Ein SICK TiM310 (270 deg, 1-deg-Strahlen, 15 Hz, 0.05-4 m) zwischen Pflanzenreihen wie im Phasenkorrelations-Obstbau-Paper: das eigene Entfernungsband des Sensors statt der 0.4-30 m von hector_mapping. Hectors 0.4-m-Minimum schneidet die Reihentreffer nicht ab (die Reihen stehen etwa 1.5 m beiderseits der Fahrgassenmitte; nur Blätter, die näher als 0.4 m an den Laser reichen, gehen verloren); sein 30-m-Maximum lässt die eigene 4-m-Grenze des TiM entscheiden. Das Paper nennt keine Hector-Einstellungen, seine Läufe nutzten also höchstwahrscheinlich die Standardwerte von hector_mapping, die auch die Standardwerte dieser Pipeline sind; diese Voreinstellung behält nur die nahen Echos, die ein 0.05-m-Sensor liefert.</translation>
     </message>
     <message>
         <source>LiDAR odometry baselines</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR-Odometrie-Baselines</translation>
     </message>
     <message>
         <source>Frame-to-frame GICP odometry and A-LOAM-style feature odometry with mapping: the baselines of the maize semantic-LOAM paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>Frame-zu-Frame-GICP-Odometrie und merkmalsbasierte Odometrie mit Kartierung im Stil von A-LOAM: die Baselines des Mais-Semantic-LOAM-Papers.</translation>
     </message>
     <message>
         <source>GICP odometry</source>
-        <translation type="unfinished"></translation>
+        <translation>GICP-Odometrie</translation>
     </message>
     <message>
-        <source>Frame-to-frame Generalized ICP (Segal et al. 2009) with a constant-velocity prior: the maize paper&apos;s GICP baseline.</source>
-        <translation type="unfinished"></translation>
+        <source>Frame-to-frame Generalized ICP (Segal et al. 2009) with a constant-velocity prior: the maize paper's GICP baseline.</source>
+        <translation>Frame-zu-Frame Generalized ICP (Segal et al. 2009) mit Konstantgeschwindigkeits-Prior: die GICP-Baseline des Mais-Papers.</translation>
     </message>
     <message>
         <source>The LiDAR sweeps (x y z, LOAM also needs ring), LiDAR frame.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die LiDAR-Umläufe (x y z, LOAM braucht zusätzlich ring), LiDAR-Frame.</translation>
     </message>
     <message>
         <source>Downsample</source>
-        <translation type="unfinished"></translation>
+        <translation>Downsampling</translation>
     </message>
     <message>
         <source>GICP</source>
-        <translation type="unfinished"></translation>
+        <translation>GICP</translation>
     </message>
     <message>
         <source>Map cloud</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartenpunktwolke</translation>
     </message>
     <message>
         <source>Closer points (the robot, the mount, leaves brushing the sensor) are dropped.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nähere Punkte (der Roboter, die Halterung, den Sensor streifende Blätter) werden verworfen.</translation>
     </message>
     <message>
         <source>Farther points are dropped.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fernere Punkte werden verworfen.</translation>
     </message>
     <message>
         <source>LiDAR height</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR-Höhe</translation>
     </message>
     <message>
         <source>LiDAR origin above base_link (agrisim maize: 1.2); turns LiDAR poses into base poses.</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR-Ursprung über base_link (agrisim Mais: 1.2); macht aus LiDAR-Posen Basis-Posen.</translation>
     </message>
     <message>
         <source>Mounting pitch of the LiDAR, down &lt; 0 (agrisim maize: -10).</source>
-        <translation type="unfinished"></translation>
+        <translation>Montage-Nickwinkel des LiDAR, nach unten &lt; 0 (agrisim Mais: -10).</translation>
     </message>
     <message>
         <source>Map voxel size</source>
-        <translation type="unfinished"></translation>
+        <translation>Karten-Voxelgröße</translation>
     </message>
     <message>
         <source>The map cloud keeps one centroid per voxel of this edge; 0 keeps every point.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kartenpunktwolke behält einen Schwerpunkt je Voxel dieser Kantenlänge; 0 behält jeden Punkt.</translation>
     </message>
     <message>
         <source>Sweeps are merged per voxel (centroid) before GICP; 0 keeps every point.</source>
-        <translation type="unfinished"></translation>
+        <translation>Umläufe werden vor GICP je Voxel zusammengefasst (Schwerpunkt); 0 behält jeden Punkt.</translation>
     </message>
     <message>
         <source>GICP solver</source>
-        <translation type="unfinished"></translation>
+        <translation>GICP-Solver</translation>
     </message>
     <message>
-        <source>&apos;pcl&apos;: PCL&apos;s GeneralizedIterativeClosestPoint, the reference; &apos;own&apos;: the same cost with covariances kept per sweep, TBB-parallel and Gauss-Newton on SE(3), faster.</source>
-        <translation type="unfinished"></translation>
+        <source>'pcl': PCL's GeneralizedIterativeClosestPoint, the reference; 'own': the same cost with covariances kept per sweep, TBB-parallel and Gauss-Newton on SE(3), faster.</source>
+        <translation>'pcl': GeneralizedIterativeClosestPoint von PCL, die Referenz; 'own': dieselben Kosten mit je Umlauf vorgehaltenen Kovarianzen, TBB-parallel und Gauss-Newton auf SE(3), schneller.</translation>
     </message>
     <message>
         <source>Max correspondence distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Max. Korresp.-Abstand</translation>
     </message>
     <message>
         <source>Point pairs farther apart after the current estimate are ignored.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punktpaare, die nach der aktuellen Schätzung weiter auseinander liegen, werden ignoriert.</translation>
     </message>
     <message>
         <source>Max iterations</source>
-        <translation type="unfinished"></translation>
+        <translation>Max. Iterationen</translation>
     </message>
     <message>
         <source>GICP iterations (correspondences renewed each time).</source>
-        <translation type="unfinished"></translation>
+        <translation>GICP-Iterationen (Korrespondenzen jedes Mal erneuert).</translation>
     </message>
     <message>
         <source>Transformation epsilon</source>
-        <translation type="unfinished"></translation>
+        <translation>Transformations-Epsilon</translation>
     </message>
     <message>
         <source>GICP stops when an update is smaller.</source>
-        <translation type="unfinished"></translation>
+        <translation>GICP stoppt, wenn ein Update kleiner ist.</translation>
     </message>
     <message>
         <source>Covariance neighbours</source>
-        <translation type="unfinished"></translation>
+        <translation>Kovarianz-Nachbarn</translation>
     </message>
     <message>
         <source>Nearest points per point covariance (Segal et al.: 20).</source>
-        <translation type="unfinished"></translation>
+        <translation>Nächste Punkte je Punktkovarianz (Segal et al.: 20).</translation>
     </message>
     <message>
         <source>Minimum points</source>
-        <translation type="unfinished"></translation>
+        <translation>Min. Punkte</translation>
     </message>
     <message>
         <source>A sweep with fewer usable points (or correspondences) keeps the motion prior.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Umlauf mit weniger nutzbaren Punkten (oder Korrespondenzen) behält den Bewegungsprior.</translation>
     </message>
     <message>
         <source>LOAM</source>
-        <translation type="unfinished"></translation>
+        <translation>LOAM</translation>
     </message>
     <message>
-        <source>A-LOAM-style LiDAR odometry and mapping (Zhang &amp; Singh 2014): curvature edge and planar features per ring, scan-to-scan odometry, scan-to-map refinement: the maize paper&apos;s LOAM baseline.</source>
-        <translation type="unfinished"></translation>
+        <source>A-LOAM-style LiDAR odometry and mapping (Zhang &amp; Singh 2014): curvature edge and planar features per ring, scan-to-scan odometry, scan-to-map refinement: the maize paper's LOAM baseline.</source>
+        <translation>LiDAR-Odometrie und -Kartierung im Stil von A-LOAM (Zhang &amp; Singh 2014): Kanten- und Flächenmerkmale nach Krümmung je Ring, Scan-to-Scan-Odometrie, Scan-to-Map-Verfeinerung: die LOAM-Baseline des Mais-Papers.</translation>
     </message>
     <message>
         <source>Features</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmale</translation>
     </message>
     <message>
         <source>Scan-to-scan odometry</source>
-        <translation type="unfinished"></translation>
+        <translation>Scan-to-Scan-Odometrie</translation>
     </message>
     <message>
         <source>Scan-to-map mapping</source>
-        <translation type="unfinished"></translation>
+        <translation>Scan-to-Map-Kartierung</translation>
     </message>
     <message>
         <source>Curvature neighbours</source>
-        <translation type="unfinished"></translation>
+        <translation>Krümmungs-Nachbarn</translation>
     </message>
     <message>
         <source>Points on each side along the ring for the smoothness (LOAM eq. 1; A-LOAM: 5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkte auf jeder Seite entlang des Rings für die Glattheit (LOAM Gl. 1; A-LOAM: 5).</translation>
     </message>
     <message>
         <source>Sectors per ring</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektoren je Ring</translation>
     </message>
     <message>
         <source>Each sector of a ring picks its own edges and planes (A-LOAM: 6).</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeder Sektor eines Rings wählt eigene Kanten und Flächen (A-LOAM: 6).</translation>
     </message>
     <message>
         <source>Edges per sector</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanten je Sektor</translation>
     </message>
     <message>
         <source>Sharpest points per sector matched by the odometry (A-LOAM: 2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Schärfste Punkte je Sektor, die die Odometrie matcht (A-LOAM: 2).</translation>
     </message>
     <message>
         <source>Less-sharp per sector</source>
-        <translation type="unfinished"></translation>
+        <translation>Weniger scharfe je Sektor</translation>
     </message>
     <message>
         <source>Edge points per sector kept for the next sweep and the map (A-LOAM: 20).</source>
-        <translation type="unfinished"></translation>
+        <translation>Kantenpunkte je Sektor, die für den nächsten Umlauf und die Karte behalten werden (A-LOAM: 20).</translation>
     </message>
     <message>
         <source>Planes per sector</source>
-        <translation type="unfinished"></translation>
+        <translation>Flächen je Sektor</translation>
     </message>
     <message>
         <source>Smoothest points per sector matched by the odometry (A-LOAM: 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Glatteste Punkte je Sektor, die die Odometrie matcht (A-LOAM: 4).</translation>
     </message>
     <message>
         <source>Edge curvature</source>
-        <translation type="unfinished"></translation>
+        <translation>Kantenkrümmung</translation>
     </message>
     <message>
         <source>Smoothness above which a point can be an edge (A-LOAM: 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Glattheit, oberhalb der ein Punkt eine Kante sein kann (A-LOAM: 0.1).</translation>
     </message>
     <message>
         <source>Plane curvature</source>
-        <translation type="unfinished"></translation>
+        <translation>Flächenkrümmung</translation>
     </message>
     <message>
         <source>Smoothness below which a point can be planar (A-LOAM: 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Glattheit, unterhalb der ein Punkt planar sein kann (A-LOAM: 0.1).</translation>
     </message>
     <message>
         <source>Less-flat voxel</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxel weniger flach</translation>
     </message>
     <message>
         <source>Voxel of the less-flat points kept for the next sweep and the map (A-LOAM: 0.2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxel der weniger flachen Punkte, die für den nächsten Umlauf und die Karte behalten werden (A-LOAM: 0.2).</translation>
     </message>
     <message>
         <source>Odometry iterations</source>
-        <translation type="unfinished"></translation>
+        <translation>Odometrie-Iterationen</translation>
     </message>
     <message>
         <source>Ceres iterations per correspondence round of scan-to-scan matching (A-LOAM: 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ceres-Iterationen je Korrespondenzrunde des Scan-to-Scan-Matchings (A-LOAM: 4).</translation>
     </message>
     <message>
         <source>Correspondence distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Korrespondenzabstand</translation>
     </message>
     <message>
         <source>Farthest of the 5 neighbours that make a line or plane correspondence (A-LOAM: 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Entferntester der 5 Nachbarn, die eine Linien- oder Flächenkorrespondenz bilden (A-LOAM: 1).</translation>
     </message>
     <message>
         <source>Scale of the Huber loss of both registrations (A-LOAM: 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Skala des Huber-Loss beider Registrierungen (A-LOAM: 0.1).</translation>
     </message>
     <message>
         <source>Mapping interval</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartierungsintervall</translation>
     </message>
     <message>
         <source>Scan-to-map refinement every n-th sweep; between them the odometry is corrected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scan-to-Map-Verfeinerung jeden n-ten Umlauf; dazwischen wird die Odometrie korrigiert.</translation>
     </message>
     <message>
         <source>Local map sweeps</source>
-        <translation type="unfinished"></translation>
+        <translation>Umläufe lokale Karte</translation>
     </message>
     <message>
         <source>Mapped sweeps whose features make the local map.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartierte Umläufe, deren Merkmale die lokale Karte bilden.</translation>
     </message>
     <message>
         <source>Mapping iterations</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartier.-Iterationen</translation>
     </message>
     <message>
         <source>Ceres iterations per correspondence round of scan-to-map matching (A-LOAM: 10).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ceres-Iterationen je Korrespondenzrunde des Scan-to-Map-Matchings (A-LOAM: 10).</translation>
     </message>
     <message>
         <source>Local map edge voxel</source>
-        <translation type="unfinished"></translation>
+        <translation>Lok. Karte Kantenvoxel</translation>
     </message>
     <message>
-        <source>Voxel of the local map&apos;s edge points (A-LOAM: 0.4; 0.2 for thin stalks).</source>
-        <translation type="unfinished"></translation>
+        <source>Voxel of the local map's edge points (A-LOAM: 0.4; 0.2 for thin stalks).</source>
+        <translation>Voxel der Kantenpunkte der lokalen Karte (A-LOAM: 0.4; 0.2 für dünne Stängel).</translation>
     </message>
     <message>
         <source>Local map plane voxel</source>
-        <translation type="unfinished"></translation>
+        <translation>Lok. Karte Flächenvoxel</translation>
     </message>
     <message>
-        <source>Voxel of the local map&apos;s planar points (A-LOAM: 0.8).</source>
-        <translation type="unfinished"></translation>
+        <source>Voxel of the local map's planar points (A-LOAM: 0.8).</source>
+        <translation>Voxel der planaren Punkte der lokalen Karte (A-LOAM: 0.8).</translation>
     </message>
     <message>
         <source>Maize-stalk semantic LOAM</source>
-        <translation type="unfinished"></translation>
+        <translation>Maisstängel-Semantic-LOAM</translation>
     </message>
     <message>
         <source>Piecewise ground filter, stalk lines as landmarks, point-to-line odometry and mapping.</source>
-        <translation type="unfinished"></translation>
+        <translation>Stückweiser Bodenfilter, Stängellinien als Landmarken, Punkt-zu-Linie-Odometrie und -Kartierung.</translation>
     </message>
     <message>
-        <source>The maize paper&apos;s LiDAR odometry and mapping: piecewise ground filter, stalk seeds by DBSCAN, region growing and a RANSAC line per stalk, point-to-line odometry and mapping every 4 sweeps against a map of stalk lines.</source>
-        <translation type="unfinished"></translation>
+        <source>The maize paper's LiDAR odometry and mapping: piecewise ground filter, stalk seeds by DBSCAN, region growing and a RANSAC line per stalk, point-to-line odometry and mapping every 4 sweeps against a map of stalk lines.</source>
+        <translation>LiDAR-Odometrie und -Kartierung des Mais-Papers: stückweiser Bodenfilter, Stängel-Seeds per DBSCAN, Region Growing und eine RANSAC-Linie je Stängel, Punkt-zu-Linie-Odometrie und Kartierung alle 4 Umläufe gegen eine Karte von Stängellinien.</translation>
     </message>
     <message>
-        <source>The LiDAR sweeps (x y z; agrisim&apos;s label and plant_id are used for the Table 3 and 5 figures only).</source>
-        <translation type="unfinished"></translation>
+        <source>The LiDAR sweeps (x y z; agrisim's label and plant_id are used for the Table 3 and 5 figures only).</source>
+        <translation>Die LiDAR-Umläufe (x y z; label und plant_id von agrisim werden nur für die Abbildungen zu Tabelle 3 und 5 genutzt).</translation>
     </message>
     <message>
         <source>Wheel odometry: the motion prior (else constant velocity).</source>
-        <translation type="unfinished"></translation>
+        <translation>Rad-Odometrie: der Bewegungsprior (sonst konstante Geschwindigkeit).</translation>
     </message>
     <message>
         <source>Piecewise ground filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Stückweiser Bodenfilter</translation>
     </message>
     <message>
         <source>Stalk segmentation</source>
-        <translation type="unfinished"></translation>
+        <translation>Stängelsegmentierung</translation>
     </message>
     <message>
         <source>Stalk odometry</source>
-        <translation type="unfinished"></translation>
+        <translation>Stängel-Odometrie</translation>
     </message>
     <message>
         <source>Stalk-line mapping</source>
-        <translation type="unfinished"></translation>
+        <translation>Stängellinien-Kartierung</translation>
     </message>
     <message>
         <source>Plant map</source>
-        <translation type="unfinished"></translation>
+        <translation>Pflanzenkarte</translation>
     </message>
     <message>
         <source>Ground filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Bodenfilter</translation>
     </message>
     <message>
-        <source>&apos;piecewise&apos; (the paper) or one plane over the ROI by Table 3&apos;s baselines: plain RANSAC, IQR gate + RANSAC, IQR gate + least squares.</source>
-        <translation type="unfinished"></translation>
+        <source>'piecewise' (the paper) or one plane over the ROI by Table 3's baselines: plain RANSAC, IQR gate + RANSAC, IQR gate + least squares.</source>
+        <translation>'piecewise' (das Paper) oder eine Ebene über die ROI nach den Baselines aus Tabelle 3: reines RANSAC, IQR-Gate + RANSAC, IQR-Gate + kleinste Quadrate.</translation>
     </message>
     <message>
         <source>ROI ahead</source>
-        <translation type="unfinished"></translation>
+        <translation>ROI voraus</translation>
     </message>
     <message>
         <source>Far end of the pass-through ROI ahead of the LiDAR (paper: 10).</source>
-        <translation type="unfinished"></translation>
+        <translation>Fernes Ende der Durchgangs-ROI vor dem LiDAR (Paper: 10).</translation>
     </message>
     <message>
         <source>ROI half width</source>
-        <translation type="unfinished"></translation>
+        <translation>ROI halbe Breite</translation>
     </message>
     <message>
         <source>Half width of the ROI across (paper: 5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Halbe Breite der ROI quer (Paper: 5).</translation>
     </message>
     <message>
         <source>LiDAR above the ground under the robot, h of formulas 1-2 (paper: 1.2).</source>
-        <translation type="unfinished"></translation>
+        <translation>LiDAR über dem Boden unter dem Roboter, h der Formeln 1-2 (Paper: 1.2).</translation>
     </message>
     <message>
-        <source>Mount pitch alpha_L, down &lt; 0 (paper: 0 to -15; agrisim&apos;s default -10).</source>
-        <translation type="unfinished"></translation>
+        <source>Mount pitch alpha_L, down &lt; 0 (paper: 0 to -15; agrisim's default -10).</source>
+        <translation>Montage-Nickwinkel alpha_L, nach unten &lt; 0 (Paper: 0 bis -15; Standard von agrisim -10).</translation>
     </message>
     <message>
         <source>Lowest beam</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterster Strahl</translation>
     </message>
     <message>
         <source>Elevation alpha_b of the lowest ring (RS-LiDAR-32: -25).</source>
-        <translation type="unfinished"></translation>
+        <translation>Elevation alpha_b des untersten Rings (RS-LiDAR-32: -25).</translation>
     </message>
     <message>
         <source>Vertical resolution</source>
-        <translation type="unfinished"></translation>
+        <translation>Vertikale Auflösung</translation>
     </message>
     <message>
         <source>Delta alpha between rings (40 deg over 31 gaps for the 32 rings).</source>
-        <translation type="unfinished"></translation>
+        <translation>Delta alpha zwischen Ringen (40 deg über 31 Lücken bei 32 Ringen).</translation>
     </message>
     <message>
         <source>Rings per slice</source>
-        <translation type="unfinished"></translation>
+        <translation>Ringe je Scheibe</translation>
     </message>
     <message>
         <source>eta of formula 2; not in the paper. 3 gives 7-8 slices within 10 m at 1.2 m and -10 deg, each with &gt;1000 ground points: fewer rings let a slice under dense maize hold too few ground points for a plane.</source>
-        <translation type="unfinished"></translation>
+        <translation>eta aus Formel 2; nicht im Paper. 3 ergibt 7-8 Scheiben innerhalb von 10 m bei 1.2 m und -10 deg, jede mit &gt;1000 Bodenpunkten: Mit weniger Ringen hält eine Scheibe unter dichtem Mais zu wenige Bodenpunkte für eine Ebene.</translation>
     </message>
     <message>
         <source>IQR coefficient</source>
-        <translation type="unfinished"></translation>
+        <translation>IQR-Koeffizient</translation>
     </message>
     <message>
         <source>Gate [Q1 - k IQR, Q3 + k IQR] of z per slice (paper: 0.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Gate [Q1 - k IQR, Q3 + k IQR] von z je Scheibe (Paper: 0.5).</translation>
     </message>
     <message>
         <source>Plane RANSAC threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Ebenen-RANSAC-Schwelle</translation>
     </message>
     <message>
-        <source>Inlier distance of the plane RANSAC; not in the paper: 2 sigma of the LiDAR&apos;s 2 cm range noise.</source>
-        <translation type="unfinished"></translation>
+        <source>Inlier distance of the plane RANSAC; not in the paper: 2 sigma of the LiDAR's 2 cm range noise.</source>
+        <translation>Inlier-Abstand des Ebenen-RANSAC; nicht im Paper: 2 Sigma des 2-cm-Entfernungsrauschens des LiDAR.</translation>
     </message>
     <message>
         <source>Plane RANSAC iterations</source>
-        <translation type="unfinished"></translation>
+        <translation>Ebenen-RANSAC-Iter.</translation>
     </message>
     <message>
         <source>Samples per plane; not in the paper: 60 find a plane holding &gt;= 40 % of the gated points with probability &gt; 0.98.</source>
-        <translation type="unfinished"></translation>
+        <translation>Stichproben je Ebene; nicht im Paper: 60 finden eine Ebene mit &gt;= 40 % der gegateten Punkte mit Wahrscheinlichkeit &gt; 0.98.</translation>
     </message>
     <message>
         <source>Validation angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Validierungswinkel</translation>
     </message>
     <message>
         <source>Largest normal change between neighbouring slices (paper: 15).</source>
-        <translation type="unfinished"></translation>
+        <translation>Größte Normalenänderung zwischen benachbarten Scheiben (Paper: 15).</translation>
     </message>
     <message>
         <source>Validation offset</source>
-        <translation type="unfinished"></translation>
+        <translation>Validierungsversatz</translation>
     </message>
     <message>
         <source>Largest height step between neighbouring slices where they meet (paper: 0.05).</source>
-        <translation type="unfinished"></translation>
+        <translation>Größte Höhenstufe zwischen benachbarten Scheiben an ihrer Grenze (Paper: 0.05).</translation>
     </message>
     <message>
         <source>Ground distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Bodenabstand</translation>
     </message>
     <message>
         <source>Points lower than this over their slice plane are ground; not in the paper: 2.5 sigma of the range noise, so few ground points stay while a stalk loses 5 cm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkte, die weniger als dies über ihrer Scheibenebene liegen, sind Boden; nicht im Paper: 2.5 Sigma des Entfernungsrauschens, sodass wenige Bodenpunkte bleiben, während ein Stängel 5 cm verliert.</translation>
     </message>
     <message>
         <source>Seed slice height</source>
-        <translation type="unfinished"></translation>
+        <translation>Seed-Scheibe Höhe</translation>
     </message>
     <message>
         <source>Centre of the seed slice above the local ground (paper: 0.27).</source>
-        <translation type="unfinished"></translation>
+        <translation>Mitte der Seed-Scheibe über dem lokalen Boden (Paper: 0.27).</translation>
     </message>
     <message>
         <source>Seed slice thickness</source>
-        <translation type="unfinished"></translation>
+        <translation>Seed-Scheibe Dicke</translation>
     </message>
     <message>
-        <source>Thickness of the seed slice (paper: 0.05). 0.15 here: the paper&apos;s RS-LiDAR-32 packs its rings near the horizon, agrisim&apos;s spreads 32 rings evenly 1.29 deg apart, so 5 cm holds 0-1 ring of a stalk 3 m away (7 cm between rings) and no cluster.</source>
-        <translation type="unfinished"></translation>
+        <source>Thickness of the seed slice (paper: 0.05). 0.15 here: the paper's RS-LiDAR-32 packs its rings near the horizon, agrisim's spreads 32 rings evenly 1.29 deg apart, so 5 cm holds 0-1 ring of a stalk 3 m away (7 cm between rings) and no cluster.</source>
+        <translation>Dicke der Seed-Scheibe (Paper: 0.05). Hier 0.15: Der RS-LiDAR-32 des Papers bündelt seine Ringe nahe dem Horizont, der von agrisim verteilt 32 Ringe gleichmäßig im Abstand von 1.29 deg, sodass 5 cm nur 0-1 Ring eines 3 m entfernten Stängels enthalten (7 cm zwischen Ringen) und keinen Cluster.</translation>
     </message>
     <message>
         <source>DBSCAN eps</source>
-        <translation type="unfinished"></translation>
+        <translation>DBSCAN eps</translation>
     </message>
     <message>
         <source>DBSCAN neighbourhood radius R_eps (paper: 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>DBSCAN-Nachbarschaftsradius R_eps (Paper: 0.1).</translation>
     </message>
     <message>
         <source>DBSCAN MinPts</source>
-        <translation type="unfinished"></translation>
+        <translation>DBSCAN MinPts</translation>
     </message>
     <message>
         <source>DBSCAN core-point count R_MinPts, the point itself included (paper: 5). 3 here: a 2 cm stalk 3 m away returns 2-3 points per ring at 0.2 deg azimuth steps.</source>
-        <translation type="unfinished"></translation>
+        <translation>DBSCAN-Kernpunktanzahl R_MinPts, der Punkt selbst eingeschlossen (Paper: 5). Hier 3: Ein 2-cm-Stängel in 3 m Entfernung liefert 2-3 Punkte je Ring bei 0.2-deg-Azimutschritten.</translation>
     </message>
     <message>
         <source>Seed width limit</source>
-        <translation type="unfinished"></translation>
+        <translation>Seed-Breitengrenze</translation>
     </message>
     <message>
-        <source>A seed cluster wider than this is leaves or several plants; not in the paper: twice a stalk&apos;s diameter plus the 2 cm noise on both sides.</source>
-        <translation type="unfinished"></translation>
+        <source>A seed cluster wider than this is leaves or several plants; not in the paper: twice a stalk's diameter plus the 2 cm noise on both sides.</source>
+        <translation>Ein Seed-Cluster, der breiter ist, besteht aus Blättern oder mehreren Pflanzen; nicht im Paper: doppelter Stängeldurchmesser plus die 2 cm Rauschen auf beiden Seiten.</translation>
     </message>
     <message>
         <source>Planting-line check</source>
-        <translation type="unfinished"></translation>
+        <translation>Pflanzlinien-Prüfung</translation>
     </message>
     <message>
         <source>Keep only seed clusters near planting lines at the row spacing (paper).</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur Seed-Cluster nahe Pflanzlinien im Reihenabstand behalten (Paper).</translation>
     </message>
     <message>
         <source>Distance between planting lines, known from sowing (agrisim: 0.6).</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand zwischen Pflanzlinien, bekannt aus der Aussaat (agrisim: 0.6).</translation>
     </message>
     <message>
         <source>Row tolerance</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihentoleranz</translation>
     </message>
     <message>
-        <source>Largest distance of a stalk from its planting line; not in the paper: four times agrisim&apos;s 3 cm plant jitter.</source>
-        <translation type="unfinished"></translation>
+        <source>Largest distance of a stalk from its planting line; not in the paper: four times agrisim's 3 cm plant jitter.</source>
+        <translation>Größter Abstand eines Stängels von seiner Pflanzlinie; nicht im Paper: das Vierfache des 3-cm-Pflanzenversatzes von agrisim.</translation>
     </message>
     <message>
         <source>Region growing</source>
-        <translation type="unfinished"></translation>
+        <translation>Region Growing</translation>
     </message>
     <message>
-        <source>The paper&apos;s box method (fast) or Jin et al.&apos;s median direction (more accurate).</source>
-        <translation type="unfinished"></translation>
+        <source>The paper's box method (fast) or Jin et al.'s median direction (more accurate).</source>
+        <translation>Die Box-Methode des Papers (schnell) oder die Medianrichtung nach Jin et al. (genauer).</translation>
     </message>
     <message>
         <source>Growing box size</source>
-        <translation type="unfinished"></translation>
+        <translation>Wachstumsbox Größe</translation>
     </message>
     <message>
-        <source>Footprint of the box method&apos;s slice (paper: 0.10 x 0.10).</source>
-        <translation type="unfinished"></translation>
+        <source>Footprint of the box method's slice (paper: 0.10 x 0.10).</source>
+        <translation>Grundfläche der Scheibe der Box-Methode (Paper: 0.10 x 0.10).</translation>
     </message>
     <message>
         <source>Growing box height</source>
-        <translation type="unfinished"></translation>
+        <translation>Wachstumsbox Höhe</translation>
     </message>
     <message>
-        <source>Thickness of the box method&apos;s slice (paper: 0.05).</source>
-        <translation type="unfinished"></translation>
+        <source>Thickness of the box method's slice (paper: 0.05).</source>
+        <translation>Dicke der Scheibe der Box-Methode (Paper: 0.05).</translation>
     </message>
     <message>
         <source>Growth radius</source>
-        <translation type="unfinished"></translation>
+        <translation>Wachstumsradius</translation>
     </message>
     <message>
         <source>R_d of the median-direction method (paper: 0.05).</source>
-        <translation type="unfinished"></translation>
+        <translation>R_d der Medianrichtungs-Methode (Paper: 0.05).</translation>
     </message>
     <message>
         <source>Growth height limit</source>
-        <translation type="unfinished"></translation>
+        <translation>Wachstum Höhengrenze</translation>
     </message>
     <message>
         <source>Growing upwards stops this high over the ground; not in the paper: above 1 m leaves of 60-95 day maize hide the stalk.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Aufwärtswachsen endet so hoch über dem Boden; nicht im Paper: über 1 m verdecken Blätter von 60-95 Tage altem Mais den Stängel.</translation>
     </message>
     <message>
         <source>Growth gap</source>
-        <translation type="unfinished"></translation>
+        <translation>Wachstumslücke</translation>
     </message>
     <message>
-        <source>Empty growing steps crossed before growing stops; not in the paper, whose 5 cm steps assume rings closer than 5 cm: agrisim&apos;s are 7 cm apart at 3 m.</source>
-        <translation type="unfinished"></translation>
+        <source>Empty growing steps crossed before growing stops; not in the paper, whose 5 cm steps assume rings closer than 5 cm: agrisim's are 7 cm apart at 3 m.</source>
+        <translation>Leere Wachstumsschritte, die überbrückt werden, bevor das Wachstum endet; nicht im Paper, dessen 5-cm-Schritte Ringe enger als 5 cm voraussetzen: die von agrisim liegen in 3 m 7 cm auseinander.</translation>
     </message>
     <message>
         <source>Stalk points</source>
-        <translation type="unfinished"></translation>
+        <translation>Stängelpunkte</translation>
     </message>
     <message>
         <source>Fewest line inliers of a stalk; not in the paper: two rings of two returns each plus the seeds.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mindestanzahl Linien-Inlier eines Stängels; nicht im Paper: zwei Ringe mit je zwei Echos plus die Seeds.</translation>
     </message>
     <message>
         <source>Line RANSAC threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Linien-RANSAC-Schwelle</translation>
     </message>
     <message>
         <source>Inlier distance of the stalk line; not in the paper: stalk radius (~1 cm) plus the 2 cm range noise, so leaf points 5 cm out are outliers.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inlier-Abstand der Stängellinie; nicht im Paper: Stängelradius (~1 cm) plus die 2 cm Entfernungsrauschen, sodass Blattpunkte 5 cm daneben Ausreißer sind.</translation>
     </message>
     <message>
         <source>Vertical stalk lines</source>
-        <translation type="unfinished"></translation>
+        <translation>Vertikale Stängellinien</translation>
     </message>
     <message>
-        <source>The RANSAC line selects the stalk&apos;s points; the landmark is then the vertical line through their mean. Not in the paper: from 2-3 rings 7 cm apart with 2 cm noise the fitted direction is off by up to 15 deg, and a tilted reference line drags the pose&apos;s pitch and roll; maize stalks stand within a few degrees of vertical.</source>
-        <translation type="unfinished"></translation>
+        <source>The RANSAC line selects the stalk's points; the landmark is then the vertical line through their mean. Not in the paper: from 2-3 rings 7 cm apart with 2 cm noise the fitted direction is off by up to 15 deg, and a tilted reference line drags the pose's pitch and roll; maize stalks stand within a few degrees of vertical.</source>
+        <translation>Die RANSAC-Linie wählt die Punkte des Stängels aus; die Landmarke ist dann die vertikale Linie durch ihren Mittelwert. Nicht im Paper: Aus 2-3 Ringen im Abstand von 7 cm mit 2 cm Rauschen weicht die geschätzte Richtung um bis zu 15 deg ab, und eine geneigte Referenzlinie zieht Nick- und Rollwinkel der Pose mit; Maisstängel stehen bis auf wenige Grad senkrecht.</translation>
     </message>
     <message>
         <source>Stalk tilt limit</source>
-        <translation type="unfinished"></translation>
+        <translation>Stängel-Neigungsgrenze</translation>
     </message>
     <message>
         <source>Lines farther than this from vertical are no stalk (a leaf blade); not in the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>Linien, die stärker von der Vertikalen abweichen, sind kein Stängel (eine Blattspreite); nicht im Paper.</translation>
     </message>
     <message>
         <source>Association gate</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuordnungs-Gate</translation>
     </message>
     <message>
         <source>A stalk point votes for the nearest line within this distance; not in the paper: less than half the 0.25 m plant spacing, so a neighbour is never nearer.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Stängelpunkt stimmt für die nächste Linie innerhalb dieses Abstands; nicht im Paper: weniger als der halbe Pflanzabstand von 0.25 m, sodass ein Nachbar nie näher ist.</translation>
     </message>
     <message>
         <source>Vote share</source>
-        <translation type="unfinished"></translation>
+        <translation>Stimmenanteil</translation>
     </message>
     <message>
-        <source>Share of a stalk&apos;s points that must vote for one line to associate them.</source>
-        <translation type="unfinished"></translation>
+        <source>Share of a stalk's points that must vote for one line to associate them.</source>
+        <translation>Anteil der Punkte eines Stängels, die für eine Linie stimmen müssen, um sie zuzuordnen.</translation>
     </message>
     <message>
         <source>Huber loss scale of the residuals; not in the paper: past 5 cm a point is a leaf or a wrong match more often than noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Huber-Loss-Skala der Residuen; nicht im Paper: jenseits von 5 cm ist ein Punkt häufiger ein Blatt oder eine Fehlzuordnung als Rauschen.</translation>
     </message>
     <message>
         <source>LM iterations</source>
-        <translation type="unfinished"></translation>
+        <translation>LM-Iterationen</translation>
     </message>
     <message>
         <source>Levenberg-Marquardt iterations per registration.</source>
-        <translation type="unfinished"></translation>
+        <translation>Levenberg-Marquardt-Iterationen je Registrierung.</translation>
     </message>
     <message>
         <source>Ground weight</source>
-        <translation type="unfinished"></translation>
+        <translation>Bodengewicht</translation>
     </message>
     <message>
         <source>Weight of the ground point-to-plane term; not in the paper, which leaves z, roll and pitch to vertical stalk lines that cannot fix them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewicht des Boden-Punkt-zu-Ebene-Terms; nicht im Paper, das z, Roll- und Nickwinkel den vertikalen Stängellinien überlässt, die sie nicht festlegen können.</translation>
     </message>
     <message>
         <source>Tilt prior weight</source>
-        <translation type="unfinished"></translation>
+        <translation>Neigungsprior-Gewicht</translation>
     </message>
     <message>
         <source>Weight of the roll and pitch change from the motion prior; not in the paper. Between tall rows the ground is seen only along the lane, which leaves the roll to the stalks; at 60 days it drifted 40 deg in 6 s without this. 50: 1 deg costs about as much as 10 stalk points 3 cm off their lines.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewicht der Roll- und Nickänderung gegenüber dem Bewegungsprior; nicht im Paper. Zwischen hohen Reihen ist der Boden nur entlang der Fahrgasse sichtbar, was den Rollwinkel den Stängeln überlässt; nach 60 Tagen driftete er ohne dies um 40 deg in 6 s. 50: 1 deg kostet etwa so viel wie 10 Stängelpunkte 3 cm neben ihren Linien.</translation>
     </message>
     <message>
         <source>Matched stalks</source>
-        <translation type="unfinished"></translation>
+        <translation>Gematchte Stängel</translation>
     </message>
     <message>
         <source>Fewer associated stalks (headland turns) keep the motion prior: two lines fix x, y and yaw, a third guards against one wrong match.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bei weniger zugeordneten Stängeln (Wendemanöver im Vorgewende) bleibt der Bewegungsprior: zwei Linien legen x, y und Gierwinkel fest, eine dritte schützt vor einer Fehlzuordnung.</translation>
     </message>
     <message>
         <source>Correction limit</source>
-        <translation type="unfinished"></translation>
+        <translation>Korrekturgrenze</translation>
     </message>
     <message>
         <source>A registration moving the pose farther than this from the prior is refused: the robot moves 5 cm per sweep at 0.5 m/s and 10 Hz.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Registrierung, die die Pose weiter als dies vom Prior wegbewegt, wird verworfen: Der Roboter fährt bei 0.5 m/s und 10 Hz 5 cm je Umlauf.</translation>
     </message>
     <message>
         <source>Odometry window</source>
-        <translation type="unfinished"></translation>
+        <translation>Odometrie-Fenster</translation>
     </message>
     <message>
         <source>Sweeps a stalk stays matchable for odometry after it was last segmented; not in the paper (previous sweep only): with 1.29 deg rings a stalk is segmented in about one sweep of four, 5 sweeps are 25 cm of travel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Umläufe, die ein Stängel nach seiner letzten Segmentierung für die Odometrie matchbar bleibt; nicht im Paper (nur vorheriger Umlauf): Bei 1.29-deg-Ringen wird ein Stängel in etwa einem von vier Umläufen segmentiert, 5 Umläufe sind 25 cm Fahrt.</translation>
     </message>
     <message>
         <source>Sweeps between registrations against the stalk-line map (paper: 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Umläufe zwischen Registrierungen gegen die Stängellinien-Karte (Paper: 4).</translation>
     </message>
     <message>
         <source>Map radius</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartenradius</translation>
     </message>
     <message>
         <source>Map stalks nearer than this to the LiDAR are matched; a little beyond the ROI.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartenstängel näher als dies am LiDAR werden gematcht; etwas über die ROI hinaus.</translation>
     </message>
     <message>
         <source>Map voxel</source>
-        <translation type="unfinished"></translation>
+        <translation>Karten-Voxel</translation>
     </message>
     <message>
         <source>Voxel size of the map cloud.</source>
-        <translation type="unfinished"></translation>
+        <translation>Voxelgröße der Kartenpunktwolke.</translation>
     </message>
     <message>
         <source>Stalk grid resolution</source>
-        <translation type="unfinished"></translation>
+        <translation>Stängelgitter-Auflösung</translation>
     </message>
     <message>
         <source>Cell size of the stalk occupancy grid.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellgröße des Stängel-Belegungsgitters.</translation>
     </message>
     <message>
         <source>Stalk confirmations</source>
-        <translation type="unfinished"></translation>
+        <translation>Stängel-Bestätigungen</translation>
     </message>
     <message>
         <source>Map registrations a stalk needs to be exported (a candidate seen once is not).</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartenregistrierungen, die ein Stängel zum Export braucht (ein einmal gesehener Kandidat nicht).</translation>
     </message>
     <message>
         <source>Phase-correlation SLAM</source>
-        <translation type="unfinished"></translation>
+        <translation>Phasenkorrelations-SLAM</translation>
     </message>
     <message>
         <source>Odometry-free 2D laser SLAM for orchard and vineyard rows by FFT phase correlation of rasterised scans.</source>
-        <translation type="unfinished"></translation>
+        <translation>Odometriefreies 2D-Laser-SLAM für Obst- und Rebreihen per FFT-Phasenkorrelation gerasterter Scans.</translation>
     </message>
     <message>
-        <source>Lepej &amp; Rakun&apos;s orchard and vineyard SLAM: consecutive laser scans rasterised and registered by FFT phase correlation, no odometry.</source>
-        <translation type="unfinished"></translation>
+        <source>Lepej &amp; Rakun's orchard and vineyard SLAM: consecutive laser scans rasterised and registered by FFT phase correlation, no odometry.</source>
+        <translation>Obst- und Weinbau-SLAM nach Lepej &amp; Rakun: aufeinanderfolgende Laserscans gerastert und per FFT-Phasenkorrelation registriert, ohne Odometrie.</translation>
     </message>
     <message>
         <source>Range filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Entfernungsfilter</translation>
     </message>
     <message>
         <source>Neighbour-row filter</source>
-        <translation type="unfinished"></translation>
+        <translation>Nachbarreihen-Filter</translation>
     </message>
     <message>
         <source>Scan images</source>
-        <translation type="unfinished"></translation>
+        <translation>Scan-Bilder</translation>
     </message>
     <message>
         <source>Phase correlation</source>
-        <translation type="unfinished"></translation>
+        <translation>Phasenkorrelation</translation>
     </message>
     <message>
         <source>Pose integration</source>
-        <translation type="unfinished"></translation>
+        <translation>Posenintegration</translation>
     </message>
     <message>
         <source>Closer readings are dropped (SICK TiM310: 0.05).</source>
-        <translation type="unfinished"></translation>
+        <translation>Nähere Messwerte werden verworfen (SICK TiM310: 0.05).</translation>
     </message>
     <message>
         <source>Farther readings are dropped; the rotation image spans 0 to this range (TiM310: 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Fernere Messwerte werden verworfen; das Rotationsbild reicht von 0 bis zu dieser Entfernung (TiM310: 4).</translation>
     </message>
     <message>
         <source>Readings within half of this either side of straight ahead are kept (paper: 180).</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwerte innerhalb der Hälfte davon beiderseits der Geradeausrichtung werden behalten (Paper: 180).</translation>
     </message>
     <message>
         <source>Per side, drop the readings far from the median lateral distance (Sec. 3.2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Je Seite die Messwerte fern vom medianen seitlichen Abstand verwerfen (Abschn. 3.2).</translation>
     </message>
     <message>
         <source>Row filter share</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenfilter-Anteil</translation>
     </message>
     <message>
-        <source>Share of each side&apos;s readings kept around the median (1st to 5th sextile: 0.667).</source>
-        <translation type="unfinished"></translation>
+        <source>Share of each side's readings kept around the median (1st to 5th sextile: 0.667).</source>
+        <translation>Anteil der Messwerte jeder Seite, der um den Median behalten wird (1. bis 5. Sextil: 0.667).</translation>
     </message>
     <message>
         <source>Translation image size</source>
-        <translation type="unfinished"></translation>
+        <translation>Translationsbild-Größe</translation>
     </message>
     <message>
         <source>Side of the square Cartesian image (paper: 1024).</source>
-        <translation type="unfinished"></translation>
+        <translation>Seitenlänge des quadratischen kartesischen Bilds (Paper: 1024).</translation>
     </message>
     <message>
         <source>Cell size</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellgröße</translation>
     </message>
     <message>
         <source>Translation image resolution; 0.01 m keeps a 4 m scan inside 1024 px less the crop.</source>
-        <translation type="unfinished"></translation>
+        <translation>Auflösung des Translationsbilds; 0.01 m hält einen 4-m-Scan innerhalb von 1024 px abzüglich des Zuschnitts.</translation>
     </message>
     <message>
         <source>Rotation image size</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotationsbild-Größe</translation>
     </message>
     <message>
         <source>Side of the angle x range image; its rows span 270 deg (paper: 270).</source>
-        <translation type="unfinished"></translation>
+        <translation>Seitenlänge des Winkel-x-Entfernung-Bilds; seine Zeilen überspannen 270 deg (Paper: 270).</translation>
     </message>
     <message>
         <source>Rotation from</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotation aus</translation>
     </message>
     <message>
-        <source>&apos;angle_range&apos;: one correlation of the angle x range images (the paper); &apos;sides&apos;: their left and right halves each, averaged, so that a forward step (which turns the two sides&apos; readings in opposite directions) is not taken for a rotation.</source>
-        <translation type="unfinished"></translation>
+        <source>'angle_range': one correlation of the angle x range images (the paper); 'sides': their left and right halves each, averaged, so that a forward step (which turns the two sides' readings in opposite directions) is not taken for a rotation.</source>
+        <translation>'angle_range': eine Korrelation der Winkel-x-Entfernung-Bilder (das Paper); 'sides': je ihre linke und rechte Hälfte, gemittelt, damit ein Vorwärtsschritt (der die Messwerte beider Seiten gegenläufig dreht) nicht als Rotation gilt.</translation>
     </message>
     <message>
         <source>Dilation</source>
-        <translation type="unfinished"></translation>
+        <translation>Dilatation</translation>
     </message>
     <message>
         <source>Radius of the square dilation of both images, so near readings overlap (0 = none).</source>
-        <translation type="unfinished"></translation>
+        <translation>Radius der quadratischen Dilatation beider Bilder, damit nahe Messwerte überlappen (0 = keine).</translation>
     </message>
     <message>
         <source>Hanning window</source>
-        <translation type="unfinished"></translation>
+        <translation>Hanning-Fenster</translation>
     </message>
     <message>
         <source>Weight the images by a Hanning window before the FFT.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Bilder vor der FFT mit einem Hanning-Fenster gewichten.</translation>
     </message>
     <message>
         <source>Template crop</source>
-        <translation type="unfinished"></translation>
+        <translation>Template-Zuschnitt</translation>
     </message>
     <message>
         <source>Border of the current translation image zeroed before correlating (paper: 100).</source>
-        <translation type="unfinished"></translation>
+        <translation>Rand des aktuellen Translationsbilds, der vor dem Korrelieren genullt wird (Paper: 100).</translation>
     </message>
     <message>
         <source>Minimum response</source>
-        <translation type="unfinished"></translation>
+        <translation>Min. Antwort</translation>
     </message>
     <message>
         <source>A correlation peak below this is reported and the previous motion used instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Korrelationsmaximum darunter wird gemeldet und stattdessen die vorige Bewegung verwendet.</translation>
     </message>
     <message>
         <source>Derotate before translating</source>
-        <translation type="unfinished"></translation>
+        <translation>Vor Translation derotieren</translation>
     </message>
     <message>
         <source>Rotate the current scan by the found rotation before its translation image is made.</source>
-        <translation type="unfinished"></translation>
+        <translation>Den aktuellen Scan um die gefundene Rotation drehen, bevor sein Translationsbild erstellt wird.</translation>
     </message>
     <message>
         <source>1 = the paper: rotation, then translation. Each further pass re-measures the rotation on the current scan moved back by the translation found (a sideways move also turns the angle x range image), then the translation again.</source>
-        <translation type="unfinished"></translation>
+        <translation>1 = das Paper: Rotation, dann Translation. Jeder weitere Durchgang misst die Rotation am um die gefundene Translation zurückverschobenen aktuellen Scan neu (eine Seitwärtsbewegung dreht auch das Winkel-x-Entfernung-Bild), dann wieder die Translation.</translation>
     </message>
     <message>
         <source>Maximum shift</source>
-        <translation type="unfinished"></translation>
+        <translation>Max. Verschiebung</translation>
     </message>
     <message>
-        <source>The peak is searched within this of the previous frame&apos;s pose; below half the plant spacing a row moved by one plant cannot be mistaken for no motion.</source>
-        <translation type="unfinished"></translation>
+        <source>The peak is searched within this of the previous frame's pose; below half the plant spacing a row moved by one plant cannot be mistaken for no motion.</source>
+        <translation>Das Maximum wird innerhalb dieses Abstands von der Pose des vorigen Frames gesucht; unter dem halben Pflanzabstand kann eine um eine Pflanze verschobene Reihe nicht mit Stillstand verwechselt werden.</translation>
     </message>
     <message>
         <source>Maximum rotation</source>
-        <translation type="unfinished"></translation>
+        <translation>Max. Rotation</translation>
     </message>
     <message>
         <source>The rotation peak is searched within this of the predicted rotation.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Rotationsmaximum wird innerhalb dieses Werts um die vorhergesagte Rotation gesucht.</translation>
     </message>
     <message>
         <source>Keyframe distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüsselbild-Distanz</translation>
     </message>
     <message>
         <source>Register against the last keyframe until this far from it; 0 = every previous scan.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gegen das letzte Schlüsselbild registrieren, bis man so weit davon entfernt ist; 0 = jeder vorige Scan.</translation>
     </message>
     <message>
         <source>Keyframe angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüsselbild-Winkel</translation>
     </message>
     <message>
         <source>... or until this much rotation from it.</source>
-        <translation type="unfinished"></translation>
+        <translation>... oder bis zu so viel Rotation davon.</translation>
     </message>
     <message>
         <source>Integration</source>
-        <translation type="unfinished"></translation>
+        <translation>Integration</translation>
     </message>
     <message>
-        <source>&apos;paper&apos; sums the shifts as measured (Eqs. 10-12); &apos;world_frame&apos; rotates each by the heading first.</source>
-        <translation type="unfinished"></translation>
+        <source>'paper' sums the shifts as measured (Eqs. 10-12); 'world_frame' rotates each by the heading first.</source>
+        <translation>'paper' summiert die Verschiebungen wie gemessen (Gl. 10-12); 'world_frame' dreht jede zuvor um den Kurswinkel.</translation>
     </message>
     <message>
         <source>Cell size of the occupancy grid.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellgröße des Belegungsgitters.</translation>
     </message>
     <message>
         <source>Occupancy a hit gives an unknown cell.</source>
-        <translation type="unfinished"></translation>
+        <translation>Belegung, die ein Treffer einer unbekannten Zelle gibt.</translation>
     </message>
     <message>
         <source>Occupancy a miss gives an unknown cell.</source>
-        <translation type="unfinished"></translation>
+        <translation>Belegung, die ein Fehlschlag einer unbekannten Zelle gibt.</translation>
     </message>
     <message>
-        <source>Lepej &amp; Rakun 2016 as published: 1024 px translation images at 0.01 m (the paper&apos;s 0.07 m cannot hold a 4 m scan) with a 100 px crop, every scan registered against the previous one, the translation image not derotated, the shifts summed unrotated (Eqs. 10-12). Use it to reproduce Table 1; the defaults (derotated, world-frame integration) are ours.</source>
-        <translation type="unfinished"></translation>
+        <source>Lepej &amp; Rakun 2016 as published: 1024 px translation images at 0.01 m (the paper's 0.07 m cannot hold a 4 m scan) with a 100 px crop, every scan registered against the previous one, the translation image not derotated, the shifts summed unrotated (Eqs. 10-12). Use it to reproduce Table 1; the defaults (derotated, world-frame integration) are ours.</source>
+        <translation>Lepej &amp; Rakun 2016 wie veröffentlicht: 1024-px-Translationsbilder bei 0.01 m (die 0.07 m des Papers können keinen 4-m-Scan fassen) mit 100 px Zuschnitt, jeder Scan gegen den vorigen registriert, das Translationsbild nicht derotiert, die Verschiebungen ungedreht summiert (Gl. 10-12). Damit Tabelle 1 reproduzieren; die Standardwerte (derotiert, Integration im Welt-Frame) sind unsere.</translation>
     </message>
     <message>
         <source>UAV lane mapping</source>
-        <translation type="unfinished"></translation>
+        <translation>UAV-Fahrgassenkartierung</translation>
     </message>
     <message>
         <source>CSF ground filter, grid and structure maps, Voronoi lane graph and Dijkstra lanes from a UAV cloud of an orchard.</source>
-        <translation type="unfinished"></translation>
+        <translation>CSF-Bodenfilter, Gitter- und Strukturkarten, Voronoi-Fahrgassengraph und Dijkstra-Fahrgassen aus einer UAV-Punktwolke einer Obstanlage.</translation>
     </message>
     <message>
         <source>Lanes for a ground robot from a UAV photogrammetry cloud of an orchard: CSF ground, grid map, structure map, Voronoi lane graph, Dijkstra lanes (uav-orchard-lane-mapping).</source>
-        <translation type="unfinished"></translation>
+        <translation>Fahrgassen für einen Bodenroboter aus einer UAV-Photogrammetrie-Punktwolke einer Obstanlage: CSF-Boden, Gitterkarte, Strukturkarte, Voronoi-Fahrgassengraph, Dijkstra-Fahrgassen (uav-orchard-lane-mapping).</translation>
     </message>
     <message>
-        <source>The orchard&apos;s cloud.</source>
-        <translation type="unfinished"></translation>
+        <source>The orchard's cloud.</source>
+        <translation>Die Punktwolke der Obstanlage.</translation>
     </message>
     <message>
         <source>Ground (CSF)</source>
-        <translation type="unfinished"></translation>
+        <translation>Boden (CSF)</translation>
     </message>
     <message>
         <source>Grid map</source>
-        <translation type="unfinished"></translation>
+        <translation>Gitterkarte</translation>
     </message>
     <message>
         <source>Structure map</source>
-        <translation type="unfinished"></translation>
+        <translation>Strukturkarte</translation>
     </message>
     <message>
         <source>Lane graph</source>
-        <translation type="unfinished"></translation>
+        <translation>Fahrgassengraph</translation>
     </message>
     <message>
         <source>Lanes</source>
-        <translation type="unfinished"></translation>
+        <translation>Fahrgassen</translation>
     </message>
     <message>
         <source>Cloth resolution</source>
-        <translation type="unfinished"></translation>
+        <translation>Tuchauflösung</translation>
     </message>
     <message>
-        <source>Spacing of CSF&apos;s cloth particles; coarser bridges larger objects.</source>
-        <translation type="unfinished"></translation>
+        <source>Spacing of CSF's cloth particles; coarser bridges larger objects.</source>
+        <translation>Abstand der Tuchpartikel von CSF; gröber überbrückt größere Objekte.</translation>
     </message>
     <message>
         <source>Rigidness</source>
-        <translation type="unfinished"></translation>
+        <translation>Steifigkeit</translation>
     </message>
     <message>
-        <source>CSF&apos;s constraint passes: 1 steep slopes, 2 relief, 3 flat terrain.</source>
-        <translation type="unfinished"></translation>
+        <source>CSF's constraint passes: 1 steep slopes, 2 relief, 3 flat terrain.</source>
+        <translation>Constraint-Durchgänge von CSF: 1 steile Hänge, 2 Relief, 3 flaches Gelände.</translation>
     </message>
     <message>
         <source>Time step</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitschritt</translation>
     </message>
     <message>
-        <source>CSF&apos;s simulation time step (0.65 in the CSF paper).</source>
-        <translation type="unfinished"></translation>
+        <source>CSF's simulation time step (0.65 in the CSF paper).</source>
+        <translation>Simulationszeitschritt von CSF (0.65 im CSF-Paper).</translation>
     </message>
     <message>
         <source>Iterations</source>
-        <translation type="unfinished"></translation>
+        <translation>Iterationen</translation>
     </message>
     <message>
         <source>At most this many cloth simulation steps (it stops earlier once settled).</source>
-        <translation type="unfinished"></translation>
+        <translation>Höchstens so viele Schritte der Tuchsimulation (sie stoppt früher, sobald sie sich gesetzt hat).</translation>
     </message>
     <message>
         <source>Classification threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Klassifikationsschwelle</translation>
     </message>
     <message>
         <source>Points within this distance of the cloth are ground (LAS class 2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkte innerhalb dieses Abstands vom Tuch sind Boden (LAS-Klasse 2).</translation>
     </message>
     <message>
         <source>Slope smoothing</source>
-        <translation type="unfinished"></translation>
+        <translation>Hangglättung</translation>
     </message>
     <message>
-        <source>CSF&apos;s post-processing: put hanging particles beside settled ones onto steep terrain.</source>
-        <translation type="unfinished"></translation>
+        <source>CSF's post-processing: put hanging particles beside settled ones onto steep terrain.</source>
+        <translation>Nachbearbeitung von CSF: hängende Partikel neben gesetzten auf steiles Gelände legen.</translation>
     </message>
     <message>
         <source>Points higher than this above the cloth are dropped (paper: 2.0 m, the tallest platform).</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkte, die höher als dies über dem Tuch liegen, werden verworfen (Paper: 2.0 m, die höchste Plattform).</translation>
     </message>
     <message>
         <source>Grid cell size</source>
-        <translation type="unfinished"></translation>
+        <translation>Gitterzellgröße</translation>
     </message>
     <message>
-        <source>Cell edge of the grid map (0.1 m: the label rasters&apos; cell, ~7 points per cell at 700 points/m2).</source>
-        <translation type="unfinished"></translation>
+        <source>Cell edge of the grid map (0.1 m: the label rasters' cell, ~7 points per cell at 700 points/m2).</source>
+        <translation>Zellkante der Gitterkarte (0.1 m: die Zelle der Label-Raster, ~7 Punkte je Zelle bei 700 Punkten/m2).</translation>
     </message>
     <message>
         <source>Height threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhenschwelle</translation>
     </message>
     <message>
         <source>A point higher than this above the cloth counts as non-ground in the grid map.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Punkt, der höher als dies über dem Tuch liegt, zählt in der Gitterkarte als Nicht-Boden.</translation>
     </message>
     <message>
         <source>Crop width min</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenbreite min.</translation>
     </message>
     <message>
         <source>Narrowest crop row of the correlation kernels.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schmalste Pflanzenreihe der Korrelationskerne.</translation>
     </message>
     <message>
         <source>Crop width max</source>
-        <translation type="unfinished"></translation>
+        <translation>Reihenbreite max.</translation>
     </message>
     <message>
         <source>Widest crop row of the correlation kernels.</source>
-        <translation type="unfinished"></translation>
+        <translation>Breiteste Pflanzenreihe der Korrelationskerne.</translation>
     </message>
     <message>
         <source>Lane width min</source>
-        <translation type="unfinished"></translation>
+        <translation>Gassenbreite min.</translation>
     </message>
     <message>
         <source>Narrowest lane of the kernels (berry 1.0 m, apple 4.0 m).</source>
-        <translation type="unfinished"></translation>
+        <translation>Schmalste Fahrgasse der Kerne (Beeren 1.0 m, Apfel 4.0 m).</translation>
     </message>
     <message>
         <source>Lane width max</source>
-        <translation type="unfinished"></translation>
+        <translation>Gassenbreite max.</translation>
     </message>
     <message>
         <source>Widest lane of the kernels (berry 1.5 m, apple 4.5 m).</source>
-        <translation type="unfinished"></translation>
+        <translation>Breiteste Fahrgasse der Kerne (Beeren 1.5 m, Apfel 4.5 m).</translation>
     </message>
     <message>
         <source>Kernel step</source>
-        <translation type="unfinished"></translation>
+        <translation>Kernschritt</translation>
     </message>
     <message>
         <source>One kernel per this much of the width ranges (paper: 10 cm).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Kern je so viel der Breitenbereiche (Paper: 10 cm).</translation>
     </message>
     <message>
         <source>Kernel combination</source>
-        <translation type="unfinished"></translation>
+        <translation>Kernkombination</translation>
     </message>
     <message>
         <source>Every crop width with every lane width (crossed) or the i-th with the i-th (paired).</source>
-        <translation type="unfinished"></translation>
+        <translation>Jede Reihenbreite mit jeder Gassenbreite (gekreuzt) oder die i-te mit der i-ten (gepaart).</translation>
     </message>
     <message>
         <source>Kernel length</source>
-        <translation type="unfinished"></translation>
+        <translation>Kernlänge</translation>
     </message>
     <message>
         <source>Breadth of the kernels along the rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausdehnung der Kerne entlang der Reihen.</translation>
     </message>
     <message>
         <source>Moving average</source>
-        <translation type="unfinished"></translation>
+        <translation>Gleitender Mittelwert</translation>
     </message>
     <message>
         <source>Moving average along the rows after the correlation.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gleitender Mittelwert entlang der Reihen nach der Korrelation.</translation>
     </message>
     <message>
         <source>Closing size</source>
-        <translation type="unfinished"></translation>
+        <translation>Closing-Größe</translation>
     </message>
     <message>
-        <source>Square element of the closing after Otsu&apos;s threshold.</source>
-        <translation type="unfinished"></translation>
+        <source>Square element of the closing after Otsu's threshold.</source>
+        <translation>Quadratisches Element des Closings nach dem Otsu-Schwellwert.</translation>
     </message>
     <message>
         <source>Minimum end segment</source>
-        <translation type="unfinished"></translation>
+        <translation>Min. Endsegment</translation>
     </message>
     <message>
         <source>Dead-end edges of the lane graph shorter than this are pruned (paper: 2.0 m).</source>
-        <translation type="unfinished"></translation>
+        <translation>Sackgassen-Kanten des Fahrgassengraphs, die kürzer sind, werden entfernt (Paper: 2.0 m).</translation>
     </message>
     <message>
         <source>Minimum width</source>
-        <translation type="unfinished"></translation>
+        <translation>Min. Breite</translation>
     </message>
     <message>
         <source>Edges narrower than this in the structure map are pruned (paper: 0.5 m).</source>
-        <translation type="unfinished"></translation>
+        <translation>Kanten, die in der Strukturkarte schmaler sind, werden entfernt (Paper: 0.5 m).</translation>
     </message>
     <message>
         <source>Start / goal points</source>
-        <translation type="unfinished"></translation>
+        <translation>Start-/Zielpunkte</translation>
     </message>
     <message>
         <source>Point features in the CRS taken in pairs (start, goal); empty: the lanes between detected rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punktmerkmale im CRS, paarweise genommen (Start, Ziel); leer: die Fahrgassen zwischen erkannten Reihen.</translation>
     </message>
     <message>
-        <source>The paper&apos;s apple orchard: crop rows 0.2-0.7 m, lanes 4.0-4.5 m.</source>
-        <translation type="unfinished"></translation>
+        <source>The paper's apple orchard: crop rows 0.2-0.7 m, lanes 4.0-4.5 m.</source>
+        <translation>Die Apfelplantage des Papers: Pflanzenreihen 0.2-0.7 m, Fahrgassen 4.0-4.5 m.</translation>
     </message>
     <message>
-        <source>The paper&apos;s berry field: crop rows 0.2-0.7 m, lanes 1.0-1.5 m (the defaults).</source>
-        <translation type="unfinished"></translation>
+        <source>The paper's berry field: crop rows 0.2-0.7 m, lanes 1.0-1.5 m (the defaults).</source>
+        <translation>Das Beerenfeld des Papers: Pflanzenreihen 0.2-0.7 m, Fahrgassen 1.0-1.5 m (die Standardwerte).</translation>
     </message>
 </context>
 </TS>

@@ -133,8 +133,8 @@ bool CloudLayer::bounds(double out[6]) const {
 }
 
 void CloudLayer::set_point_size(float px) {
-  full_actor_->GetProperty()->SetPointSize(px);
-  subset_actor_->GetProperty()->SetPointSize(px);
+  full_actor_->GetProperty()->SetPointSize(px * point_scale_);
+  subset_actor_->GetProperty()->SetPointSize(px * point_scale_);
 }
 
 bool CloudLayer::set_color_mode(ColorMode mode) {

@@ -55,8 +55,10 @@ class Layer {
   virtual void set_interactive(bool /*on*/) {}
   // Points the layer draws in its current mode (0 when hidden).
   virtual std::size_t drawn_points() const { return 0; }
-  // [device px] size of drawn points, for layers that draw points.
+  // [device px] size of drawn points, for layers that draw points (times point_scale()).
   virtual void set_point_size(float /*px*/) {}
+  void set_point_scale(float scale) { point_scale_ = scale; }
+  float point_scale() const { return point_scale_; }
   // Recolours a cloud layer; false for layers without per-point colours.
   virtual bool set_color_mode(ColorMode /*mode*/) { return false; }
   virtual std::optional<ColorMode> color_mode() const { return std::nullopt; }
@@ -84,6 +86,7 @@ class Layer {
   }
   std::vector<vtkSmartPointer<vtkActor>> actors_;
   bool visible_ = true;
+  float point_scale_ = 1.f;
 };
 
 }  // namespace agrimap::render

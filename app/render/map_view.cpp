@@ -64,6 +64,12 @@ void MapView::set_outlines(std::vector<QPolygonF> outlines_map) {
   update();
 }
 
+void MapView::set_overlay_points(std::vector<QPointF> points_map, QColor colour) {
+  overlay_ = std::move(points_map);
+  overlay_colour_ = colour;
+  update();
+}
+
 void MapView::set_tool(MapTool* tool) {
   tool_ = tool;
   tool_drag_ = false;
@@ -123,6 +129,22 @@ void MapView::paintEvent(QPaintEvent*) {
     path.setCosmetic(true);
     p.setPen(path);
     p.drawPolyline(trajectory_.data(), static_cast<int>(trajectory_.size()));
+  }
+  if (!overlay_.empty()) {
+    // In widget pixels, so a dot stays 4 px at any zoom; a dark rim keeps it visible on
+    // free (white), occupied (black) and unknown (grey) cells alike.
+    p.save();
+    p.resetTransform();
+    p.setRenderHint(QPainter::Antialiasing, false);
+    const QTransform t = map_to_widget();
+    QPen rim(QColor(20, 20, 20), 1);
+    p.setPen(rim);
+    p.setBrush(overlay_colour_);
+    for (const QPointF& m : overlay_) {
+      const QPointF w = t.map(m);
+      if (rect().contains(w.toPoint())) p.drawRect(QRectF(w.x() - 2, w.y() - 2, 4, 4));
+    }
+    p.restore();
   }
   if (tool_) tool_->paint(p, *this);
 }

@@ -47,6 +47,10 @@ class MapView : public QWidget {
   const OccupancyGrid* grid() const { return grid_.get(); }
   void set_trajectory(std::vector<QPointF> points_map);  // [m], map frame
   void set_outlines(std::vector<QPolygonF> outlines_map);
+  // Points [m, map frame] drawn over everything as dots with a dark rim, `colour` inside:
+  // the scan at the cursor at its matched pose (the ghosting check). Empty: none.
+  void set_overlay_points(std::vector<QPointF> points_map, QColor colour);
+  std::size_t overlay_point_count() const { return overlay_.size(); }
   void set_tool(MapTool* tool);  // not owned; nullptr: pan with the left button
   MapTool* tool() const { return tool_; }
   void fit();  // the grid (else the trajectory) fills the view
@@ -80,6 +84,8 @@ class MapView : public QWidget {
   QImage image_;  // one pixel per cell, row 0 = cell row 0 (flipped when drawn)
   std::vector<QPointF> trajectory_;
   std::vector<QPolygonF> outlines_;
+  std::vector<QPointF> overlay_;
+  QColor overlay_colour_;
   MapTool* tool_ = nullptr;
   QPointF centre_{0, 0};    // map point at the widget's centre [m]
   double scale_ = 50.0;     // [px/m]

@@ -61,6 +61,8 @@ class VtkView : public QOpenGLWidget {
   std::optional<ColorMode> layer_color_mode(const std::string& id) const;
   bool layer_has_rgb(const std::string& id) const;
   bool layer_has_classes(const std::string& id) const;
+  // Points of layer `id` drawn `scale` times the normal size (an overlay that must stand out).
+  void set_layer_point_scale(const std::string& id, float scale);
   void set_layer_visible(const std::string& id, bool visible);
   bool layer_visible(const std::string& id) const;
   void remove_layer(const std::string& id);

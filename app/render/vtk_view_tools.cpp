@@ -52,6 +52,14 @@ void VtkView::view_top_down() {
   update();
 }
 
+void VtkView::set_layer_point_scale(const std::string& id, float scale) {
+  auto it = d_->layers.find(id);
+  if (it == d_->layers.end()) return;
+  it->second->set_point_scale(scale);
+  it->second->set_point_size(d_->point_px);
+  update();
+}
+
 void VtkView::set_ground_grid_visible(bool on) {
   d_->decor->set_grid_visible(on);
   update();

@@ -69,6 +69,7 @@ InspectorDock::InspectorDock(QWidget* parent) : QDockWidget(tr("Inspector"), par
   auto* ghost_box = new QGroupBox(tr("Ghosting"));
   auto* ghost = new QVBoxLayout(ghost_box);
   ghost_ = new QCheckBox(tr("Overlay the scan at the cursor on the map"));
+  ghost_->setObjectName("ghosting");
   ghost_->setChecked(true);
   ghost_text_ = new Caption;
   ghost_text_->setObjectName("ghost_caption");

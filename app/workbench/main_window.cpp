@@ -81,6 +81,15 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
     status_->show_snapshot(s, dataset_dock_->timeline()->start());
   });
   connect(map_editor_, &MapEditor::log, log_dock_, &LogDock::append);
+  connect(viewing_, &ViewController::ghost_changed, this,
+          [this](std::shared_ptr<const Cloud> cloud, QColor colour) {
+            std::vector<QPointF> points;
+            if (cloud) {
+              points.reserve(cloud->size());
+              for (const auto& p : *cloud) points.emplace_back(p.x, p.y);
+            }
+            map_editor_->view()->set_overlay_points(std::move(points), colour);
+          });
   connect(map_editor_->view(), &render::MapView::cursor_moved, status_, &StatusPanel::show_cursor);
   connect(map_editor_->view(), &render::MapView::cursor_left, status_, &StatusPanel::clear_cursor);
   connect(projects_, &ProjectController::changed, this, &MainWindow::update_title);

@@ -16,7 +16,9 @@ namespace agrimap::workbench {
 namespace {
 
 constexpr int kRefreshEveryMs = 1000;  // [ms] map rebuilds during a run
-const QColor kGhost(255, 70, 230);     // the scan at the cursor over the map (magenta)
+// The scan at the cursor over the map: cyan, which no height, intensity or time ramp uses and
+// which stands out on the dark low end of the height ramp (magenta did not).
+const QColor kGhost(0, 235, 255);
 
 QColor qcolour(render::Rgb8 c) { return QColor(c.r, c.g, c.b); }
 
@@ -197,6 +199,7 @@ void ViewController::show_cursor_frame() {
   p_.inspector.set_frame_images(f ? f->images : std::vector<FrameImage>{});
   if (!f || !p_.inspector.ghosting() || !history_.has_poses()) {
     p_.view.remove_layer("frame");
+    emit ghost_changed(nullptr, kGhost);
     p_.inspector.set_ghost_text(history_.has_poses()
                                     ? tr("No frame at the cursor has run yet.")
                                     : tr("The pipeline outputs no poses: nothing to overlay."));
@@ -205,10 +208,12 @@ void ViewController::show_cursor_frame() {
   auto cloud = history_.frame_in_map(*f, optimised_.get());
   if (!cloud) return;
   p_.view.set_cloud_layer("frame", cloud, render::ColorMode::kSolid, kGhost);
+  p_.view.set_layer_point_scale("frame", 2.f);
+  emit ghost_changed(cloud, kGhost);
   const Eigen::Isometry3d T = f->pose.value_or(Eigen::Isometry3d::Identity());
   const double yaw = std::atan2(T.rotation()(1, 0), T.rotation()(0, 0)) * 180.0 / M_PI;
   p_.inspector.set_ghost_text(tr("Frame %1 at %2 s: matched at x %3 m, y %4 m, yaw %5°; "
-                                 "%6 points in magenta over the map.")
+                                 "%6 points in cyan over the map (3D and Map tabs).")
                                   .arg(f->index + 1)  // numbered from 1, as the timeline
                                   .arg(f->stamp - p_.timeline.start(), 0, 'f', 2)
                                   .arg(T.translation().x(), 0, 'f', 2)

@@ -6,6 +6,7 @@
 // clouds by product name) stay with ProductLayers.
 #pragma once
 
+#include <QColor>
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
@@ -59,6 +60,8 @@ class ViewController : public QObject {
 
  signals:
   void refreshed();  // the map layers were rebuilt (tests)
+  // The scan at the cursor in the map frame, drawn over the map in `colour` (null: none).
+  void ghost_changed(std::shared_ptr<const agrimap::Cloud> cloud, QColor colour);
 
  private:
   void on_opened(const QString& error);

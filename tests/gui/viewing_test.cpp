@@ -14,6 +14,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardItemModel>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -23,11 +24,13 @@
 #include "gui_test_util.h"
 #include "model/cloud.h"
 #include "pipeline/exportable.h"
+#include "render/map_view.h"
 #include "render/vtk_view.h"
 #include "workbench/dataset_dock.h"
 #include "workbench/inspector_dock.h"
 #include "workbench/layers_dock.h"
 #include "workbench/main_window.h"
+#include "workbench/map_editor.h"
 #include "workbench/pipeline_dock.h"
 #include "workbench/session_worker.h"
 #include "workbench/timeline.h"
@@ -212,6 +215,20 @@ class ViewingTest : public QObject {
     QCOMPARE(static_cast<int>(ghost->index), timeline.frame());
     QVERIFY(view.has_layer("frame"));
     shot("view-ghosting.png");
+    // Item 10: the same scan is drawn on the Map tab, one dot per point of the 3D ghost.
+    render::MapView* map = window_->map_editor()->view();
+    QVERIFY(map->overlay_point_count() > 100);
+    QVERIFY(view.drawn_points() >= map->overlay_point_count());
+    window_->views()->setCurrentIndex(1);
+    QTest::qWait(100);
+    shot("map-ghosting.png");
+    window_->views()->setCurrentIndex(0);
+    auto* ghosting = inspector.findChild<QCheckBox*>("ghosting");
+    QVERIFY(ghosting && ghosting->isChecked());
+    ghosting->setChecked(false);  // ghosting off: gone from both views
+    QVERIFY(!view.has_layer("frame") && map->overlay_point_count() == 0);
+    ghosting->setChecked(true);
+    QVERIFY(view.has_layer("frame") && map->overlay_point_count() > 100);
   }
 
   void ab_compares_afpcp_with_its_control_group() {
