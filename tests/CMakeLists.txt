@@ -22,3 +22,8 @@ agrimap_add_test(cli_edit_run_test SOURCES cli/edit_run_test.cpp LIBS agrimap_ed
                  nlohmann_json::nlohmann_json
                  LABELS cli)
 add_dependencies(cli_edit_run_test agrimap-cli agrimap_plugin_afpcp_slam)
+
+# `agrimap-cli run` with a project's lane-graph edits on uav_lanes (agrisim's berry scene).
+agrimap_add_test(cli_lane_edit_run_test SOURCES cli/lane_edit_run_test.cpp LIBS agrimap_edit
+                 nlohmann_json::nlohmann_json LABELS cli)
+add_dependencies(cli_lane_edit_run_test agrimap-cli agrimap_plugin_uav_lanes agrimap_plugin_agrisim)

@@ -1,6 +1,7 @@
 #include "edit/apply_edits.h"
 
 #include "edit/edit_json.h"
+#include "edit/lane_plan.h"
 #include "pipeline/hash.h"
 
 namespace agrimap::edit {
@@ -8,7 +9,7 @@ namespace agrimap::edit {
 std::string outcome_message(const EditOutcome& o) {
   const std::string head = "edit " + std::to_string(o.index + 1) + " (" + o.what + "): ";
   if (!o.applied) return head + "does not apply: " + o.problem;
-  return head + std::to_string(o.changed) + " cells changed";
+  return head + std::to_string(o.changed) + " " + o.unit + " changed";
 }
 
 EditOutcome apply_to_grids(std::size_t index, const Edit& edit,
@@ -49,8 +50,14 @@ std::vector<EditOutcome> apply_edits(pipeline::ProductMap& products,
                                      const std::vector<Edit>& edits) {
   std::vector<EditOutcome> outcomes;
   std::map<std::string, OccupancyGrid> grids;
-  std::map<std::string, std::vector<std::string>> applied;  // product -> edit texts
+  std::map<std::string, std::vector<std::string>> applied;     // product -> edit texts
+  std::map<std::string, std::vector<std::size_t>> lane_edits;  // product -> edit indices
   for (std::size_t i = 0; i < edits.size(); ++i) {
+    if (std::holds_alternative<LaneEdit>(edits[i].op)) {
+      lane_edits[edits[i].product].push_back(i);
+      outcomes.emplace_back();  // filled below
+      continue;
+    }
     outcomes.push_back(apply_to_grids(i, edits[i], products, grids));
     if (outcomes.back().applied) applied[edits[i].product].push_back(edit_to_text(edits[i]));
   }
@@ -60,6 +67,15 @@ std::vector<EditOutcome> apply_edits(pipeline::ProductMap& products,
     h.add(products.at(name).key()).add("edits");
     for (const auto& text : applied[name]) h.add(text);
     products[name] = pipeline::Product::make(std::move(grid), h.digest());
+  }
+  for (const auto& [name, indices] : lane_edits) {
+    LaneEditsResult r = apply_lane_edits(products, edits, name, indices);
+    std::vector<std::string> texts;
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      outcomes[indices[k]] = r.outcomes[k];
+      if (r.outcomes[k].applied) texts.push_back(edit_to_text(edits[indices[k]]));
+    }
+    if (r.plan && !texts.empty()) put_lane_plan(products, name, *r.plan, texts);
   }
   return outcomes;
 }

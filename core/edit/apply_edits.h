@@ -21,6 +21,7 @@ struct EditOutcome {
   bool applied = false;                  // false: it no longer applies, see `problem`
   std::string problem;                   // why it does not apply
   std::size_t covered = 0, changed = 0;  // cells under the edit / cells it changed
+  std::string unit = "cells";            // what covered / changed count ("nodes and edges")
 };
 // "edit 3 (stroke on 'map'): 12 cells changed" or "edit 3 (...): does not apply: ...".
 std::string outcome_message(const EditOutcome& o);
@@ -33,7 +34,8 @@ EditOutcome apply_to_grids(std::size_t index, const Edit& edit,
                            std::vector<CellChange>* changes = nullptr);
 
 // Applies `edits` in order and replaces each edited grid in `products` by its edited copy,
-// under a cache key derived from the original key and the edits.
+// under a cache key derived from the original key and the edits. Lane edits (LaneEdit) go
+// through apply_lane_edits() per product, in order, and put_lane_plan() (lane_plan.h).
 std::vector<EditOutcome> apply_edits(pipeline::ProductMap& products,
                                      const std::vector<Edit>& edits);
 

@@ -1,8 +1,8 @@
 #include "edit/edit_json.h"
 
-#include <cmath>
 #include <limits>
-#include <set>
+
+#include "edit/json_reader.h"
 
 namespace agrimap::edit {
 
@@ -10,90 +10,14 @@ using nlohmann::json;
 
 namespace {
 
-json point_json(const Eigen::Vector2d& p) { return json::array({p.x(), p.y()}); }
+using detail::point_json;
+using detail::Reader;
 
 json points_json(const std::vector<Eigen::Vector2d>& pts) {
   json a = json::array();
   for (const auto& p : pts) a.push_back(point_json(p));
   return a;
 }
-
-// Reads the fields of one edit object, every error prefixed by `where`.
-class Reader {
- public:
-  Reader(const json& j, std::string where) : j_(j), where_(std::move(where)) {}
-
-  Status only(const std::set<std::string>& keys) const {
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      if (!keys.count(it.key())) return Error{where_ + "unknown key '" + it.key() + "'"};
-    }
-    return {};
-  }
-  Expected<std::string> text(const std::string& key) const {
-    if (!j_.contains(key)) return missing(key);
-    if (!j_[key].is_string() || j_[key].get<std::string>().empty()) {
-      return Error{where_ + "'" + key + "' must be a non-empty string"};
-    }
-    return j_[key].get<std::string>();
-  }
-  Expected<double> number(const std::string& key, double min, bool min_inclusive) const {
-    if (!j_.contains(key)) return missing(key);
-    const json& v = j_[key];
-    if (!v.is_number()) return Error{where_ + "'" + key + "' must be a number"};
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) return Error{where_ + "'" + key + "' must be finite"};
-    if (d < min || (!min_inclusive && d == min)) {
-      return Error{where_ + "'" + key + "' must be " + (min_inclusive ? ">= " : "> ") +
-                   json(min).dump() + " (is " + v.dump() + ")"};
-    }
-    return d;
-  }
-  Expected<Eigen::Vector2d> point(const json& v, const std::string& key) const {
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
-      return Error{where_ + "'" + key + "' must hold [x, y] pairs of numbers"};
-    }
-    const Eigen::Vector2d p(v[0].get<double>(), v[1].get<double>());
-    if (!p.allFinite()) return Error{where_ + "'" + key + "' must hold finite numbers"};
-    return p;
-  }
-  Expected<Eigen::Vector2d> point(const std::string& key) const {
-    if (!j_.contains(key)) return missing(key);
-    return point(j_[key], key);
-  }
-  Expected<std::vector<Eigen::Vector2d>> points(const std::string& key, std::size_t min) const {
-    if (!j_.contains(key)) return missing(key);
-    if (!j_[key].is_array()) return Error{where_ + "'" + key + "' must be a list of [x, y]"};
-    std::vector<Eigen::Vector2d> out;
-    for (const auto& e : j_[key]) {
-      auto p = point(e, key);
-      if (!p.ok()) return Error{p.error()};
-      out.push_back(*p);
-    }
-    if (out.size() < min) {
-      return Error{where_ + "'" + key + "' needs at least " + std::to_string(min) + " points"};
-    }
-    return out;
-  }
-  Expected<CellValue> value() const {
-    auto name = text("value");
-    if (!name.ok()) return Error{name.error()};
-    if (auto v = parse_value_name(*name)) return *v;
-    return Error{where_ + "'value' must be occupied, free or unknown (is '" + *name + "')"};
-  }
-
- private:
-  Error missing(const std::string& key) const { return Error{where_ + "missing '" + key + "'"}; }
-  const json& j_;
-  std::string where_;
-};
-
-// Unwraps an Expected into `out`, or returns its error from the enclosing function.
-#define AGRIMAP_EDIT_TRY(out, expr)         \
-  do {                                      \
-    auto r_ = (expr);                       \
-    if (!r_.ok()) return Error{r_.error()}; \
-    out = std::move(*r_);                   \
-  } while (false)
 
 Expected<EditOp> stroke_from(const Reader& r) {
   if (auto s = r.only({"kind", "product", "value", "radius", "points"}); !s.ok()) {
@@ -133,8 +57,6 @@ Expected<EditOp> gaps_from(const Reader& r, const json& j) {
   return EditOp(std::move(e));
 }
 
-#undef AGRIMAP_EDIT_TRY
-
 }  // namespace
 
 json edit_to_json(const Edit& e) {
@@ -148,6 +70,8 @@ json edit_to_json(const Edit& e) {
     j["radius"] = l->radius;
     j["from"] = point_json(l->from);
     j["to"] = point_json(l->to);
+  } else if (const auto* lane = std::get_if<LaneEdit>(&e.op)) {
+    detail::lane_edit_to(*lane, j);
   } else {
     const auto& g = std::get<RowGapEdit>(e.op);
     j["polygon"] = points_json(g.polygon);
@@ -163,14 +87,18 @@ Expected<Edit> edit_from_json(const json& j, const std::string& where) {
   auto kind = r.text("kind");
   if (!kind.ok()) return Error{kind.error()};
   auto product = r.text("product");
-  Expected<EditOp> op =
-      Error{where + "unknown kind '" + *kind + "' (use stroke, line or close_row_gaps)"};
+  Expected<EditOp> op = Error{where + "unknown kind '" + *kind +
+                              "' (use stroke, line, close_row_gaps, lane_move_node, lane_add_node, "
+                              "lane_delete_node, lane_add_edge, lane_delete_edge, lane_split_edge, "
+                              "lane_block_edge, lane_edge_cost or lane_route)"};
   if (*kind == "stroke") {
     op = stroke_from(r);
   } else if (*kind == "line") {
     op = line_from(r);
   } else if (*kind == "close_row_gaps") {
     op = gaps_from(r, j);
+  } else if (auto lane = detail::lane_edit_from(*kind, r)) {
+    op = std::move(*lane);
   }
   if (!op.ok()) return Error{op.error()};
   if (!product.ok()) return Error{product.error()};

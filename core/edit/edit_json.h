@@ -5,6 +5,16 @@
 //    "from": [x, y], "to": [x, y]}
 //   {"kind": "close_row_gaps", "product": "map", "polygon": [[x, y], ...], "max_gap": 0.5,
 //    "direction": 0.0}                      ("direction" [rad] optional)
+// Lane-graph edits (lane_edit.h), each with an optional "tolerance" [m] (default 0.3):
+//   {"kind": "lane_move_node", "product": "lane_graph", "at": [x, y], "to": [x, y]}
+//   {"kind": "lane_add_node" | "lane_delete_node", "product": ..., "at": [x, y]}
+//   {"kind": "lane_add_edge", "product": ..., "from": [x, y], "to": [x, y],
+//    "edge_kind": "lane", "width": 0.0, "one_way": false}   (the last three optional)
+//   {"kind": "lane_delete_edge", "product": ..., "from": [x, y], "to": [x, y]}
+//   {"kind": "lane_split_edge", "product": ..., "from": [x, y], "to": [x, y], "at": [x, y]}
+//   {"kind": "lane_block_edge", "product": ..., "from": .., "to": .., "blocked": true}
+//   {"kind": "lane_edge_cost", "product": ..., "from": .., "to": .., "factor": 3.0}
+//   {"kind": "lane_route", "product": ..., "start": [x, y], "goal": [x, y]}
 // Coordinates are map-frame metres. Reading is strict: an unknown key, a missing key, a wrong
 // type, a non-finite number or a value out of range is an error naming the edit and the key.
 // Numbers are written with round-trip precision, so a saved edit re-applies bit for bit.

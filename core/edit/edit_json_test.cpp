@@ -58,8 +58,11 @@ TEST(EditJson, ErrorsNameTheEditAndTheKey) {
   EXPECT_EQ(err(R"({"kind": "stroke", "product": "map", "value": "full", "radius": 0,
                     "points": [[0, 0]]})"),
             "p.json: edits[0]: 'value' must be occupied, free or unknown (is 'full')");
-  EXPECT_EQ(err(R"({"kind": "smudge", "product": "map"})"),
-            "p.json: edits[0]: unknown kind 'smudge' (use stroke, line or close_row_gaps)");
+  EXPECT_EQ(
+      err(R"({"kind": "smudge", "product": "map"})"),
+      "p.json: edits[0]: unknown kind 'smudge' (use stroke, line, close_row_gaps, lane_move_node, "
+      "lane_add_node, lane_delete_node, lane_add_edge, lane_delete_edge, lane_split_edge, "
+      "lane_block_edge, lane_edge_cost or lane_route)");
   EXPECT_EQ(err(R"({"product": "map"})"), "p.json: edits[0]: missing 'kind'");
   EXPECT_EQ(err(R"({"kind": "line", "value": "free", "radius": 0, "from": [0, 0],
                     "to": [1, 1]})"),

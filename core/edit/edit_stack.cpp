@@ -7,12 +7,32 @@ namespace agrimap::edit {
 EditOutcome EditStack::apply(std::size_t i) {
   Entry& e = entries_[i];
   e.changes.clear();
+  if (std::holds_alternative<LaneEdit>(e.edit.op)) return replan(e.edit.product, i + 1);
   return apply_to_grids(i, e.edit, base_, grids_, &e.changes);
+}
+
+EditOutcome EditStack::replan(const std::string& product, std::size_t end) {
+  std::vector<Edit> edits;
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < end && i < entries_.size(); ++i) {
+    const Edit& e = entries_[i].edit;
+    if (e.product != product || !std::holds_alternative<LaneEdit>(e.op)) continue;
+    indices.push_back(edits.size());
+    edits.push_back(e);
+  }
+  lanes_.erase(product);
+  if (indices.empty()) return {};
+  LaneEditsResult r = apply_lane_edits(base_, edits, product, indices);
+  EditOutcome last = r.outcomes.back();
+  last.index = end - 1;
+  if (r.plan) lanes_[product] = std::move(*r.plan);
+  return last;
 }
 
 std::vector<EditOutcome> EditStack::rebase(const pipeline::ProductMap& products) {
   base_ = products;
   grids_.clear();
+  lanes_.clear();
   std::vector<EditOutcome> out;
   for (std::size_t i = 0; i < done_; ++i) out.push_back(apply(i));
   // Redo entries recorded changes against the old grids: recompute them when redone.
@@ -43,6 +63,10 @@ bool EditStack::undo() {
   if (!can_undo()) return false;
   --done_;
   Entry& e = entries_[done_];
+  if (std::holds_alternative<LaneEdit>(e.edit.op)) {
+    (void)replan(e.edit.product, done_);
+    return true;
+  }
   if (auto g = grids_.find(e.edit.product); g != grids_.end()) {
     revert_changes(e.changes, g->second);
   }
@@ -60,6 +84,11 @@ std::vector<Edit> EditStack::edits() const {
   std::vector<Edit> out;
   for (std::size_t i = 0; i < done_; ++i) out.push_back(entries_[i].edit);
   return out;
+}
+
+const LanePlan* EditStack::lane_plan(const std::string& product) const {
+  auto p = lanes_.find(product);
+  return p == lanes_.end() ? nullptr : &p->second;
 }
 
 const OccupancyGrid* EditStack::grid(const std::string& product) const {

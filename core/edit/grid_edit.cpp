@@ -214,6 +214,7 @@ std::optional<CellValue> parse_value_name(const std::string& name) {
 const char* kind_name(const EditOp& op) {
   if (std::holds_alternative<StrokeEdit>(op)) return "stroke";
   if (std::holds_alternative<LineEdit>(op)) return "line";
+  if (const auto* l = std::get_if<LaneEdit>(&op)) return lane_kind_name(l->op);
   return "close_row_gaps";
 }
 
@@ -262,7 +263,8 @@ ApplyResult apply_edit(const EditOp& op, OccupancyGrid& grid) {
   if (const auto* l = std::get_if<LineEdit>(&op)) {
     return paint(stroke_cells({l->from, l->to}, l->radius, grid.geometry), l->value, grid);
   }
-  return close_gaps(std::get<RowGapEdit>(op), grid);
+  if (const auto* g = std::get_if<RowGapEdit>(&op)) return close_gaps(*g, grid);
+  return {};
 }
 
 void revert_changes(const std::vector<CellChange>& changes, OccupancyGrid& grid) {

@@ -21,6 +21,7 @@
 #include <variant>
 #include <vector>
 
+#include "edit/lane_edit.h"
 #include "model/occupancy_grid.h"
 
 namespace agrimap::edit {
@@ -54,7 +55,8 @@ struct RowGapEdit {
                                          // the polygon's long axis (row_direction())
 };
 
-using EditOp = std::variant<StrokeEdit, LineEdit, RowGapEdit>;
+// LaneEdit (lane_edit.h) edits a LaneGraph product; the others an OccupancyGrid.
+using EditOp = std::variant<StrokeEdit, LineEdit, RowGapEdit, LaneEdit>;
 
 // One edit on one product, named as the pipeline names it (e.g. "map").
 struct Edit {
@@ -62,7 +64,8 @@ struct Edit {
   EditOp op;
 };
 
-const char* kind_name(const EditOp& op);  // "stroke", "line", "close_row_gaps"
+// "stroke", "line", "close_row_gaps" or the lane edit's lane_kind_name().
+const char* kind_name(const EditOp& op);
 // "stroke on 'map'", for messages.
 std::string describe(const Edit& e);
 
@@ -80,7 +83,8 @@ struct ApplyResult {
   std::vector<CellChange> changes;  // the cells whose value changed
 };
 
-// Applies `op` to `grid` in place. covered == 0 means the edit lies outside the grid.
+// Applies `op` to `grid` in place. covered == 0 means the edit lies outside the grid (or is a
+// LaneEdit, which no grid covers).
 ApplyResult apply_edit(const EditOp& op, OccupancyGrid& grid);
 // Undoes `changes` (from apply_edit on the same grid), last change first.
 void revert_changes(const std::vector<CellChange>& changes, OccupancyGrid& grid);

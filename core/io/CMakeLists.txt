@@ -18,7 +18,7 @@ add_library(agrimap_io SHARED dataset.cpp export.cpp file_key.cpp read_ahead.cpp
   laser_logs/laser_log_dataset.cpp laser_logs/carmen_log.cpp laser_logs/breezyslam_dat.cpp
   las/las_reader.cpp las/las_dataset.cpp
   grid/grid_map_io.cpp grid/geotiff_writer.cpp grid/geotiff_reader.cpp
-  geo/geojson.cpp)
+  geo/geojson.cpp geo/lane_files.cpp)
 target_include_directories(agrimap_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_include_directories(agrimap_io SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS})
 target_link_libraries(agrimap_io PUBLIC agrimap_model agrimap_pipeline PRIVATE ${PCL_IO_LIBRARIES}

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace agrimap {
 
@@ -81,6 +83,52 @@ std::vector<LaneGraph::EdgeView> LaneGraph::edges() const {
   return out;
 }
 
+Expected<LaneGraph> LaneGraph::from_parts(const std::string& frame,
+                                          const std::vector<LaneNode>& nodes,
+                                          const std::vector<EdgeView>& edges) {
+  LaneGraph g;
+  g.frame_id = frame;
+  std::unordered_set<std::uint64_t> taken;
+  std::unordered_map<std::uint64_t, Vertex> at;
+  auto take = [&](std::uint64_t id) -> Status {
+    if (id == 0 || !taken.insert(id).second) {
+      return Error{"lane graph id " + std::to_string(id) + " is taken or 0"};
+    }
+    g.next_id_ = std::max(g.next_id_, id + 1);
+    return {};
+  };
+  for (const auto& n : nodes) {
+    if (!n.position.allFinite()) return Error{"lane graph node position is not finite"};
+    if (auto s = take(n.id); !s.ok()) return Error{s.error()};
+    at[n.id] = boost::add_vertex(n, g.graph_);
+  }
+  for (const auto& e : edges) {
+    const auto a = at.find(e.start_id), b = at.find(e.end_id);
+    if (a == at.end() || b == at.end()) {
+      return Error{"lane graph edge " + std::to_string(e.edge.id) + " joins an unknown node"};
+    }
+    if (!std::isfinite(e.edge.width) || e.edge.width < 0.0 || !(e.edge.cost_factor > 0.0) ||
+        !std::isfinite(e.edge.cost_factor)) {
+      return Error{"lane graph edge " + std::to_string(e.edge.id) +
+                   ": width must be >= 0 m and the cost factor finite and > 0"};
+    }
+    if (auto s = take(e.edge.id); !s.ok()) return Error{s.error()};
+    boost::add_edge(a->second, b->second, e.edge, g.graph_);
+  }
+  return g;
+}
+
+bool LaneGraph::set_edge_state(std::uint64_t edge_id, bool blocked, double cost_factor) {
+  if (!(cost_factor > 0.0) || !std::isfinite(cost_factor)) return false;
+  for (auto [e, end] = boost::edges(graph_); e != end; ++e) {
+    if (graph_[*e].id != edge_id) continue;
+    graph_[*e].blocked = blocked;
+    graph_[*e].cost_factor = cost_factor;
+    return true;
+  }
+  return false;
+}
+
 std::optional<LaneNode> LaneGraph::node(std::uint64_t id) const {
   const auto v = vertex(id);
   if (!v) return std::nullopt;
@@ -102,7 +150,8 @@ bool LaneGraph::operator==(const LaneGraph& o) const {
   if (ea.size() != eb.size()) return false;
   for (std::size_t i = 0; i < ea.size(); ++i) {
     if (ea[i].edge.id != eb[i].edge.id || ea[i].edge.width != eb[i].edge.width ||
-        ea[i].edge.kind != eb[i].edge.kind || ea[i].start_id != eb[i].start_id ||
+        ea[i].edge.kind != eb[i].edge.kind || ea[i].edge.blocked != eb[i].edge.blocked ||
+        ea[i].edge.cost_factor != eb[i].edge.cost_factor || ea[i].start_id != eb[i].start_id ||
         ea[i].end_id != eb[i].end_id) {
       return false;
     }

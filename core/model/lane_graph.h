@@ -30,6 +30,8 @@ struct LaneEdge {
   std::uint64_t id = 0;
   double width = 0.0;  // [m] usable lane width, 0 when unknown
   LaneEdgeKind kind = LaneEdgeKind::kLane;
+  bool blocked = false;      // an operator closed it: planners leave it out
+  double cost_factor = 1.0;  // planners weigh it as cost_factor x length, > 0 (a slow lane)
 };
 
 class LaneGraph {
@@ -49,6 +51,9 @@ class LaneGraph {
   Expected<std::uint64_t> add_edge(std::uint64_t start_id, std::uint64_t end_id, LaneEdgeKind kind,
                                    double width, std::optional<std::uint64_t> id = std::nullopt);
 
+  // Sets an edge's blocked flag and cost factor (> 0); false for an unknown id or factor.
+  bool set_edge_state(std::uint64_t edge_id, bool blocked, double cost_factor);
+
   std::size_t node_count() const { return boost::num_vertices(graph_); }
   std::size_t edge_count() const { return boost::num_edges(graph_); }
   // Nodes in insertion order.
@@ -59,6 +64,11 @@ class LaneGraph {
     std::uint64_t start_id = 0, end_id = 0;
   };
   std::vector<EdgeView> edges() const;
+  // A graph from nodes and edges with their ids (as nodes() and edges() give them), checked
+  // like add_node / add_edge (and cost_factor > 0) but in linear time.
+  static Expected<LaneGraph> from_parts(const std::string& frame,
+                                        const std::vector<LaneNode>& nodes,
+                                        const std::vector<EdgeView>& edges);
   std::optional<LaneNode> node(std::uint64_t id) const;
   // Length of an edge [m] (straight line between its nodes).
   double length(const EdgeView& edge) const;

@@ -1,11 +1,8 @@
 #include "lanes.h"
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "io/geo/geojson.h"
-#include "model/atomic_file.h"
+#include "io/geo/lane_files.h"
 
 namespace agrimap::uav {
 
@@ -23,60 +20,6 @@ Vertex nearest(const TopoGraph& g, const Eigen::Vector2d& p) {
   }
   return best;
 }
-
-class LaneFiles : public pipeline::Exportable {
- public:
-  LaneFiles(LaneGraph g, std::vector<Polyline> lanes, std::optional<GeoReference> crs)
-      : graph_(std::move(g)), lanes_(std::move(lanes)), crs_(std::move(crs)) {}
-
-  Expected<std::vector<std::string>> write(const std::string& dir,
-                                           pipeline::Context&) const override {
-    std::vector<std::string> files;
-    auto put = [&](const std::string& name, const std::string& text) -> Status {
-      files.push_back(dir + "/" + name);
-      return write_file_atomically(files.back(), text);
-    };
-    if (auto s = put("lane_graph.geojson", with_crs(io::format_lane_graph_geojson(graph_)));
-        !s.ok())
-      return Error{s.error()};
-    if (auto s = put("lane_graph_nodes.csv", io::format_lane_nodes_csv(graph_)); !s.ok())
-      return Error{s.error()};
-    if (auto s = put("lane_graph_edges.csv", io::format_lane_edges_csv(graph_)); !s.ok())
-      return Error{s.error()};
-    if (auto s = put("lanes.geojson", with_crs(io::format_paths_geojson(lanes_, graph_.frame_id)));
-        !s.ok())
-      return Error{s.error()};
-    std::ostringstream csv;
-    csv.precision(12);
-    csv << "lane,x,y\n";
-    for (std::size_t i = 0; i < lanes_.size(); ++i) {
-      for (const auto& p : lanes_[i]) csv << i << ',' << p.x() << ',' << p.y() << '\n';
-    }
-    if (auto s = put("lanes.csv", csv.str()); !s.ok()) return Error{s.error()};
-    return files;
-  }
-  std::size_t bytes() const override {
-    return sizeof(*this) + product_bytes(graph_) + lanes_.size() * 64 * sizeof(Eigen::Vector2d);
-  }
-
- private:
-  std::string with_crs(const std::string& text) const {
-    auto doc = nlohmann::json::parse(text);
-    if (crs_ && crs_->epsg > 0) {
-      doc["crs"] = {
-          {"type", "name"},
-          {"properties", {{"name", "urn:ogc:def:crs:EPSG::" + std::to_string(crs_->epsg)}}}};
-    } else if (crs_) {
-      doc["crs_wkt"] = crs_->wkt;  // no EPSG code: the WKT as a foreign member
-    } else {
-      doc["crs_note"] = "no CRS: coordinates are in the cloud's local frame [m]";
-    }
-    return doc.dump(1) + "\n";
-  }
-  LaneGraph graph_;
-  std::vector<Polyline> lanes_;
-  std::optional<GeoReference> crs_;
-};
 
 }  // namespace
 
@@ -136,7 +79,7 @@ Polyline clip_to_row_ends(const Polyline& path, const StructureResult& s,
 
 pipeline::ExportablePtr make_lane_files(LaneGraph graph, std::vector<Polyline> lanes,
                                         std::optional<GeoReference> crs) {
-  return std::make_shared<LaneFiles>(std::move(graph), std::move(lanes), std::move(crs));
+  return std::make_shared<io::LaneFiles>(std::move(graph), std::move(lanes), std::move(crs));
 }
 
 }  // namespace agrimap::uav

@@ -35,9 +35,7 @@ std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> row_end_pairs(const Str
 Polyline clip_to_row_ends(const Polyline& path, const StructureResult& s,
                           const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
 
-// Writes lane_graph.geojson (Nav2 route graph), lane_graph_nodes.csv, lane_graph_edges.csv,
-// lanes.geojson (LineStrings) and lanes.csv ("lane,x,y"); GeoJSON carries the CRS as a `crs`
-// member (EPSG URN, what GDAL reads) or, without a CRS, "crs_note": "no CRS ...".
+// The lane files (io::LaneFiles: Nav2 route GeoJSON and CSV of the graph and the lanes).
 pipeline::ExportablePtr make_lane_files(LaneGraph graph, std::vector<Polyline> lanes,
                                         std::optional<GeoReference> crs);
 

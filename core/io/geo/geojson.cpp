@@ -207,19 +207,18 @@ std::string format_lane_graph_geojson(const LaneGraph& graph, const ExportProven
   }
   for (const auto& e : graph.edges()) {
     const auto a = graph.node(e.start_id), b = graph.node(e.end_id);
+    json meta = {
+        {"kind", to_string(e.edge.kind)}, {"width_m", e.edge.width}, {"length_m", graph.length(e)}};
+    // Only edited edges carry these, so unedited graphs keep their bytes.
+    if (e.edge.blocked) meta["blocked"] = true;
+    if (e.edge.cost_factor != 1.0) meta["cost_factor"] = e.edge.cost_factor;
     features.push_back(
         {{"type", "Feature"},
          {"geometry",
           {{"type", "MultiLineString"},
            {"coordinates", json::array({line_coordinates({a->position, b->position})})}}},
          {"properties",
-          {{"id", e.edge.id},
-           {"startid", e.start_id},
-           {"endid", e.end_id},
-           {"metadata",
-            {{"kind", to_string(e.edge.kind)},
-             {"width_m", e.edge.width},
-             {"length_m", graph.length(e)}}}}}});
+          {{"id", e.edge.id}, {"startid", e.start_id}, {"endid", e.end_id}, {"metadata", meta}}}});
   }
   const json doc = {{"type", "FeatureCollection"},
                     {"name", "graph"},
@@ -301,6 +300,14 @@ Expected<LaneGraph> read_lane_graph_geojson(const std::string& path) {
       if (auto s = graph.add_edge(start, end, kind, width, id); !s.ok()) {
         return Error{where + ": " + s.error()};
       }
+      if (meta.is_object() && (meta.contains("blocked") || meta.contains("cost_factor"))) {
+        const json blocked = meta.value("blocked", json(false));
+        const json factor = meta.value("cost_factor", json(1.0));
+        if (!blocked.is_boolean() || !factor.is_number() || !(factor.get<double>() > 0.0)) {
+          return Error{where + ": metadata 'blocked' must be a boolean, 'cost_factor' > 0"};
+        }
+        graph.set_edge_state(id, blocked.get<bool>(), factor.get<double>());
+      }
     }
   }
   return graph;
@@ -316,11 +323,12 @@ std::string format_lane_nodes_csv(const LaneGraph& graph) {
 }
 
 std::string format_lane_edges_csv(const LaneGraph& graph) {
-  std::string s = "id,start_id,end_id,kind,width_m,length_m\n";
+  std::string s = "id,start_id,end_id,kind,width_m,length_m,blocked,cost_factor\n";
   for (const auto& e : graph.edges()) {
     s += std::to_string(e.edge.id) + "," + std::to_string(e.start_id) + "," +
          std::to_string(e.end_id) + "," + to_string(e.edge.kind) + "," +
-         format_number(e.edge.width) + "," + format_number(graph.length(e)) + "\n";
+         format_number(e.edge.width) + "," + format_number(graph.length(e)) + "," +
+         (e.edge.blocked ? "1" : "0") + "," + format_number(e.edge.cost_factor) + "\n";
   }
   return s;
 }

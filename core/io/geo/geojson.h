@@ -4,8 +4,8 @@
 // (nav2_route GeoJsonGraphFileLoader): nodes are Point features with properties {id, frame},
 // edges MultiLineString features with properties {id, startid, endid, metadata}, ids unique
 // across nodes and edges. Edge metadata here: kind (lane | headland | row_end), width_m,
-// length_m. Provenance goes into the collection's "properties" (a foreign member GeoJSON
-// readers ignore).
+// length_m, and for edited edges blocked (true) and cost_factor (!= 1). Provenance goes into the
+// collection's "properties" (a foreign member GeoJSON readers ignore).
 #pragma once
 
 #include <Eigen/Core>
@@ -61,7 +61,7 @@ Status write_lane_graph_geojson(const LaneGraph& graph, const std::string& path,
 Expected<LaneGraph> read_lane_graph_geojson(const std::string& path);
 
 // The lane graph as two CSV tables: nodes "id,x,y" and edges
-// "id,start_id,end_id,kind,width_m,length_m".
+// "id,start_id,end_id,kind,width_m,length_m,blocked,cost_factor" (blocked 0 or 1).
 std::string format_lane_nodes_csv(const LaneGraph& graph);
 std::string format_lane_edges_csv(const LaneGraph& graph);
 

@@ -26,6 +26,8 @@ LaneGraph field_graph() {
   EXPECT_TRUE(g.add_edge(b, c, LaneEdgeKind::kHeadland, 3.0).ok());
   EXPECT_TRUE(g.add_edge(c, d, LaneEdgeKind::kLane, 1.25).ok());
   EXPECT_TRUE(g.add_edge(d, a, LaneEdgeKind::kRowEnd, 0.5).ok());
+  EXPECT_TRUE(g.set_edge_state(7, true, 1.0));  // an operator's corrections
+  EXPECT_TRUE(g.set_edge_state(8, false, 2.5));
   return g;
 }
 
@@ -62,8 +64,19 @@ TEST(GeoJson, LaneGraphRoundTripsThroughNav2RouteFormat) {
   EXPECT_EQ(points, 4);
   EXPECT_EQ(lines, 4);
   const std::string edges = test::read_bytes((*files)[2]);
-  EXPECT_EQ(edges.substr(0, edges.find('\n')), "id,start_id,end_id,kind,width_m,length_m");
-  EXPECT_NE(edges.find("\n6,2,3,headland,3,1.5\n"), std::string::npos) << edges;
+  EXPECT_EQ(edges.substr(0, edges.find('\n')),
+            "id,start_id,end_id,kind,width_m,length_m,blocked,cost_factor");
+  EXPECT_NE(edges.find("\n6,2,3,headland,3,1.5,0,1\n"), std::string::npos) << edges;
+  EXPECT_NE(edges.find("\n7,3,4,lane,1.25,20,1,1\n"), std::string::npos) << edges;
+  EXPECT_NE(edges.find("\n8,4,1,row_end,0.5,1.5,0,2.5\n"), std::string::npos) << edges;
+  // Only edited edges carry blocked / cost_factor in their metadata.
+  for (const auto& f : doc["features"]) {
+    if (!f["properties"].contains("metadata")) continue;
+    const json& meta = f["properties"]["metadata"];
+    const auto id = f["properties"]["id"].get<int>();
+    EXPECT_EQ(meta.contains("blocked"), id == 7) << id;
+    EXPECT_EQ(meta.contains("cost_factor"), id == 8) << id;
+  }
   EXPECT_NE(test::read_bytes((*files)[1]).find("\n2,0,20\n"), std::string::npos);
 }
 
