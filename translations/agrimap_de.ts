@@ -62,6 +62,10 @@
         <source>Close row gaps on %1</source>
         <translation>Reihenlücken schließen auf %1</translation>
     </message>
+    <message>
+        <source>Lane edit %1 on %2</source>
+        <translation>Spurgraph-Änderung %1 an %2</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::DatasetDock</name>
@@ -673,6 +677,82 @@
     <message>
         <source>no occupancy grid to edit: run a pipeline that makes one</source>
         <translation>kein Belegungsgitter zum Bearbeiten: eine Pipeline ausführen, die eines erzeugt</translation>
+    </message>
+    <message>
+        <source>no lane graph to edit: run a pipeline that makes one</source>
+        <translation>kein Spurgraph zum Bearbeiten: eine Pipeline ausführen, die einen erzeugt</translation>
+    </message>
+    <message>
+        <source>; %1 lanes re-planned in %2 ms</source>
+        <translation>; %1 Spuren in %2 ms neu geplant</translation>
+    </message>
+    <message>
+        <source>Lanes</source>
+        <translation>Spuren</translation>
+    </message>
+    <message>
+        <source>Edit the lane graph; the lanes are re-planned after every edit</source>
+        <translation>Den Spurgraphen bearbeiten; die Spuren werden nach jeder Änderung neu geplant</translation>
+    </message>
+    <message>
+        <source>Move node</source>
+        <translation>Knoten verschieben</translation>
+    </message>
+    <message>
+        <source>Add node</source>
+        <translation>Knoten hinzufügen</translation>
+    </message>
+    <message>
+        <source>Delete node</source>
+        <translation>Knoten löschen</translation>
+    </message>
+    <message>
+        <source>Add edge</source>
+        <translation>Kante hinzufügen</translation>
+    </message>
+    <message>
+        <source>Delete edge</source>
+        <translation>Kante löschen</translation>
+    </message>
+    <message>
+        <source>Split edge</source>
+        <translation>Kante teilen</translation>
+    </message>
+    <message>
+        <source>Block edge</source>
+        <translation>Kante sperren</translation>
+    </message>
+    <message>
+        <source>Edge cost</source>
+        <translation>Kantenkosten</translation>
+    </message>
+    <message>
+        <source>Start / goal</source>
+        <translation>Start / Ziel</translation>
+    </message>
+    <message>
+        <source>Drag a node (it snaps to the lane centre unless Shift is held); click to add or delete a node; click two nodes for an edge; click an edge to delete, split, block or slow it; click a start and a goal for a lane</source>
+        <translation>Einen Knoten ziehen (er rastet auf der Spurmitte ein, außer bei gedrückter Umschalttaste); klicken, um einen Knoten hinzuzufügen oder zu löschen; zwei Knoten klicken für eine Kante; eine Kante klicken, um sie zu löschen, zu teilen, zu sperren oder zu verlangsamen; Start und Ziel klicken für eine Spur</translation>
+    </message>
+    <message>
+        <source>Cost</source>
+        <translation>Kosten</translation>
+    </message>
+    <message>
+        <source>× </source>
+        <translation>× </translation>
+    </message>
+    <message>
+        <source>The factor an edge&apos;s length is weighed with (a slow lane)</source>
+        <translation>Der Faktor, mit dem die Länge einer Kante gewichtet wird (eine langsame Spur)</translation>
+    </message>
+    <message>
+        <source>Snap</source>
+        <translation>Einrasten</translation>
+    </message>
+    <message>
+        <source>A moved node snaps to the lane centre within this radius [m]</source>
+        <translation>Ein verschobener Knoten rastet innerhalb dieses Radius [m] auf der Spurmitte ein</translation>
     </message>
 </context>
 <context>

@@ -62,6 +62,10 @@
         <source>Close row gaps on %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Lane edit %1 on %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::DatasetDock</name>
@@ -672,6 +676,82 @@
     </message>
     <message>
         <source>no occupancy grid to edit: run a pipeline that makes one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no lane graph to edit: run a pipeline that makes one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>; %1 lanes re-planned in %2 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lanes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit the lane graph; the lanes are re-planned after every edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete node</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delete edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Block edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edge cost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start / goal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag a node (it snaps to the lane centre unless Shift is held); click to add or delete a node; click two nodes for an edge; click an edge to delete, split, block or slow it; click a start and a goal for a lane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>× </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The factor an edge&apos;s length is weighed with (a slow lane)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Snap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A moved node snaps to the lane centre within this radius [m]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -62,6 +62,10 @@
         <source>Close row gaps on %1</source>
         <translation>在 %1 上闭合作物行空隙</translation>
     </message>
+    <message>
+        <source>Lane edit %1 on %2</source>
+        <translation>车道图编辑 %1（%2）</translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::DatasetDock</name>
@@ -672,6 +676,82 @@
     <message>
         <source>no occupancy grid to edit: run a pipeline that makes one</source>
         <translation>没有可编辑的占用栅格：请运行一个生成栅格的流水线</translation>
+    </message>
+    <message>
+        <source>no lane graph to edit: run a pipeline that makes one</source>
+        <translation>没有可编辑的车道图：请运行生成车道图的流程</translation>
+    </message>
+    <message>
+        <source>; %1 lanes re-planned in %2 ms</source>
+        <translation>；%1 条车道已在 %2 毫秒内重新规划</translation>
+    </message>
+    <message>
+        <source>Lanes</source>
+        <translation>车道</translation>
+    </message>
+    <message>
+        <source>Edit the lane graph; the lanes are re-planned after every edit</source>
+        <translation>编辑车道图；每次编辑后重新规划车道</translation>
+    </message>
+    <message>
+        <source>Move node</source>
+        <translation>移动节点</translation>
+    </message>
+    <message>
+        <source>Add node</source>
+        <translation>添加节点</translation>
+    </message>
+    <message>
+        <source>Delete node</source>
+        <translation>删除节点</translation>
+    </message>
+    <message>
+        <source>Add edge</source>
+        <translation>添加边</translation>
+    </message>
+    <message>
+        <source>Delete edge</source>
+        <translation>删除边</translation>
+    </message>
+    <message>
+        <source>Split edge</source>
+        <translation>拆分边</translation>
+    </message>
+    <message>
+        <source>Block edge</source>
+        <translation>封锁边</translation>
+    </message>
+    <message>
+        <source>Edge cost</source>
+        <translation>边代价</translation>
+    </message>
+    <message>
+        <source>Start / goal</source>
+        <translation>起点 / 终点</translation>
+    </message>
+    <message>
+        <source>Drag a node (it snaps to the lane centre unless Shift is held); click to add or delete a node; click two nodes for an edge; click an edge to delete, split, block or slow it; click a start and a goal for a lane</source>
+        <translation>拖动节点（除非按住 Shift，否则吸附到车道中心）；单击以添加或删除节点；单击两个节点以添加边；单击边以删除、拆分、封锁或减速；依次单击起点和终点以规划车道</translation>
+    </message>
+    <message>
+        <source>Cost</source>
+        <translation>代价</translation>
+    </message>
+    <message>
+        <source>× </source>
+        <translation>× </translation>
+    </message>
+    <message>
+        <source>The factor an edge&apos;s length is weighed with (a slow lane)</source>
+        <translation>边长度的加权系数（慢速车道）</translation>
+    </message>
+    <message>
+        <source>Snap</source>
+        <translation>吸附</translation>
+    </message>
+    <message>
+        <source>A moved node snaps to the lane centre within this radius [m]</source>
+        <translation>移动的节点在此半径 [m] 内吸附到车道中心</translation>
     </message>
 </context>
 <context>

@@ -123,7 +123,13 @@ void MapView::paintEvent(QPaintEvent*) {
     p.setPen(path);
     p.drawPolyline(trajectory_.data(), static_cast<int>(trajectory_.size()));
   }
+  if (overlay_) overlay_(p, *this);
   if (tool_) tool_->paint(p, *this);
+}
+
+void MapView::set_overlay(std::function<void(QPainter&, const MapView&)> overlay) {
+  overlay_ = std::move(overlay);
+  update();
 }
 
 void MapView::mousePressEvent(QMouseEvent* e) {

@@ -13,6 +13,7 @@
 #include <QPointF>
 #include <QPolygonF>
 #include <QWidget>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -48,6 +49,9 @@ class MapView : public QWidget {
   void set_trajectory(std::vector<QPointF> points_map);  // [m], map frame
   void set_outlines(std::vector<QPolygonF> outlines_map);
   void set_tool(MapTool* tool);  // not owned; nullptr: pan with the left button
+  // Painted over the grid and the trajectory, under the tool, whatever the tool (the lane
+  // graph); the painter is in map metres. Empty: none.
+  void set_overlay(std::function<void(QPainter&, const MapView&)> overlay);
   MapTool* tool() const { return tool_; }
   void fit();  // the grid (else the trajectory) fills the view
 
@@ -80,6 +84,7 @@ class MapView : public QWidget {
   QImage image_;  // one pixel per cell, row 0 = cell row 0 (flipped when drawn)
   std::vector<QPointF> trajectory_;
   std::vector<QPolygonF> outlines_;
+  std::function<void(QPainter&, const MapView&)> overlay_;
   MapTool* tool_ = nullptr;
   QPointF centre_{0, 0};  // map point at the widget's centre [m]
   double scale_ = 50.0;   // [px/m]

@@ -8,11 +8,13 @@ add_library(agrimap_workbench STATIC
   edit_command.cpp
   export_dialog.cpp
   gap_tools.cpp
+  lane_tool.cpp
   layers_dock.cpp
   log_dock.cpp
   main_window.cpp
   main_window_edit.cpp
   map_editor.cpp
+  map_editor_lanes.cpp
   param_editors.cpp
   param_panel.cpp
   pipeline_dock.cpp

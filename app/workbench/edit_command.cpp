@@ -14,6 +14,10 @@ QString label(const edit::Edit& e) {
   if (std::string(kind) == "line") {
     return QCoreApplication::translate("EditCommand", "Line on %1").arg(product);
   }
+  if (std::holds_alternative<edit::LaneEdit>(e.op)) {
+    return QCoreApplication::translate("EditCommand", "Lane edit %1 on %2")
+        .arg(QString::fromLatin1(kind), product);
+  }
   return QCoreApplication::translate("EditCommand", "Close row gaps on %1").arg(product);
 }
 }  // namespace

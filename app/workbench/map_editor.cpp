@@ -29,12 +29,18 @@ MapEditor::MapEditor(QWidget* parent) : QWidget(parent), undo_(new QUndoStack(th
   brush_ = std::make_unique<BrushTool>(settings_, sink);
   line_ = std::make_unique<LineTool>(settings_, sink);
   row_ = std::make_unique<RowGapTool>(settings_, sink);
+  lane_tool_ = std::make_unique<LaneTool>(
+      lane_settings_, lane_scene_, sink,
+      [this](const Eigen::Vector2d& p, double radius) { return snap(p, radius); });
   view_ = new render::MapView;
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   build_tool_bar();
+  build_lane_bar();
   layout->addWidget(view_, 1);
+  view_->set_overlay(
+      [this](QPainter& p, const render::MapView& v) { draw_lane_graph(p, v, lane_scene_); });
   set_tool(Tool::kPan);
 }
 
@@ -136,16 +142,26 @@ void MapEditor::set_tool(Tool tool) {
     case Tool::kRowGaps:
       view_->set_tool(row_.get());
       break;
+    case Tool::kLanes:
+      lane_tool_->reset();
+      view_->set_tool(lane_tool_.get());
+      break;
   }
 }
 
 void MapEditor::on_edit_drawn(edit::EditOp op) {
-  if (product_.empty()) {
+  const bool lane = std::holds_alternative<edit::LaneEdit>(op);
+  if (lane && lane_product_.empty()) {
+    emit log(static_cast<int>(pipeline::LogLevel::kWarning), "map",
+             tr("no lane graph to edit: run a pipeline that makes one"));
+    return;
+  }
+  if (!lane && product_.empty()) {
     emit log(static_cast<int>(pipeline::LogLevel::kWarning), "map",
              tr("no occupancy grid to edit: run a pipeline that makes one"));
     return;
   }
-  if (Status s = add_edit({product_, std::move(op)}); !s.ok()) {
+  if (Status s = add_edit({lane ? lane_product_ : product_, std::move(op)}); !s.ok()) {
     emit log(static_cast<int>(pipeline::LogLevel::kWarning), "map", q(s.error()));
   }
 }
@@ -154,7 +170,15 @@ Status MapEditor::add_edit(edit::Edit e) {
   const edit::Edit copy = e;
   auto applied = stack_.push(std::move(e));
   if (!applied.ok()) return Error{applied.error()};
-  emit log(static_cast<int>(pipeline::LogLevel::kInfo), "map", q(edit::outcome_message(*applied)));
+  QString message = q(edit::outcome_message(*applied));
+  if (const edit::LanePlan* plan = stack_.lane_plan(copy.product)) {
+    message +=
+        tr("; %1 lanes re-planned in %2 ms").arg(plan->routes.size()).arg(plan->plan_ms, 0, 'f', 1);
+    for (const auto& w : plan->warnings) {
+      emit log(static_cast<int>(pipeline::LogLevel::kWarning), "map", q(w));
+    }
+  }
+  emit log(static_cast<int>(pipeline::LogLevel::kInfo), "map", message);
   undo_->push(new EditCommand(stack_, copy, [this] {
     refresh();
     emit edits_changed();
@@ -181,7 +205,9 @@ void MapEditor::show_products(const pipeline::ProductMap& products,
                               const std::vector<std::string>& shown, bool finished) {
   std::map<std::string, std::uint64_t> keys;
   for (const auto& [name, p] : products) {
-    if (p.get<OccupancyGrid>() || p.get<Trajectory>()) keys[name] = p.key();
+    if (p.get<OccupancyGrid>() || p.get<Trajectory>() || p.get<LaneGraph>()) {
+      keys[name] = p.key();
+    }
   }
   latest_ = products;
   const bool same = keys == keys_ && !products.empty() && !stack_.base().empty();
@@ -190,6 +216,7 @@ void MapEditor::show_products(const pipeline::ProductMap& products,
     outcomes_ = stack_.rebase(products);
     reported_ = false;
     choose_product(shown);
+    choose_lane_product();
     refresh();
   }
   if (finished && !reported_) {
@@ -251,6 +278,7 @@ void MapEditor::refresh() {
   }
   view_->set_outlines(std::move(outlines));
   view_->set_trajectory(std::move(path));
+  refresh_lanes();
 }
 
 pipeline::ProductMap MapEditor::edited_products() const {

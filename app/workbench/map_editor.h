@@ -2,7 +2,9 @@
 // outlines, and the gap tool (brush, line, close row gaps) on a tool bar above it. Edits go
 // through a core edit::EditStack, driven by a QUndoStack so that Ctrl+Z / Ctrl+Shift+Z undo
 // and redo them; after every run the edits are applied again to the new products
-// (EditStack::rebase), and those that no longer apply are logged.
+// (EditStack::rebase), and those that no longer apply are logged. The lane-graph tool
+// (lane_tool.h, map_editor_lanes.cpp) edits a LaneGraph product the same way; after each of
+// its edits the lanes are re-planned (in the EditStack) and redrawn.
 #pragma once
 
 #include <QWidget>
@@ -16,6 +18,7 @@
 #include "model/expected.h"
 #include "pipeline/product.h"
 #include "workbench/gap_tools.h"
+#include "workbench/lane_tool.h"
 
 class QActionGroup;
 class QComboBox;
@@ -32,7 +35,7 @@ class MapEditor : public QWidget {
   Q_OBJECT
 
  public:
-  enum class Tool { kPan, kBrush, kLine, kRowGaps };
+  enum class Tool { kPan, kBrush, kLine, kRowGaps, kLanes };
 
   explicit MapEditor(QWidget* parent = nullptr);
   ~MapEditor() override;
@@ -56,6 +59,11 @@ class MapEditor : public QWidget {
   render::MapView* view() const { return view_; }
   QUndoStack* undo_stack() const { return undo_; }
   RowGapTool* row_tool() const { return row_.get(); }
+  LaneToolSettings& lane_settings() { return lane_settings_; }
+  LaneTool* lane_tool() const { return lane_tool_.get(); }
+  const LaneScene& lane_scene() const { return lane_scene_; }  // what the map draws
+  std::string lane_product() const { return lane_product_; }   // the lane graph edited
+  void set_lane_mode(LaneMode mode);
 
  signals:
   void edits_changed();
@@ -66,6 +74,10 @@ class MapEditor : public QWidget {
   void on_edit_drawn(edit::EditOp op);
   void refresh();  // the view from the stack
   void choose_product(const std::vector<std::string>& shown);
+  void build_lane_bar();
+  void refresh_lanes();  // lane_scene_ from the stack
+  void choose_lane_product();
+  std::optional<Eigen::Vector2d> snap(const Eigen::Vector2d& p, double radius) const;
 
   edit::EditStack stack_;
   QUndoStack* undo_;
@@ -73,6 +85,11 @@ class MapEditor : public QWidget {
   std::unique_ptr<BrushTool> brush_;
   std::unique_ptr<LineTool> line_;
   std::unique_ptr<RowGapTool> row_;
+  LaneToolSettings lane_settings_;
+  LaneScene lane_scene_;
+  std::unique_ptr<LaneTool> lane_tool_;
+  std::string lane_product_;  // LaneGraph product being edited ("" none)
+  QComboBox* lane_mode_box_ = nullptr;
   render::MapView* view_;
   QComboBox* product_box_;
   QComboBox* value_box_;

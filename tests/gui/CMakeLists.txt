@@ -106,3 +106,22 @@ if(AGRIMAP_XVFB_RUN)
                    $<TARGET_FILE:gui_streams_test>)
   set_tests_properties(gui_streams PROPERTIES LABELS gui TIMEOUT 600)
 endif()
+
+# The lane-graph editor on agrisim's berry scene through uav_lanes (lane_edit_test.cpp).
+add_executable(gui_lane_edit_test lane_edit_test.cpp gui_test_util.cpp)
+set_target_properties(gui_lane_edit_test PROPERTIES
+  AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_link_libraries(gui_lane_edit_test PRIVATE agrimap_workbench Qt6::Test)
+target_include_directories(gui_lane_edit_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(gui_lane_edit_test PRIVATE
+  AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
+  AGRIMAP_CLI_BINARY="$<TARGET_FILE:agrimap-cli>")
+add_dependencies(gui_lane_edit_test agrimap-cli agrimap_plugin_uav_lanes agrimap_plugin_agrisim)
+agrimap_set_warnings(gui_lane_edit_test)
+if(AGRIMAP_XVFB_RUN)
+  add_test(NAME gui_lane_edit
+           COMMAND ${AGRIMAP_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                   $<TARGET_FILE:gui_lane_edit_test>)
+  set_tests_properties(gui_lane_edit PROPERTIES LABELS gui TIMEOUT 900)
+endif()
