@@ -65,8 +65,8 @@ void MapView::set_outlines(std::vector<QPolygonF> outlines_map) {
 }
 
 void MapView::set_overlay_points(std::vector<QPointF> points_map, QColor colour) {
-  overlay_ = std::move(points_map);
-  overlay_colour_ = colour;
+  ghost_ = std::move(points_map);
+  ghost_colour_ = colour;
   update();
 }
 
@@ -130,7 +130,8 @@ void MapView::paintEvent(QPaintEvent*) {
     p.setPen(path);
     p.drawPolyline(trajectory_.data(), static_cast<int>(trajectory_.size()));
   }
-  if (!overlay_.empty()) {
+  if (overlay_) overlay_(p, *this);
+  if (!ghost_.empty()) {
     // In widget pixels, so a dot stays 4 px at any zoom; a dark rim keeps it visible on
     // free (white), occupied (black) and unknown (grey) cells alike.
     p.save();
@@ -139,14 +140,19 @@ void MapView::paintEvent(QPaintEvent*) {
     const QTransform t = map_to_widget();
     QPen rim(QColor(20, 20, 20), 1);
     p.setPen(rim);
-    p.setBrush(overlay_colour_);
-    for (const QPointF& m : overlay_) {
+    p.setBrush(ghost_colour_);
+    for (const QPointF& m : ghost_) {
       const QPointF w = t.map(m);
       if (rect().contains(w.toPoint())) p.drawRect(QRectF(w.x() - 2, w.y() - 2, 4, 4));
     }
     p.restore();
   }
   if (tool_) tool_->paint(p, *this);
+}
+
+void MapView::set_overlay(std::function<void(QPainter&, const MapView&)> overlay) {
+  overlay_ = std::move(overlay);
+  update();
 }
 
 void MapView::mousePressEvent(QMouseEvent* e) {

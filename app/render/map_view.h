@@ -13,6 +13,7 @@
 #include <QPointF>
 #include <QPolygonF>
 #include <QWidget>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -50,8 +51,11 @@ class MapView : public QWidget {
   // Points [m, map frame] drawn over everything as dots with a dark rim, `colour` inside:
   // the scan at the cursor at its matched pose (the ghosting check). Empty: none.
   void set_overlay_points(std::vector<QPointF> points_map, QColor colour);
-  std::size_t overlay_point_count() const { return overlay_.size(); }
+  std::size_t overlay_point_count() const { return ghost_.size(); }
   void set_tool(MapTool* tool);  // not owned; nullptr: pan with the left button
+  // Painted over the grid and the trajectory, under the tool, whatever the tool (the lane
+  // graph); the painter is in map metres. Empty: none.
+  void set_overlay(std::function<void(QPainter&, const MapView&)> overlay);
   MapTool* tool() const { return tool_; }
   void fit();  // the grid (else the trajectory) fills the view
 
@@ -84,8 +88,9 @@ class MapView : public QWidget {
   QImage image_;  // one pixel per cell, row 0 = cell row 0 (flipped when drawn)
   std::vector<QPointF> trajectory_;
   std::vector<QPolygonF> outlines_;
-  std::vector<QPointF> overlay_;
-  QColor overlay_colour_;
+  std::function<void(QPainter&, const MapView&)> overlay_;
+  std::vector<QPointF> ghost_;
+  QColor ghost_colour_;
   MapTool* tool_ = nullptr;
   QPointF centre_{0, 0};    // map point at the widget's centre [m]
   double scale_ = 50.0;     // [px/m]
