@@ -8,6 +8,7 @@ add_library(agrimap_workbench STATIC
   edit_command.cpp
   export_dialog.cpp
   gap_tools.cpp
+  imu_plot.cpp
   lane_tool.cpp
   layers_dock.cpp
   log_dock.cpp
@@ -27,6 +28,7 @@ add_library(agrimap_workbench STATIC
   startup_script.cpp
   status_panel.cpp
   step_list.cpp
+  stream_layers.cpp
   timeline.cpp
   view_controller.cpp
   view_panel.cpp)

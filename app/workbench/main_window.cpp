@@ -18,6 +18,7 @@
 #include "render/map_view.h"
 #include "render/vtk_view.h"
 #include "workbench/dataset_dock.h"
+#include "workbench/imu_plot.h"
 #include "workbench/inspector_dock.h"
 #include "workbench/layers_dock.h"
 #include "workbench/log_dock.h"
@@ -27,6 +28,7 @@
 #include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
 #include "workbench/status_panel.h"
+#include "workbench/stream_layers.h"
 #include "workbench/timeline.h"
 #include "workbench/view_controller.h"
 #include "workbench/view_panel.h"
@@ -81,6 +83,18 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
     status_->show_snapshot(s, dataset_dock_->timeline()->start());
   });
   connect(map_editor_, &MapEditor::log, log_dock_, &LogDock::append);
+  streams_ = new StreamLayers(*view_, this);
+  connect(dataset_dock_, &DatasetDock::stream_toggled, this, [this](const QString& name, bool on) {
+    const QString problem = streams_->set_shown(name.toStdString(), on);
+    if (problem.isEmpty()) return;
+    log(pipeline::LogLevel::kWarning, problem);
+    dataset_dock_->set_stream_shown(name, false);
+  });
+  connect(dataset_dock_->timeline(), &Timeline::cursor_moved, streams_, [this](double stamp) {
+    streams_->set_cursor(stamp);
+    dataset_dock_->imu_plot()->set_cursor(stamp);
+  });
+  connect(streams_, &StreamLayers::imu_series, dataset_dock_->imu_plot(), &ImuPlot::set_series);
   connect(viewing_, &ViewController::ghost_changed, this,
           [this](std::shared_ptr<const Cloud> cloud, QColor colour) {
             std::vector<QPointF> points;
@@ -180,6 +194,7 @@ Status MainWindow::open_file(const QString& path) {
   products_->clear();
   for (const auto& id : view_->layer_ids()) view_->remove_layer(id);
   dataset_dock_->set_dataset(dataset_.get());
+  streams_->set_dataset(dataset_);
   show_first_cloud();
   viewing_->set_dataset(dataset_);
   pipeline_dock_->set_dataset(dataset_);

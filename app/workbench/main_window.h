@@ -28,6 +28,7 @@ class LogDock;
 class MapEditor;
 class PipelineDock;
 class ViewPanel;
+class StreamLayers;
 class ProjectController;
 class StatusPanel;
 class ProductLayers;
@@ -57,6 +58,7 @@ class MainWindow : public QMainWindow {
 
   render::VtkView* view() const { return view_; }
   ViewPanel* view_panel() const { return view_panel_; }
+  StreamLayers* stream_layers() const { return streams_; }
   PipelineDock* pipeline_dock() const { return pipeline_dock_; }
   DatasetDock* dataset_dock() const { return dataset_dock_; }
   LayersDock* layers_dock() const { return layers_dock_; }
@@ -88,6 +90,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<io::Dataset> dataset_;
   render::VtkView* view_;
   ViewPanel* view_panel_;  // the 3D tab: view_ with its tool bar
+  StreamLayers* streams_;  // the streams ticked in the Dataset dock
   std::unique_ptr<ProductLayers> products_;
   DatasetDock* dataset_dock_;
   PipelineDock* pipeline_dock_;

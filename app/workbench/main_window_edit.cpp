@@ -84,6 +84,7 @@ void MainWindow::close_file() {
   products_->clear();
   for (const auto& id : view_->layer_ids()) view_->remove_layer(id);
   dataset_dock_->set_dataset(nullptr);
+  streams_->set_dataset(nullptr);
   pipeline_dock_->set_dataset(nullptr);
   map_editor_->show_products({}, {});
   update_title();

@@ -1,5 +1,7 @@
 #include "workbench/view_controller.h"
 
+#include "workbench/stream_layers.h"
+
 #include <QDir>
 #include <QFileInfo>
 #include <cmath>
@@ -21,20 +23,6 @@ constexpr int kRefreshEveryMs = 1000;  // [ms] map rebuilds during a run
 const QColor kGhost(0, 235, 255);
 
 QColor qcolour(render::Rgb8 c) { return QColor(c.r, c.g, c.b); }
-
-std::shared_ptr<const Cloud> scan_cloud(const LaserScan& scan) {
-  auto out = std::make_shared<Cloud>();
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (!scan.valid(i)) continue;
-    PointXYZIRT p{};
-    const double a = scan.angle(i);
-    p.x = static_cast<float>(scan.ranges[i] * std::cos(a));
-    p.y = static_cast<float>(scan.ranges[i] * std::sin(a));
-    p.intensity = i < scan.intensities.size() ? scan.intensities[i] : 0.f;
-    out->push_back(p);
-  }
-  return out;
-}
 
 // Occupied cells (p >= 0.5) of a grid as points at z = 0 in the grid's frame.
 std::shared_ptr<const Cloud> occupied_cells(const OccupancyGrid& g, std::uint16_t label) {
@@ -176,13 +164,8 @@ void ViewController::show_raw_frame(int frame) {
     pipeline::Context ctx;
     auto product = dataset_->read(s.name, static_cast<std::size_t>(frame), ctx);
     if (!product.ok()) return;
-    std::shared_ptr<const PointCloudFrame> pc = product->shared<PointCloudFrame>();
-    const bool planar = !pc && product->get<LaserScan>();
-    if (planar) {
-      auto f = std::make_shared<PointCloudFrame>();
-      f->cloud = scan_cloud(*product->get<LaserScan>());
-      pc = f;
-    }
+    bool planar = false;
+    std::shared_ptr<const PointCloudFrame> pc = viewable_frame(*product, &planar);
     if (!pc || !pc->cloud) return;
     raw_frame_ = frame;
     // A scan is flat: by height it would be one colour, the darkest; a solid light one shows.

@@ -12,11 +12,15 @@
 #include "render/map_view.h"
 #include "render/vtk_view.h"
 #include "window_fixture.h"
+#include "workbench/dataset_dock.h"
+#include "workbench/imu_plot.h"
 #include "workbench/layers_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/map_editor.h"
 #include "workbench/pipeline_dock.h"
 #include "workbench/session_worker.h"
+#include "workbench/stream_layers.h"
+#include "workbench/timeline.h"
 #include "workbench/view_panel.h"
 
 namespace agrimap::gui_test {
@@ -124,6 +128,54 @@ class ViewBasicsTest : public QObject {
     view().set_layer_color_mode("field", render::ColorMode::kSolid);
     QVERIFY(view().legend_text().empty());  // one colour needs no legend
     view().remove_layer("field");
+  }
+
+  void ticked_streams_are_shown_odometry_as_its_path_imu_as_a_plot() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
+    // Item 5: a bag with odometry, IMU and GPS and no cloud: before, the view stayed black.
+    QVERIFY(window_->open_file(shared_data_path("bags/robot_localization_test1.bag")).ok());
+    while (window_->worker()->busy()) QTest::qWait(20);
+    workbench::DatasetDock& dock = *window_->dataset_dock();
+    const QString odom = "/husky_velocity_controller/odom", imu = "/imu/data";
+    dock.set_stream_shown(odom, true);
+    QVERIFY(view().has_layer("path " + odom.toStdString()));
+    double b[6];
+    QVERIFY(view().scene_bounds(b));
+    // The Husky drove a loop of tens of metres in 395 s.
+    QVERIFY2(std::max(b[1] - b[0], b[3] - b[2]) > 10,
+             qPrintable(QString("%1 x %2 m").arg(b[1] - b[0]).arg(b[3] - b[2])));
+    dock.set_stream_shown(imu, true);
+    QCOMPARE(dock.imu_plot()->series_count(), 1);
+    QVERIFY(dock.imu_plot()->isVisible());
+    view().reset_camera();
+    QVERIFY(wait_full_frame(view()));
+    save_screenshot(window_->screenshot(), "first-contact-odometry-imu.png");
+    // GPS fixes have no drawing: said in the Log, and the tick is taken back.
+    dock.set_stream_shown("/fix", true);
+    QVERIFY(!dock.stream_shown("/fix"));
+    dock.set_stream_shown(odom, false);
+    QVERIFY(!view().has_layer("path " + odom.toStdString()));
+    dock.set_stream_shown(imu, false);
+    QCOMPARE(dock.imu_plot()->series_count(), 0);
+  }
+
+  void a_ticked_scan_follows_the_timeline() {
+    AGRIMAP_GUI_REQUIRE_SHARED_DATA();
+    QVERIFY(window_->open_file(shared_data_path("bags/ccny_laser_scan_matcher_demo.bag")).ok());
+    while (window_->worker()->busy()) QTest::qWait(20);
+    workbench::DatasetDock& dock = *window_->dataset_dock();
+    dock.set_stream_shown("/scan", true);
+    const std::string id = "stream /scan";
+    QVERIFY(view().has_layer(id));
+    workbench::StreamLayers& streams = *window_->stream_layers();
+    workbench::Timeline& timeline = *dock.timeline();
+    QVERIFY(std::abs(*streams.drawn_stamp("/scan") - timeline.start()) < 0.2);
+    timeline.set_cursor(timeline.start() + 30.0);
+    QVERIFY(view().has_layer(id));
+    const double at = *streams.drawn_stamp("/scan") - timeline.start();
+    QVERIFY2(at > 29.8 && at <= 30.0, qPrintable(QString::number(at)));  // at or before it
+    dock.set_stream_shown("/scan", false);
+    QVERIFY(!view().has_layer(id));
   }
 
   void the_map_tab_fits_a_map_made_while_it_was_hidden() {
