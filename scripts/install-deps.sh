@@ -46,6 +46,15 @@ mcap_js_deps() {
   fi
 }
 
+# Optional: a single-node Slurm for the `sweep --slurm` test (tests/cli/slurm_sweep_test.sh,
+# SKIPPED without it). May fail (offline, no root): the build does not need it.
+optional_deps() {
+  dpkg-query -W -f='${Status}' slurm-wlm munge 2>/dev/null | grep -c "install ok installed" |
+    grep -qx 2 && return 0
+  ${SUDO:-} apt-get install -y -qq --no-install-recommends slurm-wlm munge >/dev/null 2>&1 ||
+    echo "install-deps: optional slurm-wlm, munge not installed; the Slurm sweep test will skip"
+}
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -55,6 +64,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
+  [ "$(id -u)" -eq 0 ] && optional_deps
   mcap_js_deps
   exit 0
 fi
@@ -69,4 +79,5 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 echo "install-deps: done"
+optional_deps
 mcap_js_deps

@@ -1,9 +1,16 @@
 # End-to-end tests through the CLI and the GUI. Unit tests sit beside the code.
 agrimap_add_test(cli_test SOURCES cli/cli_test.cpp cli/eval_cli_test.cpp cli/repro_cli_test.cpp
                  cli/preset_cli_test.cpp cli/usage_cli_test.cpp cli/check_cli_test.cpp
+                 cli/sweep_cli_test.cpp
                  LIBS nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(cli_test agrimap-cli agrimap_plugin_cloud_preprocess agrimap_plugin_agrisim
                  agrimap_plugin_afpcp_slam agrimap_demo_data)
+
+# `sweep --slurm` through a single-node Slurm started in a temporary folder; SKIPPED (77)
+# with the reason when slurm-wlm or munge is not installed (scripts/install-deps.sh tries).
+add_test(NAME slurm_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_sweep_test.sh
+         $<TARGET_FILE:agrimap-cli> ${PROJECT_BINARY_DIR}/share/agrimap/demo)
+set_tests_properties(slurm_sweep PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 add_test(NAME linkage COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_linkage.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(linkage PROPERTIES LABELS cli)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pipeline/registry.h"
+#include "run/run_spec.h"
 
 namespace CLI {
 class App;
@@ -33,12 +34,13 @@ Subcommand add_eval_lanes_command(CLI::App& parent);
 Subcommand add_eval_ground_command(CLI::App& parent);
 Subcommand add_simulate_command(CLI::App& app);
 Subcommand add_check_command(CLI::App& app);  // check_command.cpp: the CI gate
+Subcommand add_sweep_command(CLI::App& app);  // sweep_command.cpp: parameter sweeps
 
 // What `run` and `simulate` execute.
 struct RunOptions {
   std::string project;  // project file, or "" with pipeline + input
   std::string pipeline;
-  std::string input;
+  std::string input;                 // with a project: replaces the project's (first) input
   std::string preset;                // a preset of the pipeline, applied before `sets`
   std::vector<std::string> sets;     // key=value overrides
   std::vector<std::string> streams;  // input=stream choices
@@ -47,6 +49,10 @@ struct RunOptions {
   bool quiet = false;
 };
 int run_command(const RunOptions& options);
+
+// run::open_project() with the pipelines and presets of `registry`.
+Expected<run::RunSpec> open_project_file(const std::string& path,
+                                         const pipeline::PluginRegistry& registry);
 
 // One warning line on stderr per plugin that failed to load (path and reason).
 void warn_plugin_failures(const pipeline::PluginRegistry& registry);

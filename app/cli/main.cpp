@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   for (auto& c : add_eval_commands(app)) commands.push_back(std::move(c));
   commands.push_back(add_simulate_command(app));
   commands.push_back(add_check_command(app));
+  commands.push_back(add_sweep_command(app));
 
   try {
     app.parse(argc, argv);

@@ -60,16 +60,16 @@ Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
   if (!streams.ok()) return Error{streams.error()};
   run::RunSpec spec;
   if (!opt.project.empty()) {
-    if (!opt.pipeline.empty() || !opt.input.empty()) {
+    if (!opt.pipeline.empty()) {
       return Error{"give either a project file or --pipeline with --input, not both"};
     }
-    auto opened = run::open_project(
-        opt.project, [&](const std::string& id) { return registry.find_pipeline(id); },
-        [&](const std::string& id, const std::string& name) {
-          return registry.find_preset(id, name);
-        });
+    auto opened = open_project_file(opt.project, registry);
     if (!opened.ok()) return Error{opened.error()};
     spec = std::move(*opened);
+    if (!opt.input.empty()) {  // another recording of the project (a sweep's cell): no hash
+      if (spec.inputs.empty()) spec.inputs.push_back({});
+      spec.inputs[0] = {opt.input, ""};
+    }
   } else {
     if (opt.pipeline.empty()) {
       return Error{"run needs a project file, or --pipeline ID and --input FILE"};
@@ -114,6 +114,15 @@ Status check_out_folder(const std::string& out) {
 }
 
 }  // namespace
+
+Expected<run::RunSpec> open_project_file(const std::string& path,
+                                         const pipeline::PluginRegistry& registry) {
+  return run::open_project(
+      path, [&](const std::string& id) { return registry.find_pipeline(id); },
+      [&](const std::string& id, const std::string& name) {
+        return registry.find_preset(id, name);
+      });
+}
 
 int run_command(const RunOptions& opt) {
   pipeline::PluginRegistry registry;
@@ -215,7 +224,8 @@ Subcommand add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a pipeline on a file or a project headless");
   cmd->add_option("project", opt->project, "Project file (.json)");
   cmd->add_option("--pipeline", opt->pipeline, "Pipeline id (see `plugins`)");
-  cmd->add_option("--input", opt->input, "Input file (PCD, PLY, KITTI .bin, ...)");
+  cmd->add_option("--input", opt->input,
+                  "Input file (PCD, PLY, KITTI .bin, ...); with a project: replaces its input");
   cmd->add_option("--preset", opt->preset,
                   "Named parameter set of the pipeline (see `plugins`), applied before --set");
   cmd->add_option("--set", opt->sets, "Parameter override key=value (repeatable)");
