@@ -114,9 +114,14 @@ Expected<BestBy> parse_best(const std::string& text, const SweepTable& table) {
 }
 
 Expected<Best> best_setting(const SweepTable& table, const BestBy& by) {
-  std::map<std::map<std::string, std::string>, std::pair<double, int>> sums;  // sum, count
-  std::set<std::map<std::string, std::string>> incomplete;
+  using Setting = std::map<std::string, std::string>;
+  std::map<Setting, std::pair<double, int>> sums;  // sum, count
+  std::set<Setting> incomplete;
+  std::vector<Setting> order;  // the grid's: a tie goes to the first
   for (const auto& row : table.rows) {
+    if (std::find(order.begin(), order.end(), row.cell->values) == order.end()) {
+      order.push_back(row.cell->values);
+    }
     auto it = row.metrics.find(by.metric);
     if (it == row.metrics.end() || !std::isfinite(it->second)) {
       incomplete.insert(row.cell->values);
@@ -127,9 +132,9 @@ Expected<Best> best_setting(const SweepTable& table, const BestBy& by) {
     s.second += 1;
   }
   std::optional<Best> best;
-  for (const auto& [values, s] : sums) {
-    if (incomplete.count(values)) continue;
-    const double mean = s.first / s.second;
+  for (const auto& values : order) {
+    if (incomplete.count(values) || !sums.count(values)) continue;
+    const double mean = sums[values].first / sums[values].second;
     if (!best || (by.maximise ? mean > best->mean : mean < best->mean)) best = Best{values, mean};
   }
   if (!best) return Error{"no setting finished on every recording with " + by.metric};

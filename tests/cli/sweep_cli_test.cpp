@@ -198,6 +198,27 @@ TEST(CliSweepUsage, CtrlCCancelsWithExit130AndTheSameCommandResumes) {
   EXPECT_EQ(read_csv(out / "sweep.csv").size(), 3u);
 }
 
+TEST(CliSweepUsage, InputsRunEverySettingOnEveryRecording) {
+  const fs::path dir = agrimap::test::cli_scratch("sweep_inputs");
+  for (const char* name : {"east.bag", "west.bag"}) {
+    fs::copy_file(kDemo + "greenhouse.bag", dir / name, fs::copy_options::overwrite_existing);
+  }
+  const auto r =
+      run_cli("sweep " + kDemo + "demo.agrimap.json --vary motion_filter_distance=0.1,0.3" +
+              " --inputs '" + (dir / "*.bag").string() + "' --best global_slam.nodes" +
+              " -q --jobs 2 --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = read_csv(dir / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].at("cell"), "east__motion_filter_distance=0.1");
+  EXPECT_EQ(rows[2].at("cell"), "west__motion_filter_distance=0.1");
+  EXPECT_EQ(rows[3].at("input"), (dir / "west.bag").string());
+  EXPECT_EQ(rows[1].at("global_slam.nodes"), rows[3].at("global_slam.nodes"));  // same bytes
+  // The fewest nodes, mean over both recordings: the longer motion filter.
+  EXPECT_EQ(r.out, "best motion_filter_distance=0.3: global_slam.nodes " +
+                       rows[1].at("global_slam.nodes") + " (min)\n");
+}
+
 TEST(CliSweepSlurm, TheJobArrayRunsTheSameCellsAndCollectGathersThem) {
   const fs::path out = agrimap::test::cli_scratch("sweep_slurm");
   auto r = run_cli("sweep " + kDemo + "demo.agrimap.json --vary map_resolution=0.05,0.1 -q " +
