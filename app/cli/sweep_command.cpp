@@ -43,10 +43,7 @@ Expected<SweepGrid> make_grid(const SweepOptions& o) {
   SweepGrid g;
   g.project = fs::absolute(o.project).string();
   g.best = o.best;
-  if (!o.expect.empty()) {
-    g.expect = fs::absolute(o.expect).string();
-    if (auto e = read_expectations(g.expect); !e.ok()) return Error{e.error()};
-  }
+  if (!o.expect.empty()) g.expect = fs::absolute(o.expect).string();
   for (const auto& text : o.vary) {
     auto v = parse_vary(text);
     if (!v.ok()) return Error{v.error()};
@@ -69,6 +66,10 @@ Expected<SweepGrid> make_grid(const SweepOptions& o) {
     auto found = expand_inputs(o.inputs);
     if (!found.ok()) return Error{found.error()};
     g.inputs = *found;
+  }
+  for (const auto& input : g.inputs) {
+    if (g.expect.empty()) break;
+    if (auto e = read_expectations(expect_file(g, input)); !e.ok()) return Error{e.error()};
   }
   g.cells = make_cells(g.inputs, g.vary);
   return g;
@@ -191,8 +192,9 @@ Subcommand add_sweep_command(CLI::App& app) {
   cmd->add_option("--inputs", opt->inputs, "Recordings to run on (a glob; default the project's)");
   cmd->add_option("--jobs,-j", opt->jobs, "Cells at once (default: the core count)");
   cmd->add_option("--out", opt->out, "Output folder: cells/, sweep.csv, plots/, best.agrimap.json");
-  cmd->add_option("--expect", opt->expect,
-                  "Expectations file (as `check`): its reference adds ape_*, rpe_*, miou, ...");
+  cmd->add_option(
+      "--expect", opt->expect,
+      "Expectations file (as `check`; {stem}: each recording's): adds ape_*, miou, ...");
   cmd->add_option("--best", opt->best,
                   "METRIC[:min|max] choosing best.agrimap.json (default ape_rmse, else miou)");
   cmd->add_flag("--slurm", opt->slurm, "Write DIR/sweep.slurm (a job array) instead of running");

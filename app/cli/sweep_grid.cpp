@@ -86,6 +86,16 @@ Expected<std::vector<std::string>> expand_inputs(const std::string& pattern) {
   return out;
 }
 
+std::string expect_file(const SweepGrid& grid, const std::string& input) {
+  std::string file = grid.expect;
+  const std::string stem = fs::path(input).stem().string();
+  for (auto at = file.find("{stem}"); at != std::string::npos; at = file.find("{stem}", at)) {
+    file.replace(at, 6, stem);
+    at += stem.size();
+  }
+  return file;
+}
+
 std::string cell_dir(const std::string& out, const Cell& cell) {
   return (fs::path(out) / "cells" / cell.id).string();
 }

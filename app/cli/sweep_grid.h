@@ -28,7 +28,7 @@ struct Cell {
 
 struct SweepGrid {
   std::string project;  // absolute path of the project file
-  std::string expect;   // absolute path of an expectations file (its reference), "" for none
+  std::string expect;   // expectations file (its reference; "{stem}": the recording's), or ""
   std::string best;     // `--best METRIC[:min|max]`, "" for the default
   std::vector<Vary> vary;
   std::vector<std::string> inputs;  // absolute paths
@@ -43,6 +43,10 @@ std::vector<Cell> make_cells(const std::vector<std::string>& inputs, const std::
 
 // The recordings a `--inputs` glob names (sorted, absolute); an error when it matches none.
 Expected<std::vector<std::string>> expand_inputs(const std::string& glob);
+
+// The expectations file of recording `input`: `grid.expect` with "{stem}" replaced by the
+// recording's file name without its extension ("" without --expect).
+std::string expect_file(const SweepGrid& grid, const std::string& input);
 
 // DIR/cells/<id>.
 std::string cell_dir(const std::string& out, const Cell& cell);

@@ -73,7 +73,12 @@ int write_sweep_results(const SweepGrid& grid, const std::string& out, bool quie
   }
   if (auto s = write_plots(grid, table, out); !s.ok()) return print_error(s.error()), 1;
   std::size_t unfinished = 0;
-  for (const auto& row : table.rows) unfinished += row.state == "done" ? 0 : 1;
+  for (const auto& row : table.rows) {
+    unfinished += row.state == "done" ? 0 : 1;
+    for (const auto& p : row.problems) {
+      std::cerr << "agrimap-cli: warning: cell " << row.cell->id << ": " << p << "\n";
+    }
+  }
   auto by = parse_best(grid.best, table);
   if (!by.ok()) {
     if (!grid.best.empty()) return print_error(by.error()), 2;

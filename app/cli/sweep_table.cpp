@@ -35,13 +35,7 @@ std::string full_number(double v) {
 SweepTable collect(const SweepGrid& grid, const std::string& out) {
   SweepTable table;
   std::set<std::string> names;
-  Expectations expect;
-  bool measure_reference = false;
-  if (!grid.expect.empty()) {
-    auto e = read_expectations(grid.expect);
-    measure_reference = e.ok();
-    if (e.ok()) expect = *e;
-  }
+  std::map<std::string, Expectations> expectations;  // by file; none: report.json's only
   for (const auto& cell : grid.cells) {
     SweepRow row{&cell, "missing", {}};
     const std::string dir = cell_dir(out, cell);
@@ -54,10 +48,16 @@ SweepTable collect(const SweepGrid& grid, const std::string& out) {
       }
     }
     if (row.state == "done") {
-      Expectations e = expect;
-      if (!measure_reference) e = Expectations{};  // report.json's metrics only
-      std::vector<std::string> problems;
-      row.metrics = measure(e, dir, &problems);
+      Expectations e;
+      if (const std::string file = expect_file(grid, cell.input); !file.empty()) {
+        if (!expectations.count(file)) {
+          auto read = read_expectations(file);
+          if (!read.ok()) row.problems.push_back(read.error());
+          expectations[file] = read.ok() ? *read : Expectations{};
+        }
+        e = expectations[file];
+      }
+      row.metrics = measure(e, dir, &row.problems);
       for (const auto& [k, v] : row.metrics) names.insert(k);
     }
     table.rows.push_back(std::move(row));

@@ -16,6 +16,7 @@ struct SweepRow {
   const Cell* cell = nullptr;
   std::string state;                      // report.json's "state"; "missing" without one
   std::map<std::string, double> metrics;  // empty unless done
+  std::vector<std::string> problems;      // why a reference metric is missing
 };
 
 struct SweepTable {

@@ -198,25 +198,41 @@ TEST(CliSweepUsage, CtrlCCancelsWithExit130AndTheSameCommandResumes) {
   EXPECT_EQ(read_csv(out / "sweep.csv").size(), 3u);
 }
 
-TEST(CliSweepUsage, InputsRunEverySettingOnEveryRecording) {
+TEST(CliSweepUsage, InputsRunEverySettingOnEveryRecordingWithItsOwnReference) {
   const fs::path dir = agrimap::test::cli_scratch("sweep_inputs");
-  for (const char* name : {"east.bag", "west.bag"}) {
-    fs::copy_file(kDemo + "greenhouse.bag", dir / name, fs::copy_options::overwrite_existing);
+  for (const char* name : {"east", "west"}) {  // two recordings, each with its ground truth
+    fs::copy_file(kDemo + "greenhouse.bag", dir / (std::string(name) + ".bag"),
+                  fs::copy_options::overwrite_existing);
+    std::ofstream(dir / (std::string(name) + ".expect.json"))
+        << R"({"agrimap_expect": 1, "reference": {"trajectory": ")" << kDemo
+        << R"(ground_truth.tum", "align": "origin"}, "thresholds": {"ape_rmse_max": 1}})";
   }
-  const auto r =
-      run_cli("sweep " + kDemo + "demo.agrimap.json --vary motion_filter_distance=0.1,0.3" +
-              " --inputs '" + (dir / "*.bag").string() + "' --best global_slam.nodes" +
-              " -q --jobs 2 --out " + (dir / "out").string());
+  const auto r = run_cli(
+      "sweep " + kDemo + "demo.agrimap.json --vary motion_filter_distance=0.1,0.3 --inputs '" +
+      (dir / "*.bag").string() + "' --expect '" + (dir / "{stem}.expect.json").string() +
+      "' -q --jobs 2 --out " + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rows = read_csv(dir / "out" / "sweep.csv");
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].at("cell"), "east__motion_filter_distance=0.1");
   EXPECT_EQ(rows[2].at("cell"), "west__motion_filter_distance=0.1");
   EXPECT_EQ(rows[3].at("input"), (dir / "west.bag").string());
-  EXPECT_EQ(rows[1].at("global_slam.nodes"), rows[3].at("global_slam.nodes"));  // same bytes
-  // The fewest nodes, mean over both recordings: the longer motion filter.
-  EXPECT_EQ(r.out, "best motion_filter_distance=0.3: global_slam.nodes " +
-                       rows[1].at("global_slam.nodes") + " (min)\n");
+  ASSERT_FALSE(rows[3].at("ape_rmse").empty());
+  EXPECT_EQ(rows[1].at("ape_rmse"), rows[3].at("ape_rmse"));  // the same bytes
+  const bool second = std::stod(rows[1].at("ape_rmse")) < std::stod(rows[0].at("ape_rmse"));
+  EXPECT_EQ(r.out.rfind(std::string("best motion_filter_distance=") + (second ? "0.3" : "0.1") +
+                            ": ape_rmse ",
+                        0),
+            0u)
+      << r.out;
+  // A recording without its expectations file: found before any cell runs.
+  const auto bad =
+      run_cli("sweep " + kDemo + "demo.agrimap.json --vary motion_filter_distance=0.1" +
+              " --expect '/nonexistent/{stem}.json' --out " + (dir / "bad").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("agrimap-cli: error: /nonexistent/greenhouse.json: no such file\n"),
+            std::string::npos)
+      << bad.err;
 }
 
 TEST(CliSweepSlurm, TheJobArrayRunsTheSameCellsAndCollectGathersThem) {
