@@ -987,6 +987,33 @@
     </message>
 </context>
 <context>
+    <name>agrimap::workbench::SweepDock</name>
+    <message>
+        <source>Sweep</source>
+        <translation>Parameter-Sweep</translation>
+    </message>
+    <message>
+        <source>Select a cell to see its map</source>
+        <translation>Eine Zelle wählen, um ihre Karte zu sehen</translation>
+    </message>
+    <message>
+        <source>Open s&amp;weep table...</source>
+        <translation>S&amp;weep-Tabelle öffnen...</translation>
+    </message>
+    <message>
+        <source>Open sweep table</source>
+        <translation>Sweep-Tabelle öffnen</translation>
+    </message>
+    <message>
+        <source>Sweep tables (sweep.csv *.csv)</source>
+        <translation>Sweep-Tabellen (sweep.csv *.csv)</translation>
+    </message>
+    <message>
+        <source>No map in %1</source>
+        <translation>Keine Karte in %1</translation>
+    </message>
+</context>
+<context>
     <name>agrimap::workbench::TextEditor</name>
     <message>
         <source>Browse…</source>

@@ -987,6 +987,33 @@
     </message>
 </context>
 <context>
+    <name>agrimap::workbench::SweepDock</name>
+    <message>
+        <source>Sweep</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select a cell to see its map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open s&amp;weep table...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open sweep table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sweep tables (sweep.csv *.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No map in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>agrimap::workbench::TextEditor</name>
     <message>
         <source>Browse…</source>

@@ -986,6 +986,33 @@
     </message>
 </context>
 <context>
+    <name>agrimap::workbench::SweepDock</name>
+    <message>
+        <source>Sweep</source>
+        <translation>参数扫描</translation>
+    </message>
+    <message>
+        <source>Select a cell to see its map</source>
+        <translation>选择一个单元以查看其地图</translation>
+    </message>
+    <message>
+        <source>Open s&amp;weep table...</source>
+        <translation>打开扫描表(&amp;W)...</translation>
+    </message>
+    <message>
+        <source>Open sweep table</source>
+        <translation>打开扫描表</translation>
+    </message>
+    <message>
+        <source>Sweep tables (sweep.csv *.csv)</source>
+        <translation>扫描表 (sweep.csv *.csv)</translation>
+    </message>
+    <message>
+        <source>No map in %1</source>
+        <translation>%1 中没有地图</translation>
+    </message>
+</context>
+<context>
     <name>agrimap::workbench::TextEditor</name>
     <message>
         <source>Browse…</source>

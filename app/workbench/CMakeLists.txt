@@ -25,6 +25,7 @@ add_library(agrimap_workbench STATIC
   startup_script.cpp
   status_panel.cpp
   step_list.cpp
+  sweep_dock.cpp
   timeline.cpp
   view_controller.cpp)
 set_target_properties(agrimap_workbench PROPERTIES AUTOMOC ON)

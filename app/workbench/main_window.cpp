@@ -26,6 +26,7 @@
 #include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
 #include "workbench/status_panel.h"
+#include "workbench/sweep_dock.h"
 #include "workbench/timeline.h"
 #include "workbench/view_controller.h"
 
@@ -64,6 +65,7 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
   projects_ = new ProjectController(*this, *map_editor_);
   status_ = new StatusPanel(statusBar());
   build_edit_menus();
+  SweepDock::install(this);  // sweep_dock.h: File > Open sweep table, a hidden dock
 
   connect(worker_.get(), &SessionWorker::progress, this,
           [this](const SessionSnapshot& s) { products_->show(s.products, s.shown); });

@@ -106,3 +106,15 @@ if(AGRIMAP_XVFB_RUN)
                    $<TARGET_FILE:gui_streams_test>)
   set_tests_properties(gui_streams PROPERTIES LABELS gui TIMEOUT 600)
 endif()
+
+# The Sweep dock: sweep.csv as a table beside the selected cell's map (sweep_dock_test.cpp).
+add_executable(gui_sweep_dock_test sweep_dock_test.cpp)
+set_target_properties(gui_sweep_dock_test PROPERTIES
+  AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_link_libraries(gui_sweep_dock_test PRIVATE agrimap_workbench Qt6::Test)
+agrimap_set_warnings(gui_sweep_dock_test)
+if(AGRIMAP_XVFB_RUN)
+  add_test(NAME gui_sweep_dock
+           COMMAND ${AGRIMAP_XVFB_RUN} -a $<TARGET_FILE:gui_sweep_dock_test>)
+  set_tests_properties(gui_sweep_dock PROPERTIES LABELS gui TIMEOUT 120)
+endif()
