@@ -29,6 +29,7 @@ add_library(agrimap_workbench STATIC
   status_panel.cpp
   step_list.cpp
   stream_layers.cpp
+  sweep_dock.cpp
   timeline.cpp
   view_controller.cpp
   view_panel.cpp)
