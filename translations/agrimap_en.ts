@@ -208,6 +208,10 @@
         <source>Listed only: agrimap has no decoder for this type.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tick a stream (or click it) to show it in the 3D view</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>agrimap::workbench::ExportDialog</name>
@@ -332,6 +336,17 @@
     </message>
     <message>
         <source>Nodes and edges (CSV)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>agrimap::workbench::ImuPlot</name>
+    <message>
+        <source> yaw rate [deg/s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> |acc| [m/s²]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1170,6 +1185,37 @@
     </message>
 </context>
 <context>
+    <name>agrimap::workbench::StreamLayers</name>
+    <message>
+        <source>no stream %1 in the open file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2) cannot be shown: agrimap has no decoder for it or it is empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no IMU message could be read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no transforms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a path needs a map, odom or world frame and a base_link or base_footprint frame; the transforms name %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 -&gt; %3 could not be looked up over the recording</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is a %2 stream: clouds, laser scans, odometry and TF paths and IMU plots are shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>agrimap::workbench::SweepDock</name>
     <message>
         <source>Sweep</source>
@@ -1241,7 +1287,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Frame %1 at %2 s: matched at x %3 m, y %4 m, yaw %5°; %6 points in magenta over the map.</source>
+        <source>Frame %1 at %2 s: matched at x %3 m, y %4 m, yaw %5°; %6 points in cyan over the map.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

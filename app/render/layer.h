@@ -41,6 +41,13 @@ class Layer {
       renderer->RemoveActor(a);
     }
   }
+  // Moves the actors to another renderer of the same window (their GPU buffers stay valid).
+  void move(vtkRenderer* from, vtkRenderer* to) {
+    for (auto& a : actors_) {
+      from->RemoveActor(a);
+      to->AddActor(a);
+    }
+  }
   void set_visible(bool visible) {
     visible_ = visible;
     apply_visibility();

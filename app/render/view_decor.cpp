@@ -8,6 +8,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkTextProperty.h>
 #include <QCoreApplication>
 
@@ -68,8 +69,9 @@ void style_text(vtkTextProperty* t, int size) {
 
 }  // namespace
 
-ViewDecor::ViewDecor(vtkRenderer* renderer, vtkRenderWindowInteractor* interactor)
-    : renderer_(renderer), interactor_(interactor) {
+ViewDecor::ViewDecor(vtkRenderer* renderer, vtkRenderer* overlay,
+                     vtkRenderWindowInteractor* interactor)
+    : renderer_(renderer), overlay_(overlay), interactor_(interactor) {
   grid_ = vtkSmartPointer<vtkActor>::New();
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
@@ -83,21 +85,30 @@ ViewDecor::ViewDecor(vtkRenderer* renderer, vtkRenderWindowInteractor* interacto
   style_text(grid_label_->GetTextProperty(), 13);
   grid_label_->SetPosition(110, 12);  // right of the axes marker
   grid_label_->VisibilityOff();
-  renderer_->AddActor2D(grid_label_);
+  overlay_->AddActor2D(grid_label_);
 
   ramp_ = vtkSmartPointer<vtkScalarBarActor>::New();
   ramp_->SetNumberOfLabels(5);
   ramp_->SetMaximumWidthInPixels(70);
   ramp_->SetMaximumHeightInPixels(260);
   ramp_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  ramp_->GetPositionCoordinate()->SetValue(0.86, 0.05);
-  ramp_->SetWidth(0.12);
+  ramp_->GetPositionCoordinate()->SetValue(0.84, 0.06);
+  ramp_->SetWidth(0.15);
   ramp_->SetHeight(0.4);
   style_text(ramp_->GetLabelTextProperty(), 12);
   style_text(ramp_->GetTitleTextProperty(), 13);
   ramp_->UnconstrainedFontSizeOn();
+  ramp_->DrawBackgroundOn();  // the labels stay readable over bright points
+  ramp_->GetBackgroundProperty()->SetColor(0.09, 0.10, 0.12);
+  ramp_->GetBackgroundProperty()->SetOpacity(0.75);
   ramp_->VisibilityOff();
-  renderer_->AddActor2D(ramp_);
+  overlay_->AddActor2D(ramp_);
+  ramp_title_ = vtkSmartPointer<vtkTextActor>::New();
+  style_text(ramp_title_->GetTextProperty(), 13);
+  ramp_title_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  ramp_title_->GetPositionCoordinate()->SetValue(0.86, 0.5);
+  ramp_title_->VisibilityOff();
+  overlay_->AddActor2D(ramp_title_);
   swatch_ = square();
   classes_ = vtkSmartPointer<vtkLegendBoxActor>::New();
   classes_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -107,7 +118,7 @@ ViewDecor::ViewDecor(vtkRenderer* renderer, vtkRenderWindowInteractor* interacto
   classes_->SetPadding(4);
   style_text(classes_->GetEntryTextProperty(), 12);
   classes_->VisibilityOff();
-  renderer_->AddActor2D(classes_);
+  overlay_->AddActor2D(classes_);
 }
 
 ViewDecor::~ViewDecor() {
@@ -194,6 +205,7 @@ void ViewDecor::set_grid_visible(bool on) {
 
 void ViewDecor::set_legend(const std::optional<LegendSpec>& spec) {
   ramp_->VisibilityOff();
+  ramp_title_->VisibilityOff();
   classes_->VisibilityOff();
   legend_text_.clear();
   if (!spec) return;
@@ -227,7 +239,8 @@ void ViewDecor::set_legend(const std::optional<LegendSpec>& spec) {
   }
   ramp_->SetLookupTable(lut);
   const std::string title = ramp_title(spec->mode).toStdString();
-  ramp_->SetTitle(title.c_str());
+  ramp_title_->SetInput(title.c_str());
+  ramp_title_->VisibilityOn();
   ramp_->VisibilityOn();
   legend_text_ = title + " " + QString::number(spec->range.lo, 'g', 4).toStdString() + " .. " +
                  QString::number(spec->range.hi, 'g', 4).toStdString();

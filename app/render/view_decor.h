@@ -22,7 +22,9 @@ namespace agrimap::render {
 
 class ViewDecor {
  public:
-  ViewDecor(vtkRenderer* renderer, vtkRenderWindowInteractor* interactor);
+  // The grid goes into `renderer` (the scene), the texts and legends into `overlay` (drawn
+  // after the scene and its overlay layers, so nothing covers them).
+  ViewDecor(vtkRenderer* renderer, vtkRenderer* overlay, vtkRenderWindowInteractor* interactor);
   ~ViewDecor();
   // The axes marker needs the interactor's window: enabled once the GL context exists.
   void enable_axes();
@@ -44,11 +46,13 @@ class ViewDecor {
  private:
   void build_grid(const double bounds[6]);
   vtkRenderer* renderer_;
+  vtkRenderer* overlay_;
   vtkRenderWindowInteractor* interactor_;
   vtkSmartPointer<vtkActor> grid_;
   vtkSmartPointer<vtkTextActor> grid_label_;
   vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
   vtkSmartPointer<vtkScalarBarActor> ramp_;
+  vtkSmartPointer<vtkTextActor> ramp_title_;  // above the bar (the bar's own overlaps it)
   vtkSmartPointer<vtkLegendBoxActor> classes_;
   vtkSmartPointer<vtkPolyData> swatch_;
   double extent_[4] = {0, 0, 0, 0};  // x-y extent the grid covers [m]

@@ -49,6 +49,12 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<I
   d_->renderer->SetBackground(background_.redF(), background_.greenF(), background_.blueF());
   d_->renderer->SetBackgroundAlpha(1.0);  // opaque: Qt composes the widget with alpha
   d_->window->AddRenderer(d_->renderer);
+  d_->overlay = vtkSmartPointer<vtkRenderer>::New();
+  d_->overlay->SetLayer(1);
+  d_->overlay->SetActiveCamera(d_->renderer->GetActiveCamera());
+  d_->overlay->InteractiveOff();
+  d_->window->SetNumberOfLayers(3);  // 0 the scene, 1 the overlay, 2 the axes marker
+  d_->window->AddRenderer(d_->overlay);
   d_->interactor = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
   d_->interactor->SetRenderWindow(d_->window);
   // The interactor must not render by itself (it would render outside paintGL, with no
@@ -58,7 +64,7 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent), d_(std::make_unique<I
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   d_->interactor->SetInteractorStyle(style);
   d_->bridge = std::make_unique<VtkEventBridge>(d_->interactor);
-  d_->decor = std::make_unique<ViewDecor>(d_->renderer, d_->interactor);
+  d_->decor = std::make_unique<ViewDecor>(d_->renderer, d_->overlay, d_->interactor);
   roi_widget_ = std::make_unique<RoiWidget>(d_->interactor, d_->renderer,
                                             [this](const Roi& roi) { emit roi_edited(roi); });
   static const bool registered = [] {
@@ -99,13 +105,15 @@ void VtkView::add_layer(const std::string& id, std::unique_ptr<Layer> layer) {
   bool visible = true;
   if (it != d_->layers.end()) {
     visible = it->second->visible();
+    layer->set_point_scale(it->second->point_scale());
+    layer->set_point_size(d_->point_px);
     drop(std::move(it->second));
   } else {
     d_->order.push_back(id);
   }
   layer->set_visible(visible);
   layer->set_interactive(interacting_);
-  layer->attach(d_->renderer);
+  layer->attach(d_->on_top.count(id) ? d_->overlay : d_->renderer);
   d_->layers[id] = std::move(layer);
   apply_budget();
   if (!d_->camera_framed) reset_camera();
@@ -119,6 +127,7 @@ void VtkView::drop(std::unique_ptr<Layer> layer) {
   const bool switch_context = d_->gl_ready && QOpenGLContext::currentContext() != context();
   if (switch_context) makeCurrent();
   layer->detach(d_->renderer);
+  layer->detach(d_->overlay);
   layer.reset();
   if (switch_context) doneCurrent();
 }
@@ -200,6 +209,7 @@ void VtkView::remove_layer(const std::string& id) {
   if (it == d_->layers.end()) return;
   drop(std::move(it->second));
   d_->layers.erase(it);
+  d_->on_top.erase(id);
   d_->order.erase(std::find(d_->order.begin(), d_->order.end(), id));
   apply_budget();
   update_decor();

@@ -61,8 +61,10 @@ class VtkView : public QOpenGLWidget {
   std::optional<ColorMode> layer_color_mode(const std::string& id) const;
   bool layer_has_rgb(const std::string& id) const;
   bool layer_has_classes(const std::string& id) const;
-  // Points of layer `id` drawn `scale` times the normal size (an overlay that must stand out).
-  void set_layer_point_scale(const std::string& id, float scale);
+  // Points of layer `id` drawn `scale` times the normal size and, with `on_top`, over
+  // everything else (an overlay that must stand out: the ghost over the map it was made
+  // from). A replaced layer keeps both.
+  void set_layer_point_scale(const std::string& id, float scale, bool on_top = false);
   void set_layer_visible(const std::string& id, bool visible);
   bool layer_visible(const std::string& id) const;
   void remove_layer(const std::string& id);

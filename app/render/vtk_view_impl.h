@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ namespace agrimap::render {
 struct VtkView::Impl {
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
   vtkSmartPointer<vtkRenderer> renderer;
+  // Layer 1 of the window, same camera, depth cleared: what is drawn here is never hidden
+  // (the ghost over the map cloud it was made from).
+  vtkSmartPointer<vtkRenderer> overlay;
+  std::set<std::string> on_top;  // layers drawn by `overlay`
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor;
   std::unique_ptr<VtkEventBridge> bridge;
   std::map<std::string, std::unique_ptr<Layer>> layers;

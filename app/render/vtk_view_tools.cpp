@@ -52,10 +52,19 @@ void VtkView::view_top_down() {
   update();
 }
 
-void VtkView::set_layer_point_scale(const std::string& id, float scale) {
+void VtkView::set_layer_point_scale(const std::string& id, float scale, bool on_top) {
   auto it = d_->layers.find(id);
   if (it == d_->layers.end()) return;
   it->second->set_point_scale(scale);
+  if (on_top != (d_->on_top.count(id) != 0)) {
+    if (on_top) {
+      d_->on_top.insert(id);
+      it->second->move(d_->renderer, d_->overlay);
+    } else {
+      d_->on_top.erase(id);
+      it->second->move(d_->overlay, d_->renderer);
+    }
+  }
   it->second->set_point_size(d_->point_px);
   update();
 }

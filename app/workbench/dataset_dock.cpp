@@ -89,7 +89,8 @@ QTreeWidgetItem* DatasetDock::row(const QString& name) const {
 }
 
 void DatasetDock::set_stream_shown(const QString& name, bool shown) {
-  if (QTreeWidgetItem* item = row(name)) item->setCheckState(0, shown ? Qt::Checked : Qt::Unchecked);
+  if (QTreeWidgetItem* item = row(name))
+    item->setCheckState(0, shown ? Qt::Checked : Qt::Unchecked);
   ticked_ = false;
 }
 

@@ -20,6 +20,7 @@
 #include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
 #include "workbench/settings_dialog.h"
+#include "workbench/stream_layers.h"
 
 namespace agrimap::workbench {
 

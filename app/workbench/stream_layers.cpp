@@ -6,6 +6,7 @@
 
 #include "model/laser_scan.h"
 #include "model/odometry.h"
+#include "model/transform_tree.h"
 #include "render/vtk_view.h"
 
 namespace agrimap::workbench {
@@ -56,8 +57,7 @@ std::shared_ptr<const PointCloudFrame> viewable_frame(const pipeline::Product& p
   return f;
 }
 
-StreamLayers::StreamLayers(render::VtkView& view, QObject* parent)
-    : QObject(parent), view_(view) {}
+StreamLayers::StreamLayers(render::VtkView& view, QObject* parent) : QObject(parent), view_(view) {}
 
 void StreamLayers::set_dataset(std::shared_ptr<io::Dataset> dataset) {
   for (const auto& name : shown_) {
@@ -92,9 +92,17 @@ QString StreamLayers::set_shown(const std::string& name, bool on) {
     return tr("%1 (%2) cannot be shown: agrimap has no decoder for it or it is empty")
         .arg(QString::fromStdString(name), QString::fromStdString(s->type));
   }
-  if (s->type != "PointCloud2" && s->type != "LaserScan" && s->type != "Odometry") {
-    return tr("%1 is a %2 stream: clouds, laser scans, odometry paths and IMU plots are shown")
+  if (s->type != "PointCloud2" && s->type != "LaserScan" && s->type != "Odometry" &&
+      s->type != "TF") {
+    return tr("%1 is a %2 stream: clouds, laser scans, odometry and TF paths and IMU plots are "
+              "shown")
         .arg(QString::fromStdString(name), QString::fromStdString(s->type));
+  }
+  if (s->type == "TF") {
+    const QString problem = draw_tf_path(*s);
+    if (!problem.isEmpty()) return problem;
+    shown_.insert(name);
+    return {};
   }
   shown_.insert(name);
   draw(*s);
@@ -133,8 +141,47 @@ std::optional<double> StreamLayers::drawn_stamp(const std::string& name) const {
 void StreamLayers::set_cursor(double stamp) {
   cursor_ = stamp;
   for (const auto& name : shown_) {
-    if (const auto s = info(name); s && s->type != "Odometry") draw(*s);
+    if (const auto s = info(name); s && s->type != "Odometry" && s->type != "TF") draw(*s);
   }
+}
+
+QString StreamLayers::draw_tf_path(const io::StreamInfo& s) {
+  pipeline::Context ctx;
+  auto product = dataset_->read(s.name, 0, ctx);  // a TF stream reads as the whole tree
+  if (!product.ok()) return QString::fromStdString(product.error());
+  const TransformTree* tree = product->get<TransformTree>();
+  if (!tree) return tr("%1: no transforms").arg(QString::fromStdString(s.name));
+  // REP 105: the robot's body frame in the fixed frame the recording has.
+  auto first_of = [tree](std::initializer_list<const char*> names) -> std::string {
+    for (const char* n : names) {
+      if (tree->has_frame(n)) return n;
+    }
+    return {};
+  };
+  const std::string fixed = first_of({"map", "odom", "world"});
+  const std::string body = first_of({"base_link", "base_footprint"});
+  if (fixed.empty() || body.empty()) {
+    return tr("%1: a path needs a map, odom or world frame and a base_link or base_footprint "
+              "frame; the transforms name %2")
+        .arg(QString::fromStdString(s.name), QString::fromStdString([&] {
+               std::string all;
+               for (const auto& f : tree->frames()) all += (all.empty() ? "" : ", ") + f;
+               return all;
+             }()));
+  }
+  std::vector<Eigen::Vector3d> path;
+  constexpr int kSamples = 1000;  // evenly over the stream's span
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = s.first_stamp + (s.last_stamp - s.first_stamp) * i / kSamples;
+    if (auto T = tree->lookup(fixed, body, t, 0.5); T.ok()) path.push_back(T->translation());
+  }
+  if (path.size() < 2) {
+    return tr("%1: %2 -> %3 could not be looked up over the recording")
+        .arg(QString::fromStdString(s.name), QString::fromStdString(fixed),
+             QString::fromStdString(body));
+  }
+  view_.set_polyline_layer("path " + s.name, path, QColor(255, 170, 40), 2.5f);
+  return {};
 }
 
 void StreamLayers::draw(const io::StreamInfo& s) {

@@ -1,8 +1,8 @@
-// The streams the user ticks in the Dataset dock, drawn in the 3D view before (and while)
-// any pipeline runs, as RViz shows topics: a cloud or a laser scan at the timeline cursor
-// (layer "stream <name>"), the whole path of an Odometry stream ("path <name>"), an Imu
-// stream as a time plot (imu_series()). Several
-// at once; each keeps its own frame (the view's world frame is the stream's frame).
+// The streams the user ticks in the Dataset dock, shown before (and while) any pipeline runs,
+// as RViz shows topics: a cloud or a laser scan at the timeline cursor (layer "stream
+// <name>"); the whole path of an Odometry stream, or of base_link in a TF stream's fixed
+// frame ("path <name>"); an Imu stream as a time plot (imu_series()). Several at once; each
+// is drawn in its own frame, which the view takes as its world frame.
 #pragma once
 
 #include <QObject>
@@ -48,6 +48,7 @@ class StreamLayers : public QObject {
  private:
   void draw(const io::StreamInfo& s);
   QString show_imu(const io::StreamInfo& s, bool on);
+  QString draw_tf_path(const io::StreamInfo& s);  // base_link in map/odom/world
   std::optional<io::StreamInfo> info(const std::string& name) const;
   render::VtkView& view_;
   std::shared_ptr<io::Dataset> dataset_;

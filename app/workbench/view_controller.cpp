@@ -191,12 +191,12 @@ void ViewController::show_cursor_frame() {
   auto cloud = history_.frame_in_map(*f, optimised_.get());
   if (!cloud) return;
   p_.view.set_cloud_layer("frame", cloud, render::ColorMode::kSolid, kGhost);
-  p_.view.set_layer_point_scale("frame", 2.f);
+  p_.view.set_layer_point_scale("frame", 2.f, true);
   emit ghost_changed(cloud, kGhost);
   const Eigen::Isometry3d T = f->pose.value_or(Eigen::Isometry3d::Identity());
   const double yaw = std::atan2(T.rotation()(1, 0), T.rotation()(0, 0)) * 180.0 / M_PI;
   p_.inspector.set_ghost_text(tr("Frame %1 at %2 s: matched at x %3 m, y %4 m, yaw %5°; "
-                                 "%6 points in cyan over the map (3D and Map tabs).")
+                                 "%6 points in cyan over the map.")
                                   .arg(f->index + 1)  // numbered from 1, as the timeline
                                   .arg(f->stamp - p_.timeline.start(), 0, 'f', 2)
                                   .arg(T.translation().x(), 0, 'f', 2)

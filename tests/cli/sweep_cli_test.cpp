@@ -180,12 +180,16 @@ TEST(CliSweepUsage, CtrlCCancelsWithExit130AndTheSameCommandResumes) {
   const fs::path out = agrimap::test::cli_scratch("sweep_cancel");
   const std::string args = kDemo + "demo.agrimap.json --vary motion_filter_distance=0.1,0.2,0.3 " +
                            "-q --jobs 1 --out " + out.string();
-  // SIGINT after 1 s, while the first of three cells (each over a second) runs: the sweep
-  // stops its cell and exits 130, as `run` does (a killed sweep would die of the signal).
-  const int status =
-      std::system(("env -u DISPLAY timeout --preserve-status -s INT 1 " + agrimap::test::kCli +
-                   " sweep " + args + " 2> " + (out / "err.txt").string())
-                      .c_str());
+  // SIGINT once the first of three cells (each over a second) has started, not after a fixed
+  // time (a loaded machine may take longer than that to load the plugins): the sweep stops
+  // its cell and exits 130, as `run` does, and says how to resume (a sweep killed by the
+  // signal would not).
+  const std::string err = (out / "err.txt").string();
+  const int status = std::system(
+      ("sh -c 'env -u DISPLAY " + agrimap::test::kCli + " sweep " + args + " 2> " + err +
+       " & pid=$!; for i in $(seq 1200); do ls " + (out / "cells").string() +
+       "/*/cell.log >/dev/null 2>&1 && break; sleep 0.05; done; kill -INT $pid; wait $pid'")
+          .c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130) << read_bytes(out / "err.txt");
   EXPECT_NE(

@@ -26,6 +26,7 @@ target_compile_definitions(gui_workbench_test PRIVATE
   AGRIMAP_GUI_SKIP_CODE=${AGRIMAP_GUI_SKIP_CODE}
   AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
   AGRIMAP_GUI_BINARY="$<TARGET_FILE:agrimap>"
+  AGRIMAP_TRANSLATIONS_DIR="${PROJECT_BINARY_DIR}/share/agrimap/translations"
   AGRIMAP_PLUGIN_DIR="${AGRIMAP_PLUGIN_OUTPUT_DIR}"
   AGRIMAP_DEMO_CLOUD="${PROJECT_BINARY_DIR}/tests/demo_greenhouse.pcd")
 add_dependencies(gui_workbench_test agrimap agrimap_plugin_afpcp_slam agrimap_plugin_agrisim

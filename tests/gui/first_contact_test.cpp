@@ -1,7 +1,8 @@
 // A new user's first minute (first-contact issue, item 4): opening a file offers only the
 // pipelines that can run on it (the others greyed, the reason as tooltip), preselects the best
 // fit, and keeps the simulators apart (after a separator, and under File > Simulate); item 9:
-// "Colour by" applies to a visible layer and names it. Also `agrimap --help` without a display.
+// "Colour by" applies to a visible layer and names it; item 11: plugin texts are translated.
+// Also `agrimap --help` without a display.
 #include <QComboBox>
 #include <QListWidget>
 #include <QMenu>
@@ -11,6 +12,7 @@
 #include <QSignalSpy>
 #include <QStandardItemModel>
 #include <QTest>
+#include <QTranslator>
 
 #include "gui_test_classes.h"
 #include "gui_test_util.h"
@@ -19,6 +21,7 @@
 #include "workbench/layers_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/pipeline_dock.h"
+#include "workbench/plugin_text.h"
 #include "workbench/session_worker.h"
 
 namespace agrimap::gui_test {
@@ -133,6 +136,23 @@ class FirstContactTest : public QObject {
     open(AGRIMAP_DEMO_CLOUD);
     QVERIFY(!view.layer_has_classes("input"));
     QVERIFY(!model->item(row)->isEnabled());
+  }
+
+  void plugin_texts_are_translated() {
+    // Item 11: a pipeline's label and a parameter's label are the plugin table's English
+    // source strings, shown in the UI language through the same .qm files.
+    QTranslator german;
+    QVERIFY(german.load("agrimap_de", AGRIMAP_TRANSLATIONS_DIR));
+    QCoreApplication::installTranslator(&german);
+    {
+      auto window = make_window(registry_);
+      QComboBox* choice = window->pipeline_dock()->findChild<QComboBox*>("pipeline");
+      QCOMPARE(choice->itemText(choice->findData("cloud_preprocess")),
+               QString("Punktwolken-Vorverarbeitung"));
+      QCOMPARE(workbench::plugin_text("Voxel size"), QString("Voxelgröße"));
+    }
+    QCoreApplication::removeTranslator(&german);
+    QCOMPARE(workbench::plugin_text("Voxel size"), QString("Voxel size"));
   }
 
   void help_needs_no_display() {

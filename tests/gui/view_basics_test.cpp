@@ -5,10 +5,12 @@
 #include <QAction>
 #include <QSignalSpy>
 #include <QTabWidget>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "gui_test_classes.h"
 #include "gui_test_util.h"
+#include "io/ros1/rosbag_writer.h"
 #include "render/map_view.h"
 #include "render/vtk_view.h"
 #include "window_fixture.h"
@@ -157,6 +159,31 @@ class ViewBasicsTest : public QObject {
     QVERIFY(!view().has_layer("path " + odom.toStdString()));
     dock.set_stream_shown(imu, false);
     QCOMPARE(dock.imu_plot()->series_count(), 0);
+  }
+
+  void a_tf_stream_draws_base_link_in_its_fixed_frame() {
+    // A robot driving a 10 m radius circle, odom -> base_link on /tf at 10 Hz for 31.4 s.
+    QTemporaryDir dir;
+    io::Ros1BagContent content;
+    for (int i = 0; i <= 314; ++i) {
+      StampedTransform t;
+      t.stamp = 100.0 + 0.1 * i;
+      t.parent = "odom";
+      t.child = "base_link";
+      const double a = 0.01 * i;
+      t.T_parent_child.translation() = Eigen::Vector3d(10 * std::cos(a), 10 * std::sin(a), 0);
+      content.tf.push_back(t);
+    }
+    const QString bag = dir.filePath("tf.bag");
+    QVERIFY(io::write_ros1_bag(bag.toStdString(), content).ok());
+    QVERIFY(window_->open_file(bag).ok());
+    while (window_->worker()->busy()) QTest::qWait(20);
+    window_->dataset_dock()->set_stream_shown("/tf", true);
+    QVERIFY(view().has_layer("path /tf"));
+    double b[6];
+    QVERIFY(view().scene_bounds(b));
+    QVERIFY2(std::abs(b[0] + 10) < 0.05 && std::abs(b[1] - 10) < 0.05 && std::abs(b[3] - 10) < 0.05,
+             qPrintable(QString("x %1..%2 y %3..%4").arg(b[0]).arg(b[1]).arg(b[2]).arg(b[3])));
   }
 
   void a_ticked_scan_follows_the_timeline() {

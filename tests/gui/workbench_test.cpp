@@ -235,7 +235,7 @@ class WorkbenchTest : public QObject {
     QVERIFY(caption);
     window_->inspector_dock()->set_ghost_text(
         "Frame 1234 at 1282836406.79 s: matched at x 123.45 m, y -67.89 m, yaw -123.4°; "
-        "108796 points in cyan over the map (3D and Map tabs).");
+        "108796 points in cyan over the map.");
     // The demo project's window left the Inspector short: the caption's box was squeezed to
     // a line and a half. Give the Layers dock all the right column it can take to squeeze the
     // Inspector to its minimum height.
