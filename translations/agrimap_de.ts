@@ -442,7 +442,7 @@
     </message>
     <message>
         <source>No submaps: the pipeline outputs no grid per frame.</source>
-        <translation>Keine Submaps: die Pipeline gibt kein Gitter pro Frame aus.</translation>
+        <translation>Keine Submaps: kein Gitter pro Frame.</translation>
     </message>
     <message>
         <source>Pipeline</source>
@@ -482,7 +482,7 @@
     </message>
     <message>
         <source>(not kept)</source>
-        <translation>(nicht behalten)</translation>
+        <translation>(kein Lauf)</translation>
     </message>
     <message>
         <source>Images of this frame</source>
