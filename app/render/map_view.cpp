@@ -67,6 +67,7 @@ void MapView::set_outlines(std::vector<QPolygonF> outlines_map) {
 void MapView::set_overlay_points(std::vector<QPointF> points_map, QColor colour) {
   ghost_ = std::move(points_map);
   ghost_colour_ = colour;
+  if (!grid_ && trajectory_.size() < 2 && !navigated_) fit();  // nothing else to frame
   update();
 }
 
@@ -83,6 +84,8 @@ void MapView::fit() {
     box = grid_outline(grid_->geometry).boundingRect();
   } else if (trajectory_.size() > 1) {
     box = QPolygonF(QVector<QPointF>(trajectory_.begin(), trajectory_.end())).boundingRect();
+  } else if (ghost_.size() > 1) {  // a scan before any map
+    box = QPolygonF(QVector<QPointF>(ghost_.begin(), ghost_.end())).boundingRect();
   }
   if (box.isEmpty() || width() <= 0 || height() <= 0) return;
   fitted_ = true;

@@ -57,7 +57,7 @@ class MapView : public QWidget {
   // graph); the painter is in map metres. Empty: none.
   void set_overlay(std::function<void(QPainter&, const MapView&)> overlay);
   MapTool* tool() const { return tool_; }
-  void fit();  // the grid (else the trajectory) fills the view
+  void fit();  // the grid (else the trajectory, else the overlay points) fills the view
 
   // Pixels <-> map metres.
   QPointF to_map(QPointF widget) const;

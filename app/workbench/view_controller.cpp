@@ -21,6 +21,7 @@ constexpr int kRefreshEveryMs = 1000;  // [ms] map rebuilds during a run
 // The scan at the cursor over the map: cyan, which no height, intensity or time ramp uses and
 // which stands out on the dark low end of the height ramp (magenta did not).
 const QColor kGhost(0, 235, 255);
+const QColor kRawScan(235, 235, 235);  // a scan before any pose: as in the 3D view
 
 QColor qcolour(render::Rgb8 c) { return QColor(c.r, c.g, c.b); }
 
@@ -105,7 +106,9 @@ void ViewController::on_opened(const QString& error) {
   // A freshly opened recording shows its first frame at once, before anything runs (a laser
   // scan as points); the pipeline's input type chooses the stream.
   raw_frame_ = -1;
+  raw_scan_.reset();
   if (p_.timeline.has_span()) show_raw_frame(p_.timeline.frame());
+  show_cursor_frame();  // no poses yet: the raw scan goes to the Map tab
   p_.inspector.set_submaps({});
   show_roi();
 }
@@ -168,6 +171,7 @@ void ViewController::show_raw_frame(int frame) {
     std::shared_ptr<const PointCloudFrame> pc = viewable_frame(*product, &planar);
     if (!pc || !pc->cloud) return;
     raw_frame_ = frame;
+    raw_scan_ = planar ? pc->cloud : nullptr;
     // A scan is flat: by height it would be one colour, the darkest; a solid light one shows.
     const auto mode = p_.view.layer_color_mode("input").value_or(
         planar ? render::ColorMode::kSolid : render::default_color_mode(*pc));
@@ -182,7 +186,9 @@ void ViewController::show_cursor_frame() {
   p_.inspector.set_frame_images(f ? f->images : std::vector<FrameImage>{});
   if (!f || !p_.inspector.ghosting() || !history_.has_poses()) {
     p_.view.remove_layer("frame");
-    emit ghost_changed(nullptr, kGhost);
+    // Before a run (no poses) the Map tab shows the laser scan at the cursor as it is, in
+    // the scanner's frame, light grey: something to look at before anything ran.
+    emit ghost_changed(history_.has_poses() ? nullptr : raw_scan_, kRawScan);
     p_.inspector.set_ghost_text(history_.has_poses()
                                     ? tr("No frame at the cursor has run yet.")
                                     : tr("The pipeline outputs no poses: nothing to overlay."));

@@ -92,7 +92,8 @@ class ViewController : public QObject {
   QElapsedTimer since_refresh_;
   QTimer refresh_later_;
   bool roi_editing_ = false;
-  int raw_frame_ = -1;  // frame of the dataset shown as "input"
+  int raw_frame_ = -1;                     // frame of the dataset shown as "input"
+  std::shared_ptr<const Cloud> raw_scan_;  // its points when it is a LaserScan
 };
 
 }  // namespace agrimap::workbench

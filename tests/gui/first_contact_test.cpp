@@ -16,10 +16,12 @@
 
 #include "gui_test_classes.h"
 #include "gui_test_util.h"
+#include "render/map_view.h"
 #include "render/vtk_view.h"
 #include "window_fixture.h"
 #include "workbench/layers_dock.h"
 #include "workbench/main_window.h"
+#include "workbench/map_editor.h"
 #include "workbench/pipeline_dock.h"
 #include "workbench/plugin_text.h"
 #include "workbench/session_worker.h"
@@ -90,6 +92,10 @@ class FirstContactTest : public QObject {
     QVERIFY(window_->view()->has_layer("input"));
     QVERIFY(wait_full_frame(*window_->view()));
     QVERIFY(window_->view()->drawn_points() > 600);  // 681 beams, a few without a return
+    // ... and on the Map tab, framed, before any map exists.
+    render::MapView* map = window_->map_editor()->view();
+    QVERIFY2(map->overlay_point_count() > 600,
+             qPrintable(QString::number(map->overlay_point_count())));
     save_screenshot(window_->screenshot(), "first-contact-laser-bag.png");
   }
 
