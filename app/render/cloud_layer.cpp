@@ -169,18 +169,6 @@ std::optional<LegendSpec> CloudLayer::legend() const {
   return legend_;
 }
 
-std::optional<std::size_t> CloudLayer::picked_index(vtkProp* prop, long long id) const {
-  if (prop != full_actor_.Get() && prop != subset_actor_.Get()) return std::nullopt;
-  if (id < 0 || static_cast<std::size_t>(id) >= count_) return std::nullopt;
-  return order_[static_cast<std::size_t>(id)];  // both actors draw a prefix of order_
-}
-
-void CloudLayer::pickable_props(std::vector<vtkProp*>& out) const {
-  if (!visible_ || count_ == 0) return;
-  out.push_back(full_actor_.Get());  // whichever of the two is shown answers
-  out.push_back(subset_actor_.Get());
-}
-
 void CloudLayer::apply_visibility() {
   full_actor_->SetVisibility(visible_ && !uses_subset());
   subset_actor_->SetVisibility(visible_ && uses_subset());

@@ -41,8 +41,6 @@ class CloudLayer : public Layer {
   bool has_classes() const override { return class_colours_ != nullptr; }
   std::optional<ColorMode> color_mode() const override { return mode_; }
   std::optional<LegendSpec> legend() const override;
-  std::optional<std::size_t> picked_index(vtkProp* prop, long long id) const override;
-  void pickable_props(std::vector<vtkProp*>& out) const override;
   // The frame the cloud came from, for the attributes of a picked point and the classes of
   // the legend (null when the layer was made from a bare cloud).
   void set_source(std::shared_ptr<const PointCloudFrame> frame) { source_ = std::move(frame); }

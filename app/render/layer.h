@@ -13,8 +13,6 @@
 
 #include "render/cloud_colors.h"
 
-class vtkProp;
-
 namespace agrimap::render {
 
 // What the colour legend shows for a cloud layer: the mode it is really drawn in, the value
@@ -74,13 +72,6 @@ class Layer {
   virtual bool has_classes() const { return false; }
   // The colour legend of the layer as drawn, or nullopt (lines, boxes, solid colour).
   virtual std::optional<LegendSpec> legend() const { return std::nullopt; }
-  // The index in the layer's cloud of point `id` of `prop`, when `prop` is one of this
-  // layer's actors (a point picker's answer).
-  virtual std::optional<std::size_t> picked_index(vtkProp* /*prop*/, long long /*id*/) const {
-    return std::nullopt;
-  }
-  // Adds the layer's pickable actors to `out`.
-  virtual void pickable_props(std::vector<vtkProp*>& /*out*/) const {}
   // Whether reset_camera() should frame this layer (a huge default ROI box should not).
   virtual bool frames_camera() const { return true; }
   // Axis-aligned bounds [m] in the view's world frame: xmin xmax ymin ymax zmin zmax; false

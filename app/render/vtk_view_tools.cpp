@@ -1,8 +1,8 @@
 // VtkView's reading aids: camera framing that fits both sides, the top-down view, the ground
-// grid and legend (ViewDecor), and point picking with VTK's point picker.
+// grid and legend (ViewDecor), and point picking.
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
-#include <vtkPointPicker.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPropCollection.h>
 
 #include "render/camera_fit.h"
@@ -99,26 +99,41 @@ void VtkView::update_decor() {
 }
 
 std::optional<VtkView::PointPick> VtkView::pick_point(QPointF px) {
-  if (!d_->gl_ready) return std::nullopt;
-  auto picker = vtkSmartPointer<vtkPointPicker>::New();
-  picker->SetTolerance(0.006);  // of the window diagonal: ~10 px on a 1600 x 1000 view
-  picker->PickFromListOn();
-  std::vector<vtkProp*> props;
-  for (const auto& [id, layer] : d_->layers) layer->pickable_props(props);
-  if (props.empty()) return std::nullopt;
-  for (vtkProp* p : props) picker->AddPickList(p);
-  const double dpr = devicePixelRatioF();
-  const double x = px.x() * dpr, y = (height() - px.y()) * dpr;
-  if (!picker->Pick(x, y, 0, d_->renderer)) return std::nullopt;
+  // The visible point nearest the click on screen (within kRadius px), the nearest to the eye
+  // among equally near ones: what CloudCompare's picking does. Not vtkPointPicker: of the
+  // points within its tolerance it keeps the first one closer to the eye, so on a gently
+  // sloping field it returned the neighbour uphill of the point under the cursor.
+  constexpr double kRadius = 6.0;  // [widget px]
+  if (width() <= 0 || height() <= 0) return std::nullopt;
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(aspect_of(*this), -1, 1);
+  double e[16];
+  for (int i = 0; i < 16; ++i) e[i] = m->GetElement(i / 4, i % 4);
+  const double w = width(), h = height();
+  double best_d2 = kRadius * kRadius, best_depth = 2.0;
+  std::optional<PointPick> best;
   for (const auto& [id, layer] : d_->layers) {
-    const auto index = layer->picked_index(picker->GetActor(), picker->GetPointId());
-    if (!index) continue;
-    const auto* cloud_layer = static_cast<const CloudLayer*>(layer.get());
-    const PointXYZIRT& p = (*cloud_layer->cloud())[*index];
-    return PointPick{id, *index, Eigen::Vector3d(p.x, p.y, p.z), cloud_layer->cloud(),
-                     cloud_layer->source()};
+    const auto* cloud_layer = dynamic_cast<const CloudLayer*>(layer.get());
+    if (!cloud_layer || !layer->visible() || !cloud_layer->cloud()) continue;
+    const Cloud& cloud = *cloud_layer->cloud();
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const PointXYZIRT& p = cloud[i];
+      const double cw = e[12] * p.x + e[13] * p.y + e[14] * p.z + e[15];
+      if (!(cw > 0)) continue;  // behind the eye (or not finite)
+      const double sx = (1 + (e[0] * p.x + e[1] * p.y + e[2] * p.z + e[3]) / cw) / 2 * w;
+      const double sy = (1 - (e[4] * p.x + e[5] * p.y + e[6] * p.z + e[7]) / cw) / 2 * h;
+      const double d2 = (sx - px.x()) * (sx - px.x()) + (sy - px.y()) * (sy - px.y());
+      const double depth = (e[8] * p.x + e[9] * p.y + e[10] * p.z + e[11]) / cw;
+      if (depth < -1 || depth > 1) continue;  // clipped by the near or far plane
+      if (d2 < best_d2 - 1e-9 || (d2 <= best_d2 + 1e-9 && depth < best_depth)) {
+        best_d2 = d2;
+        best_depth = depth;
+        best = PointPick{id, i, Eigen::Vector3d(p.x, p.y, p.z), cloud_layer->cloud(),
+                         cloud_layer->source()};
+      }
+    }
   }
-  return std::nullopt;
+  return best;
 }
 
 std::optional<QPointF> VtkView::world_to_widget(const Eigen::Vector3d& p) const {

@@ -37,6 +37,10 @@ ViewPanel::ViewPanel(render::VtkView* view, QWidget* parent) : QWidget(parent), 
   });
   info_ = new QLabel;
   info_->setObjectName("pick_info");
+  // A long description must not widen the tab: the view would change size (and its camera
+  // the projection) under the user's next click.
+  info_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  info_->setMinimumWidth(0);
   info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   info_->setToolTip(tr("Click a point in the view to see its coordinates and attributes"));
   auto* layout = new QVBoxLayout(this);

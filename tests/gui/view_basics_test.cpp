@@ -102,20 +102,24 @@ class ViewBasicsTest : public QObject {
 
   void a_click_names_the_point_and_two_clicks_measure() {
     workbench::ViewPanel& panel = *window_->view_panel();
+    const QSize size = view().size();
     const QPointF at = *view().world_to_widget({450, 50, 4.5});
     QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, at.toPoint());
     QTRY_VERIFY(panel.info().contains("x 450.000  y 50.000  z 4.500 m"));
     QVERIFY2(panel.info().contains("intensity 5") && panel.info().contains("class 2 ground"),
              qPrintable(panel.info()));
     panel.measure_action()->setChecked(true);
+    QVERIFY(wait_full_frame(view()));
     QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier,
                       view().world_to_widget({100, 20, 1})->toPoint());
     QTRY_VERIFY(panel.info().contains("second point"));
+    QVERIFY(wait_full_frame(view()));
     QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier,
                       view().world_to_widget({400, 60, 4})->toPoint());
     QTRY_VERIFY(panel.measured().has_value());
     const double truth = std::sqrt(300.0 * 300 + 40 * 40 + 3 * 3);
     QVERIFY2(std::abs(*panel.measured() - truth) < 1e-3, qPrintable(panel.info()));
+    QCOMPARE(view().size(), size);  // the long texts did not resize the view
     QVERIFY(view().has_layer("measure"));
     save_screenshot(window_->screenshot(), "view-basics-measure.png");
     panel.measure_action()->setChecked(false);
