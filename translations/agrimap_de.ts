@@ -68,6 +68,13 @@
     </message>
 </context>
 <context>
+    <name>QCoreApplication</name>
+    <message>
+        <source>class</source>
+        <translation>Klasse</translation>
+    </message>
+</context>
+<context>
     <name>agrimap::render::VtkView</name>
     <message>
         <source>never classified</source>
@@ -168,6 +175,10 @@
     <message>
         <source>class</source>
         <translation>Klasse</translation>
+    </message>
+    <message>
+        <source>... more values</source>
+        <translation>... weitere Werte</translation>
     </message>
 </context>
 <context>
@@ -562,6 +573,38 @@
     <message>
         <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
         <translation>Die Klasse des Punkts (LAS-Klassifikation in ASPRS-Farben: Boden braun, Vegetation grün, ...; das Label-Feld einer Aufzeichnung)</translation>
+    </message>
+    <message>
+        <source>Show or hide the points of each class of the selected layer</source>
+        <translation>Die Punkte jeder Klasse der gewählten Ebene zeigen oder ausblenden</translation>
+    </message>
+    <message>
+        <source>Classes</source>
+        <translation>Klassen</translation>
+    </message>
+    <message>
+        <source>The per-point field &apos;%1&apos; of the source (a LAS record field or extra bytes, a plant id or label)</source>
+        <translation>Das Punktfeld „%1“ der Quelle (ein LAS-Datensatzfeld oder Extra-Bytes, eine Pflanzen-ID oder ein Label)</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>all %1 shown</source>
+        <translation>alle %1 gezeigt</translation>
+    </message>
+    <message>
+        <source>%1 of %2 shown</source>
+        <translation>%1 von %2 gezeigt</translation>
+    </message>
+    <message>
+        <source>Show all</source>
+        <translation>Alle zeigen</translation>
+    </message>
+    <message>
+        <source>%1 %2 (%3 points)</source>
+        <translation>%1 %2 (%3 Punkte)</translation>
     </message>
 </context>
 <context>
@@ -2377,10 +2420,6 @@
         <translation>ROI-Zuschnitt, Voxel-Downsampling und statistische Ausreißerentfernung (PCL).</translation>
     </message>
     <message>
-        <source>Crops a point cloud to a region of interest, downsamples it on a voxel grid and removes statistical outliers.</source>
-        <translation>Schneidet eine Punktwolke auf eine Region of Interest zu, dünnt sie auf einem Voxelgitter aus und entfernt statistische Ausreißer.</translation>
-    </message>
-    <message>
         <source>The cloud to clean.</source>
         <translation>Die zu bereinigende Punktwolke.</translation>
     </message>
@@ -3583,6 +3622,22 @@
     <message>
         <source>The paper&apos;s berry field: crop rows 0.2-0.7 m, lanes 1.0-1.5 m (the defaults).</source>
         <translation>Das Beerenfeld des Papers: Pflanzenreihen 0.2-0.7 m, Fahrgassen 1.0-1.5 m (die Standardwerte).</translation>
+    </message>
+    <message>
+        <source>Drops points of chosen classes, crops a point cloud to a region of interest, downsamples it on a voxel grid and removes statistical outliers.</source>
+        <translation>Verwirft Punkte gewählter Klassen, beschneidet eine Punktwolke auf einen interessierenden Bereich, dünnt sie auf einem Voxelgitter aus und entfernt statistische Ausreißer.</translation>
+    </message>
+    <message>
+        <source>Class filter</source>
+        <translation>Klassenfilter</translation>
+    </message>
+    <message>
+        <source>Drop classes</source>
+        <translation>Klassen verwerfen</translation>
+    </message>
+    <message>
+        <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud&apos;s own classes (LAS classification, a recording&apos;s label field). Empty (the default) keeps every point.</source>
+        <translation>Klassen, deren Punkte entfernt werden, als kommagetrennte Codes und Bereiche: 7,18 verwirft LAS-Rauschen, 3-5 die Vegetationsklassen. Die eigenen Klassen der Wolke (LAS-Klassifikation, das Label-Feld einer Aufzeichnung). Leer (Standard) behält jeden Punkt.</translation>
     </message>
 </context>
 </TS>

@@ -68,6 +68,13 @@
     </message>
 </context>
 <context>
+    <name>QCoreApplication</name>
+    <message>
+        <source>class</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>agrimap::render::VtkView</name>
     <message>
         <source>never classified</source>
@@ -167,6 +174,10 @@
     </message>
     <message>
         <source>class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>... more values</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -561,6 +572,38 @@
     </message>
     <message>
         <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show or hide the points of each class of the selected layer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The per-point field &apos;%1&apos; of the source (a LAS record field or extra bytes, a plant id or label)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>all %1 shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show all</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %2 (%3 points)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2377,10 +2420,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Crops a point cloud to a region of interest, downsamples it on a voxel grid and removes statistical outliers.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The cloud to clean.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3582,6 +3621,22 @@
     </message>
     <message>
         <source>The paper&apos;s berry field: crop rows 0.2-0.7 m, lanes 1.0-1.5 m (the defaults).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drops points of chosen classes, crops a point cloud to a region of interest, downsamples it on a voxel grid and removes statistical outliers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Class filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drop classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud&apos;s own classes (LAS classification, a recording&apos;s label field). Empty (the default) keeps every point.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -68,6 +68,13 @@
     </message>
 </context>
 <context>
+    <name>QCoreApplication</name>
+    <message>
+        <source>class</source>
+        <translation>类别</translation>
+    </message>
+</context>
+<context>
     <name>agrimap::render::VtkView</name>
     <message>
         <source>never classified</source>
@@ -168,6 +175,10 @@
     <message>
         <source>class</source>
         <translation>类别</translation>
+    </message>
+    <message>
+        <source>... more values</source>
+        <translation>……更多值</translation>
     </message>
 </context>
 <context>
@@ -561,6 +572,38 @@
     <message>
         <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
         <translation>点的类别（LAS 分类，ASPRS 配色：地面棕色、植被绿色……；或录制数据的 label 字段）</translation>
+    </message>
+    <message>
+        <source>Show or hide the points of each class of the selected layer</source>
+        <translation>显示或隐藏所选图层中各类别的点</translation>
+    </message>
+    <message>
+        <source>Classes</source>
+        <translation>类别</translation>
+    </message>
+    <message>
+        <source>The per-point field &apos;%1&apos; of the source (a LAS record field or extra bytes, a plant id or label)</source>
+        <translation>来源的逐点字段“%1”（LAS 记录字段或额外字节、植株 ID 或标签）</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>all %1 shown</source>
+        <translation>全部 %1 个已显示</translation>
+    </message>
+    <message>
+        <source>%1 of %2 shown</source>
+        <translation>已显示 %1 / %2</translation>
+    </message>
+    <message>
+        <source>Show all</source>
+        <translation>全部显示</translation>
+    </message>
+    <message>
+        <source>%1 %2 (%3 points)</source>
+        <translation>%1 %2（%3 个点）</translation>
     </message>
 </context>
 <context>
@@ -2376,10 +2419,6 @@
         <translation>ROI 裁剪、体素降采样和统计离群点去除（PCL）。</translation>
     </message>
     <message>
-        <source>Crops a point cloud to a region of interest, downsamples it on a voxel grid and removes statistical outliers.</source>
-        <translation>将点云裁剪到感兴趣区域，在体素栅格上降采样，并去除统计离群点。</translation>
-    </message>
-    <message>
         <source>The cloud to clean.</source>
         <translation>待清理的点云。</translation>
     </message>
@@ -3582,6 +3621,22 @@
     <message>
         <source>The paper&apos;s berry field: crop rows 0.2-0.7 m, lanes 1.0-1.5 m (the defaults).</source>
         <translation>论文中的浆果田：作物行 0.2-0.7 m，行间通道 1.0-1.5 m（默认值）。</translation>
+    </message>
+    <message>
+        <source>Drops points of chosen classes, crops a point cloud to a region of interest, downsamples it on a voxel grid and removes statistical outliers.</source>
+        <translation>删除所选类别的点，将点云裁剪到感兴趣区域，在体素网格上降采样并去除统计离群点。</translation>
+    </message>
+    <message>
+        <source>Class filter</source>
+        <translation>类别过滤</translation>
+    </message>
+    <message>
+        <source>Drop classes</source>
+        <translation>删除类别</translation>
+    </message>
+    <message>
+        <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud&apos;s own classes (LAS classification, a recording&apos;s label field). Empty (the default) keeps every point.</source>
+        <translation>要删除其点的类别，以逗号分隔的代码和范围表示：7,18 删除 LAS 噪声，3-5 删除植被类别。使用点云自身的类别（LAS 分类、记录的 label 字段）。为空（默认）时保留所有点。</translation>
     </message>
 </context>
 </TS>

@@ -16,7 +16,7 @@ add_library(agrimap_render STATIC
 set_target_properties(agrimap_render PROPERTIES AUTOMOC ON)
 target_include_directories(agrimap_render PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(agrimap_render
-  PUBLIC agrimap_model Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
+  PUBLIC agrimap_model agrimap_io Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
           VTK::RenderingUI VTK::InteractionStyle VTK::InteractionWidgets
           VTK::RenderingAnnotation VTK::RenderingFreeType)

@@ -30,6 +30,17 @@ Rgb8 lookup(const std::array<Rgb8, N>& stops, float t) {
           mix(stops[i].b, stops[i + 1].b)};
 }
 
+// Fields use a turbo-like rainbow, as CloudCompare's scalar fields do: the most values told
+// apart for attributes with no natural direction (return number, scan angle, GPS time).
+constexpr std::array<Rgb8, 7> kFieldStops{{{48, 18, 59},
+                                           {70, 134, 251},
+                                           {27, 229, 181},
+                                           {164, 252, 60},
+                                           {251, 185, 56},
+                                           {227, 72, 12},
+                                           {122, 4, 3}}};
+constexpr Rgb8 kNoData{90, 90, 90};
+
 // Time uses a cool-to-warm ramp: early scans blue, late ones red.
 constexpr std::array<Rgb8, 5> kTimeStops{
     {{59, 76, 192}, {124, 159, 249}, {221, 221, 221}, {244, 154, 123}, {180, 4, 38}}};
@@ -93,15 +104,18 @@ PointColours class_colours(const std::vector<std::uint8_t>& labels) {
   return out;
 }
 
-ValueRange robust_range(const Cloud& cloud, ColorMode mode) {
-  // A strided sample of at most ~64k values is plenty for percentiles and keeps this linear.
-  const std::size_t n = cloud.size();
+namespace {
+
+// A strided sample of at most ~64k finite values is plenty for percentiles and keeps this
+// linear.
+template <class ValueAt>
+ValueRange percentile_range(std::size_t n, ValueAt value_at) {
   if (n == 0) return {};
   const std::size_t stride = std::max<std::size_t>(1, n / 65536);
   std::vector<float> v;
   v.reserve(n / stride + 1);
   for (std::size_t i = 0; i < n; i += stride) {
-    const float x = value_of(cloud[i], mode);
+    const float x = value_at(i);
     if (std::isfinite(x)) v.push_back(x);
   }
   if (v.empty()) return {};
@@ -113,19 +127,42 @@ ValueRange robust_range(const Cloud& cloud, ColorMode mode) {
   return {at(0.02), at(0.98)};
 }
 
+}  // namespace
+
+ValueRange robust_range(const Cloud& cloud, ColorMode mode) {
+  return percentile_range(cloud.size(), [&](std::size_t i) { return value_of(cloud[i], mode); });
+}
+
+ValueRange robust_range(const std::vector<float>& values) {
+  return percentile_range(values.size(), [&](std::size_t i) { return values[i]; });
+}
+
+Rgb8 field_category_colour(float value) {
+  if (!std::isfinite(value)) return kNoData;
+  const long long k = std::llround(value);
+  return category_colour(static_cast<std::size_t>(((k % 10) + 10) % 10));
+}
+
 Rgb8 ramp_colour(ColorMode mode, float t) {
   return mode == ColorMode::kIntensity  ? lookup(kIntensityStops, t)
          : mode == ColorMode::kScanTime ? lookup(kTimeStops, t)
+         : mode == ColorMode::kField    ? lookup(kFieldStops, t)
                                         : lookup(kHeightStops, t);
 }
 
-ResolvedMode resolve_mode(const Cloud& cloud, ColorMode mode, const PointColours* recorded,
-                          const PointColours* classes) {
-  const PointColours* colours = mode == ColorMode::kRgb     ? recorded
-                                : mode == ColorMode::kClass ? classes
+ResolvedMode resolve_mode(const Cloud& cloud, ColorMode mode, const ColourSources& from) {
+  const PointColours* colours = mode == ColorMode::kRgb     ? from.rgb
+                                : mode == ColorMode::kClass ? from.classes
                                                             : nullptr;
   if (mode == ColorMode::kRgb || mode == ColorMode::kClass) {
     if (colours && colours->size() == cloud.size()) return {mode, {}};
+    mode = ColorMode::kHeight;
+  }
+  if (mode == ColorMode::kField) {
+    const ScalarField* f = from.field;
+    if (f && f->values.size() == cloud.size()) {
+      return {mode, f->categorical ? ValueRange{} : robust_range(f->values)};
+    }
     mode = ColorMode::kHeight;
   }
   if (mode == ColorMode::kSolid || mode == ColorMode::kSubmap) return {mode, {}};
@@ -169,13 +206,12 @@ ColorMode default_color_mode(const PointCloudFrame& frame) {
 }
 
 std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std::uint32_t>& order,
-                                       ColorMode mode, Rgb8 solid, const PointColours* recorded,
-                                       const PointColours* classes) {
+                                       ColorMode mode, Rgb8 solid, const ColourSources& from) {
   std::vector<std::uint8_t> rgb(order.size() * 3);
-  const ResolvedMode resolved = resolve_mode(cloud, mode, recorded, classes);
+  const ResolvedMode resolved = resolve_mode(cloud, mode, from);
   mode = resolved.mode;
   if (mode == ColorMode::kRgb || mode == ColorMode::kClass) {
-    const PointColours& colours = mode == ColorMode::kRgb ? *recorded : *classes;
+    const PointColours& colours = mode == ColorMode::kRgb ? *from.rgb : *from.classes;
     for (std::size_t k = 0; k < order.size(); ++k) {
       const auto& c = colours[order[k]];
       std::copy(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * k));
@@ -183,6 +219,21 @@ std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std
     return rgb;
   }
   const ValueRange range = resolved.range;
+  if (mode == ColorMode::kField) {
+    const ScalarField& f = *from.field;
+    const float span = range.hi > range.lo ? range.hi - range.lo : 1.f;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const float v = f.values[order[k]];
+      const Rgb8 c = !std::isfinite(v)     ? kNoData
+                     : f.categorical       ? field_category_colour(v)
+                     : range.hi > range.lo ? ramp_colour(mode, (v - range.lo) / span)
+                                           : ramp_colour(mode, 0.5f);
+      rgb[3 * k] = c.r;
+      rgb[3 * k + 1] = c.g;
+      rgb[3 * k + 2] = c.b;
+    }
+    return rgb;
+  }
   const bool ramp = mode != ColorMode::kSolid && mode != ColorMode::kSubmap;
   const float span = range.hi > range.lo ? range.hi - range.lo : 1.f;
   for (std::size_t k = 0; k < order.size(); ++k) {

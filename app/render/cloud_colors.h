@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "model/cloud.h"
@@ -19,6 +20,16 @@ enum class ColorMode {
   kSubmap,     // categorical colour of the `ring` field (the submap index in a map cloud)
   kRgb,        // the colour each point was recorded with (PointCloudFrame::rgb)
   kClass,      // the point's class (PointCloudFrame::labels; ASPRS colours for LAS codes)
+  kField,      // a named per-point field (io/cloud/point_fields.h: returns, GPS time, plant_id)
+};
+
+// The values of a named per-point field, for kField: a ramp over the 2nd..98th percentile,
+// or one colour per value for a categorical field (ids, counts, flags); NaN is "no data".
+struct ScalarField {
+  std::string name, unit;
+  bool categorical = false;
+  std::vector<float> values;  // one per point of the cloud
+  double origin = 0.0;        // [unit] the values are relative to (GPS time's earliest point)
 };
 
 // One 8-bit sRGB colour per point, as PointCloudFrame::rgb holds them.
@@ -34,6 +45,7 @@ struct ValueRange {
   float lo = 0.f, hi = 0.f;
 };
 ValueRange robust_range(const Cloud& cloud, ColorMode mode);
+ValueRange robust_range(const std::vector<float>& values);
 
 // A distinct colour for category `k` (a repeating 10-colour qualitative palette).
 Rgb8 category_colour(std::size_t k);
@@ -45,25 +57,32 @@ Rgb8 class_colour(std::uint8_t code);
 // One class_colour() per label (PointCloudFrame::labels), for kClass.
 PointColours class_colours(const std::vector<std::uint8_t>& labels);
 
+// What a cloud can be coloured with besides its points: recorded colours (kRgb), class
+// colours (kClass) and a named field (kField), each one entry per point of the cloud, or null.
+struct ColourSources {
+  const PointColours* rgb = nullptr;
+  const PointColours* classes = nullptr;
+  const ScalarField* field = nullptr;
+};
+
 // Colours for the points of `cloud` listed in `order` (one RGB triple per entry, in that
 // order). kIntensity or kScanTime on a cloud whose values are all equal falls back to
-// kHeight, as a flat colour would hide the geometry; so does kRgb without `rgb` and kClass
-// without `classes` (each one colour per point of `cloud`).
+// kHeight, as a flat colour would hide the geometry; so does kRgb, kClass or kField without
+// its source. A field the user chose is drawn even when constant (the legend says so).
 std::vector<std::uint8_t> cloud_colors(const Cloud& cloud, const std::vector<std::uint32_t>& order,
-                                       ColorMode mode, Rgb8 solid,
-                                       const PointColours* rgb = nullptr,
-                                       const PointColours* classes = nullptr);
+                                       ColorMode mode, Rgb8 solid, const ColourSources& from = {});
+// The colour of a categorical field's value, and of "no data" (NaN).
+Rgb8 field_category_colour(float value);
 
 // The mode cloud_colors() really draws `mode` in, and the value range its ramp spans
-// (empty for kSolid, kSubmap, kRgb and kClass): the fall-backs described above, shared
-// with the colour legend so that the two never disagree.
+// (empty for kSolid, kSubmap, kRgb, kClass and a categorical field): the fall-backs
+// described above, shared with the colour legend so that the two never disagree.
 struct ResolvedMode {
   ColorMode mode;
   ValueRange range;
 };
-ResolvedMode resolve_mode(const Cloud& cloud, ColorMode mode, const PointColours* rgb,
-                          const PointColours* classes);
-// The colour of `t` in [0, 1] on the ramp of kHeight, kIntensity or kScanTime.
+ResolvedMode resolve_mode(const Cloud& cloud, ColorMode mode, const ColourSources& from = {});
+// The colour of `t` in [0, 1] on the ramp of kHeight, kIntensity, kScanTime or kField.
 Rgb8 ramp_colour(ColorMode mode, float t);
 // The ASPRS name of LAS class `code` ("ground", "high vegetation"), nullptr above 18.
 const char* asprs_class_name(std::uint8_t code);

@@ -20,7 +20,11 @@ namespace agrimap::render {
 struct LegendSpec {
   ColorMode mode = ColorMode::kSolid;
   ValueRange range;
-  std::vector<std::uint8_t> classes;
+  std::vector<std::uint8_t> classes;  // kClass: the classes drawn
+  // kField: its title ("gps_time [s]") and a note ("since 350000000"), and for a categorical
+  // or constant field the values drawn (ascending, at most 13: more are summarised).
+  std::string title, note;
+  std::vector<float> values;
 };
 
 class Layer {
@@ -72,6 +76,9 @@ class Layer {
   virtual bool has_classes() const { return false; }
   // The colour legend of the layer as drawn, or nullopt (lines, boxes, solid colour).
   virtual std::optional<LegendSpec> legend() const { return std::nullopt; }
+  // Called on a new layer that replaces `old` under the same id, after the view moved its
+  // visibility and point scale over: a cloud layer keeps the user's field and class filter.
+  virtual void carry_over(const Layer& /*old*/) {}
   // Whether reset_camera() should frame this layer (a huge default ROI box should not).
   virtual bool frames_camera() const { return true; }
   // Axis-aligned bounds [m] in the view's world frame: xmin xmax ymin ymax zmin zmax; false

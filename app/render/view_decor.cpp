@@ -105,15 +105,16 @@ ViewDecor::ViewDecor(vtkRenderer* renderer, vtkRenderer* overlay,
   overlay_->AddActor2D(ramp_);
   ramp_title_ = vtkSmartPointer<vtkTextActor>::New();
   style_text(ramp_title_->GetTextProperty(), 13);
+  ramp_title_->GetTextProperty()->SetJustificationToRight();  // a long field name grows leftwards
   ramp_title_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  ramp_title_->GetPositionCoordinate()->SetValue(0.86, 0.5);
+  ramp_title_->GetPositionCoordinate()->SetValue(0.985, 0.5);
   ramp_title_->VisibilityOff();
   overlay_->AddActor2D(ramp_title_);
   swatch_ = square();
   classes_ = vtkSmartPointer<vtkLegendBoxActor>::New();
   classes_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  classes_->GetPositionCoordinate()->SetValue(0.80, 0.05);
-  classes_->GetPosition2Coordinate()->SetValue(0.19, 0.3);
+  classes_->GetPositionCoordinate()->SetValue(0.72, 0.05);
+  classes_->GetPosition2Coordinate()->SetValue(0.27, 0.3);
   classes_->BorderOff();
   classes_->SetPadding(4);
   style_text(classes_->GetEntryTextProperty(), 12);
@@ -209,24 +210,44 @@ void ViewDecor::set_legend(const std::optional<LegendSpec>& spec) {
   classes_->VisibilityOff();
   legend_text_.clear();
   if (!spec) return;
+  // Swatches: the classes drawn, or the values of a categorical (or constant) field.
+  std::vector<std::pair<std::string, Rgb8>> entries;
   if (spec->mode == ColorMode::kClass) {
-    if (spec->classes.empty()) return;
-    const auto n = static_cast<int>(std::min<std::size_t>(spec->classes.size(), 12));
+    for (std::uint8_t code : spec->classes) {
+      const char* name = asprs_class_name(code);
+      entries.emplace_back(
+          std::to_string(code) + " " +
+              (name ? view_tr(name).toStdString()
+                    : QCoreApplication::translate("agrimap::render::VtkView", "class")
+                          .toStdString()),
+          class_colour(code));
+    }
+  } else if (spec->mode == ColorMode::kField && !spec->values.empty()) {
+    const bool constant = spec->range.hi == spec->range.lo && spec->values.size() == 1;
+    for (float v : spec->values) {
+      entries.emplace_back(
+          spec->title + " " + QString::number(v, 'g', 6).toStdString(),
+          constant ? ramp_colour(ColorMode::kField, 0.5f) : field_category_colour(v));
+    }
+  }
+  if (!entries.empty() || spec->mode == ColorMode::kClass) {
+    const bool more = entries.size() > 12;
+    const auto n = static_cast<int>(std::min<std::size_t>(entries.size(), 12)) + (more ? 1 : 0);
     classes_->SetNumberOfEntries(n);
     for (int i = 0; i < n; ++i) {
-      const std::uint8_t code = spec->classes[static_cast<std::size_t>(i)];
-      const char* name = asprs_class_name(code);
+      const bool last = more && i == n - 1;
       const std::string text =
-          std::to_string(code) + " " +
-          (name ? view_tr(name).toStdString()
-                : QCoreApplication::translate("agrimap::render::VtkView", "class").toStdString());
-      const Rgb8 c = class_colour(code);
+          last ? QCoreApplication::translate("agrimap::render::VtkView", "... more values")
+                     .toStdString()
+               : entries[static_cast<std::size_t>(i)].first;
+      const Rgb8 c = last ? Rgb8{0, 0, 0} : entries[static_cast<std::size_t>(i)].second;
       double rgb[3] = {c.r / 255.0, c.g / 255.0, c.b / 255.0};
       classes_->SetEntry(i, swatch_, text.c_str(), rgb);
       legend_text_ += text + "\n";
     }
-    classes_->SetPosition2(0.19, 0.035 * n + 0.02);
-    classes_->VisibilityOn();
+    if (!spec->note.empty()) legend_text_ += spec->note + "\n";
+    classes_->SetPosition2(0.27, 0.035 * n + 0.02);
+    classes_->SetVisibility(n > 0);
     return;
   }
   if (spec->mode == ColorMode::kSubmap || !(spec->range.hi > spec->range.lo)) return;
@@ -238,12 +259,14 @@ void ViewDecor::set_legend(const std::optional<LegendSpec>& spec) {
     lut->SetTableValue(i, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
   }
   ramp_->SetLookupTable(lut);
-  const std::string title = ramp_title(spec->mode).toStdString();
+  const std::string title =
+      spec->mode == ColorMode::kField ? spec->title : ramp_title(spec->mode).toStdString();
   ramp_title_->SetInput(title.c_str());
   ramp_title_->VisibilityOn();
   ramp_->VisibilityOn();
   legend_text_ = title + " " + QString::number(spec->range.lo, 'g', 4).toStdString() + " .. " +
                  QString::number(spec->range.hi, 'g', 4).toStdString();
+  if (!spec->note.empty()) legend_text_ += " (" + spec->note + ")";
 }
 
 bool ViewDecor::legend_visible() const {

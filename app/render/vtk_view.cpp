@@ -107,6 +107,7 @@ void VtkView::add_layer(const std::string& id, std::unique_ptr<Layer> layer) {
     visible = it->second->visible();
     layer->set_point_scale(it->second->point_scale());
     layer->set_point_size(d_->point_px);
+    layer->carry_over(*it->second);
     drop(std::move(it->second));
   } else {
     d_->order.push_back(id);
@@ -182,6 +183,54 @@ std::optional<ColorMode> VtkView::layer_color_mode(const std::string& id) const 
 bool VtkView::layer_has_classes(const std::string& id) const {
   auto it = d_->layers.find(id);
   return it != d_->layers.end() && it->second->has_classes();
+}
+
+namespace {
+
+CloudLayer* cloud_layer_of(std::map<std::string, std::unique_ptr<Layer>>& layers,
+                           const std::string& id) {
+  auto it = layers.find(id);
+  return it == layers.end() ? nullptr : dynamic_cast<CloudLayer*>(it->second.get());
+}
+
+}  // namespace
+
+bool VtkView::set_layer_color_field(const std::string& id, const std::string& name) {
+  CloudLayer* layer = cloud_layer_of(d_->layers, id);
+  if (!layer || !layer->set_color_field(name)) return false;
+  update_decor();
+  update();
+  return true;
+}
+
+std::string VtkView::layer_color_field(const std::string& id) const {
+  const CloudLayer* layer = cloud_layer_of(d_->layers, id);
+  return layer && layer->color_mode() == ColorMode::kField ? layer->color_field() : std::string();
+}
+
+std::vector<std::string> VtkView::layer_fields(const std::string& id) const {
+  const CloudLayer* layer = cloud_layer_of(d_->layers, id);
+  return layer ? layer->field_names() : std::vector<std::string>{};
+}
+
+bool VtkView::set_layer_hidden_classes(const std::string& id, std::vector<std::uint8_t> hidden) {
+  CloudLayer* layer = cloud_layer_of(d_->layers, id);
+  if (!layer || !layer->set_hidden_classes(std::move(hidden))) return false;
+  apply_budget();
+  update_decor();
+  update();
+  return true;
+}
+
+std::vector<std::uint8_t> VtkView::layer_hidden_classes(const std::string& id) const {
+  const CloudLayer* layer = cloud_layer_of(d_->layers, id);
+  return layer ? layer->hidden_classes() : std::vector<std::uint8_t>{};
+}
+
+std::vector<std::pair<std::uint8_t, std::size_t>> VtkView::layer_class_counts(
+    const std::string& id) const {
+  const CloudLayer* layer = cloud_layer_of(d_->layers, id);
+  return layer ? layer->class_counts() : std::vector<std::pair<std::uint8_t, std::size_t>>{};
 }
 
 bool VtkView::layer_has_rgb(const std::string& id) const {

@@ -61,6 +61,17 @@ class VtkView : public QOpenGLWidget {
   std::optional<ColorMode> layer_color_mode(const std::string& id) const;
   bool layer_has_rgb(const std::string& id) const;
   bool layer_has_classes(const std::string& id) const;
+  // Colours cloud layer `id` by its source frame's field `name` (ColorMode::kField: LAS
+  // returns, GPS time, extra bytes, plant_id ...); false when it has no such field.
+  bool set_layer_color_field(const std::string& id, const std::string& name);
+  std::string layer_color_field(const std::string& id) const;  // "" unless kField
+  std::vector<std::string> layer_fields(const std::string& id) const;
+  // Draws only the points of cloud layer `id` whose class is not in `hidden` (a layer that
+  // replaces it keeps the filter); false for a layer without classes.
+  bool set_layer_hidden_classes(const std::string& id, std::vector<std::uint8_t> hidden);
+  std::vector<std::uint8_t> layer_hidden_classes(const std::string& id) const;
+  // The classes of layer `id`'s points with their counts, ascending (empty: none).
+  std::vector<std::pair<std::uint8_t, std::size_t>> layer_class_counts(const std::string& id) const;
   // Points of layer `id` drawn `scale` times the normal size and, with `on_top`, over
   // everything else (an overlay that must stand out: the ghost over the map it was made
   // from). A replaced layer keeps both.

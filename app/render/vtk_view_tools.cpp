@@ -117,6 +117,7 @@ std::optional<VtkView::PointPick> VtkView::pick_point(QPointF px) {
     if (!cloud_layer || !layer->visible() || !cloud_layer->cloud()) continue;
     const Cloud& cloud = *cloud_layer->cloud();
     for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (!cloud_layer->shows(i)) continue;  // a hidden class
       const PointXYZIRT& p = cloud[i];
       const double cw = e[12] * p.x + e[13] * p.y + e[14] * p.z + e[15];
       if (!(cw > 0)) continue;  // behind the eye (or not finite)

@@ -1,13 +1,18 @@
 #include "workbench/layers_dock.h"
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QStandardItemModel>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "render/vtk_view.h"
@@ -15,6 +20,13 @@
 namespace agrimap::workbench {
 
 using render::ColorMode;
+
+namespace {
+
+constexpr int kFieldRole = Qt::UserRole + 1;  // the field name of a kField entry
+constexpr int kFixedModes = 7;                // Height ... Class; fields follow
+
+}  // namespace
 
 LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
     : QDockWidget(tr("Layers"), parent), view_(view) {
@@ -45,6 +57,14 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
   colour_label_ = new QLabel(tr("Colour by"));
   colour_label_->setObjectName("colour_label");
   form->addRow(colour_label_, colour_);
+  classes_ = new QToolButton;
+  classes_->setObjectName("class_filter");
+  classes_->setPopupMode(QToolButton::InstantPopup);
+  classes_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  classes_->setToolTip(tr("Show or hide the points of each class of the selected layer"));
+  class_menu_ = new QMenu(classes_);
+  classes_->setMenu(class_menu_);
+  form->addRow(tr("Classes"), classes_);
   roi_edit_ = new QCheckBox(tr("Drag the ROI box faces"));
   roi_edit_->setObjectName("roi_editing");
   roi_edit_->setToolTip(
@@ -63,11 +83,15 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
   });
   connect(list_, &QListWidget::currentItemChanged, this, &LayersDock::on_selection);
   connect(colour_, &QComboBox::activated, this, [this] {
-    if (QListWidgetItem* item = list_->currentItem()) {
-      const std::string id = item->data(Qt::UserRole).toString().toStdString();
-      view_.set_layer_color_mode(id, static_cast<ColorMode>(colour_->currentData().toInt()));
-      view_.set_legend_layer(id);  // the legend explains the colours just chosen
+    const std::string id = current_id();
+    if (id.empty()) return;
+    const auto mode = static_cast<ColorMode>(colour_->currentData().toInt());
+    if (mode == ColorMode::kField) {
+      view_.set_layer_color_field(id, colour_->currentData(kFieldRole).toString().toStdString());
+    } else {
+      view_.set_layer_color_mode(id, mode);
     }
+    view_.set_legend_layer(id);  // the legend explains the colours just chosen
   });
   connect(roi_edit_, &QCheckBox::toggled, this, &LayersDock::roi_editing_toggled);
   connect(reset, &QPushButton::clicked, &view_, &render::VtkView::reset_camera);
@@ -120,7 +144,90 @@ void LayersDock::on_selection() {
     model->item(colour_->findData(static_cast<int>(ColorMode::kRgb)))->setEnabled(rgb);
     model->item(colour_->findData(static_cast<int>(ColorMode::kClass)))->setEnabled(classes);
   }
-  if (mode) colour_->setCurrentIndex(colour_->findData(static_cast<int>(*mode)));
+  const std::string id = current_id();
+  fill_fields(id);
+  fill_classes(id);
+  const std::string field = view_.layer_color_field(id);  // "" unless coloured by a field
+  if (!field.empty()) {
+    colour_->setCurrentIndex(colour_->findData(QString::fromStdString(field), kFieldRole));
+  } else if (mode.has_value()) {
+    colour_->setCurrentIndex(colour_->findData(static_cast<int>(mode.value())));
+  }
+}
+
+std::string LayersDock::current_id() const {
+  QListWidgetItem* item = list_->currentItem();
+  return item ? item->data(Qt::UserRole).toString().toStdString() : std::string();
+}
+
+void LayersDock::fill_fields(const std::string& id) {
+  while (colour_->count() > kFixedModes) colour_->removeItem(colour_->count() - 1);
+  const std::vector<std::string> fields = view_.layer_fields(id);
+  if (fields.empty()) return;
+  colour_->insertSeparator(colour_->count());
+  for (const std::string& name : fields) {
+    const QString field = QString::fromStdString(name);
+    colour_->addItem(field, static_cast<int>(ColorMode::kField));
+    colour_->setItemData(colour_->count() - 1, field, kFieldRole);
+    colour_->setItemData(colour_->count() - 1,
+                         tr("The per-point field '%1' of the source (a LAS record field or extra "
+                            "bytes, a plant id or label)")
+                             .arg(field),
+                         Qt::ToolTipRole);
+  }
+}
+
+void LayersDock::fill_classes(const std::string& id) {
+  class_menu_->clear();
+  const auto counts = view_.layer_class_counts(id);
+  classes_->setEnabled(!counts.empty());
+  if (counts.empty()) {
+    classes_->setText(tr("none"));
+    return;
+  }
+  const std::vector<std::uint8_t> hidden = view_.layer_hidden_classes(id);
+  // The handlers only read the menu's check marks: rebuilding the menu inside an action's
+  // signal would delete the action that is emitting.
+  auto apply = [this, id] {
+    std::vector<std::uint8_t> off;
+    int shown = 0, all = 0;
+    for (QAction* a : class_menu_->actions()) {
+      if (!a->isCheckable()) continue;
+      ++all;
+      if (a->isChecked()) {
+        ++shown;
+      } else {
+        off.push_back(static_cast<std::uint8_t>(a->data().toInt()));
+      }
+    }
+    view_.set_layer_hidden_classes(id, off);
+    classes_->setText(shown == all ? tr("all %1 shown").arg(all)
+                                   : tr("%1 of %2 shown").arg(shown).arg(all));
+  };
+  QAction* all = class_menu_->addAction(tr("Show all"));
+  connect(all, &QAction::triggered, this, [this, apply] {
+    for (QAction* a : class_menu_->actions()) {
+      if (a->isCheckable()) a->setChecked(true);
+    }
+    apply();
+  });
+  class_menu_->addSeparator();
+  for (const auto& [code, n] : counts) {
+    const char* name = render::asprs_class_name(code);
+    const QString label =
+        name ? QCoreApplication::translate("agrimap::render::VtkView", name) : tr("class");
+    QAction* a = class_menu_->addAction(tr("%1 %2 (%3 points)").arg(code).arg(label).arg(n));
+    a->setCheckable(true);
+    a->setData(code);
+    a->setChecked(std::find(hidden.begin(), hidden.end(), code) == hidden.end());
+    connect(a, &QAction::triggered, this, apply);
+  }
+  const auto shown = std::count_if(counts.begin(), counts.end(), [&hidden](const auto& c) {
+    return std::find(hidden.begin(), hidden.end(), c.first) == hidden.end();
+  });
+  classes_->setText(shown == static_cast<long>(counts.size())
+                        ? tr("all %1 shown").arg(counts.size())
+                        : tr("%1 of %2 shown").arg(shown).arg(counts.size()));
 }
 
 }  // namespace agrimap::workbench

@@ -1,14 +1,18 @@
 // The Layers dock: the view's layers as a checkable list (visibility), colouring of the
-// selected cloud layer (height, intensity, scan time, submap, solid), the ROI box's drag
-// mode and a camera reset.
+// selected cloud layer (height, intensity, scan time, submap, solid, RGB, class, or any
+// per-point field of its source), a filter by class, the ROI box's drag mode and a camera
+// reset.
 #pragma once
 
 #include <QDockWidget>
+#include <string>
 
 class QCheckBox;
 class QComboBox;
 class QLabel;
 class QListWidget;
+class QMenu;
+class QToolButton;
 
 namespace agrimap::render {
 class VtkView;
@@ -25,6 +29,7 @@ class LayersDock : public QDockWidget {
   QComboBox* colour_box() const { return colour_; }  // (tests)
   QString colour_label() const;                      // (tests)
   QCheckBox* roi_editing_box() const { return roi_edit_; }
+  QToolButton* classes_button() const { return classes_; }  // (tests)
 
  signals:
   void roi_editing_toggled(bool on);
@@ -32,11 +37,16 @@ class LayersDock : public QDockWidget {
  private:
   void refresh();  // from the view's layers
   void on_selection();
+  std::string current_id() const;            // the selected layer's id, "" for none
+  void fill_fields(const std::string& id);   // the field entries of "Colour by"
+  void fill_classes(const std::string& id);  // the class filter's menu
 
   render::VtkView& view_;
   QListWidget* list_;
   QComboBox* colour_;
   QLabel* colour_label_;  // "Colour <layer> by"
+  QToolButton* classes_;  // class filter of the selected layer
+  QMenu* class_menu_;
   QCheckBox* roi_edit_;
 };
 

@@ -6,6 +6,7 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "io/cloud/point_fields.h"
 #include "render/cloud_colors.h"
 
 namespace agrimap::workbench {
@@ -88,6 +89,18 @@ QString ViewPanel::describe(const render::VtkView::PointPick& pick) {
   if (f && f->has_rgb()) {
     const auto& c = f->rgb[pick.index];
     parts << tr("rgb %1 %2 %3").arg(c[0]).arg(c[1]).arg(c[2]);
+  }
+  // The source's own fields (LAS returns, GPS time, extra bytes ...); a flag only when set.
+  if (f && f->cloud && f->cloud->size() == pick.cloud->size()) {
+    for (const io::PointField& field : io::point_fields(*f)) {
+      if (field.source != io::PointField::Source::kRecord) continue;  // shown above
+      const double v = io::point_field_value(*f, field, pick.index);
+      const bool flag = field.name == "synthetic" || field.name == "key_point" ||
+                        field.name == "withheld" || field.name == "overlap";
+      if (flag && v == 0.0) continue;
+      parts << QString::fromStdString(field.name) + " " +
+                   (flag ? QString() : QString::number(v, 'g', field.name == "gps_time" ? 15 : 6));
+    }
   }
   return parts.join("   ");
 }

@@ -16,7 +16,7 @@ add_library(agrimap_io SHARED dataset.cpp export.cpp file_key.cpp read_ahead.cpp
   ros2/cdr_reader.cpp ros2/ros2_messages.cpp ros2/ros2_dataset.cpp ros2/rosbag2_sqlite.cpp
   ros2/mcap_records.cpp ros2/mcap_dataset.cpp
   laser_logs/laser_log_dataset.cpp laser_logs/carmen_log.cpp laser_logs/breezyslam_dat.cpp
-  las/las_reader.cpp las/las_dataset.cpp
+  las/las_reader.cpp las/las_dataset.cpp las/las_fields.cpp cloud/point_fields.cpp
   grid/grid_map_io.cpp grid/geotiff_writer.cpp grid/geotiff_reader.cpp
   geo/geojson.cpp geo/lane_files.cpp)
 target_include_directories(agrimap_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
@@ -116,4 +116,5 @@ endif()
 target_sources(agrimap_io PRIVATE las/las_writer.cpp las/las_frame_writer.cpp)
 agrimap_add_test(io_las_writer_test SOURCES las/las_writer_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_las_round_trip_test SOURCES las/las_round_trip_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_las_fields_test SOURCES las/las_fields_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_las_damage_test SOURCES las/las_damage_test.cpp LIBS agrimap_io)

@@ -10,6 +10,12 @@ using pipeline::StepIO;
 
 std::shared_ptr<const pipeline::ParamTable<Config>> param_table() {
   auto t = std::make_shared<pipeline::ParamTable<Config>>();
+  t->param("drop_classes", "Drop classes")
+      .help(
+          "Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops "
+          "LAS noise, 3-5 the vegetation classes. The cloud's own classes (LAS classification, "
+          "a recording's label field). Empty (the default) keeps every point.")
+      .bind(&Config::classes, &ClassFilterOptions::drop);
   t->param("crop_enabled", "Crop to ROI")
       .help("Keep only the points inside the region of interest (off by default: keeps all).")
       .bind(&Config::crop, &CropOptions::enabled);
@@ -40,6 +46,12 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table() {
           "A point is an outlier when its mean neighbour distance exceeds the cloud mean by "
           "this many standard deviations.")
       .bind(&Config::outliers, &OutlierOptions::std_ratio);
+  t->check([](const Config& c) {
+    std::vector<pipeline::Issue> out;
+    auto parsed = parse_classes(c.classes.drop);
+    if (!parsed.ok()) out.push_back({"drop_classes", parsed.error()});
+    return out;
+  });
   return t;
 }
 
@@ -58,8 +70,27 @@ void log_removed(Context& ctx, std::size_t before, std::size_t after, const std:
            " points (" + why + ")");
 }
 
-Status run_crop(const CropOptions& c, StepIO& io, Context& ctx) {
+Status run_classes(const ClassFilterOptions& c, StepIO& io, Context& ctx) {
   const auto& in = io.require<PointCloudFrame>("cloud");
+  auto drop = parse_classes(c.drop);
+  if (!drop.ok()) return Error{"drop_classes: " + drop.error()};
+  if (drop->empty()) {
+    io.output("classified", in);
+    return {};
+  }
+  if (!in.cloud || in.labels.size() != in.cloud->size()) {
+    ctx.warn("drop_classes '" + c.drop + "': the cloud has no classes; no point removed");
+    io.output("classified", in);
+    return {};
+  }
+  PointCloudFrame out = subset_points(in, class_kept(in.labels, *drop));
+  log_removed(ctx, in.cloud->size(), out.cloud->size(), "of the classes " + c.drop);
+  io.output("classified", std::move(out));
+  return {};
+}
+
+Status run_crop(const CropOptions& c, StepIO& io, Context& ctx) {
+  const auto& in = io.require<PointCloudFrame>("classified");
   if (!c.enabled) {
     io.output("cropped", in);
     return {};
@@ -102,11 +133,13 @@ Status run_outliers(const OutlierOptions& c, StepIO& io, Context& ctx) {
 std::shared_ptr<const pipeline::PipelineDef> make_pipeline() {
   pipeline::PipelineBuilder<Config> b("cloud_preprocess", "Cloud preprocessing", param_table());
   b.description(
-      "Crops a point cloud to a region of interest, downsamples it on a voxel grid "
-      "and removes statistical outliers.");
+      "Drops points of chosen classes, crops a point cloud to a region of interest, "
+      "downsamples it on a voxel grid and removes statistical outliers.");
   b.input(pipeline::InputSpec::stream("cloud", "PointCloud2").describe("The cloud to clean."));
   b.exports({"filtered"});
-  b.step(StepDef::per_frame("crop", "ROI crop").reads({"cloud"}).writes({"cropped"}), run_crop,
+  b.step(StepDef::per_frame("classes", "Class filter").reads({"cloud"}).writes({"classified"}),
+         run_classes, &Config::classes);
+  b.step(StepDef::per_frame("crop", "ROI crop").reads({"classified"}).writes({"cropped"}), run_crop,
          &Config::crop);
   b.step(
       StepDef::per_frame("voxel", "Voxel downsampling").reads({"cropped"}).writes({"downsampled"}),

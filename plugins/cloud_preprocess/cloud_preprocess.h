@@ -1,5 +1,5 @@
-// The cloud-preprocessing pipeline: crop -> voxel -> outliers, on any point cloud agrimap
-// opens. Its parameter table is the single declaration of its parameters; each step reads
+// The cloud-preprocessing pipeline: classes -> crop -> voxel -> outliers, on any point cloud
+// agrimap opens. Its parameter table is the single declaration of its parameters; each step reads
 // its own stage's options.
 #pragma once
 
@@ -11,6 +11,7 @@
 namespace agrimap::preprocess {
 
 struct Config {
+  ClassFilterOptions classes;
   CropOptions crop;
   VoxelOptions voxel;
   OutlierOptions outliers;

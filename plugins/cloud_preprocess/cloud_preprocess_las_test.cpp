@@ -136,5 +136,28 @@ TEST(CloudPreprocessLas, VoxelsOnAnAerialTileKeepEveryFieldOfTheirPoints) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CloudPreprocessLas, DroppedClassesAreGoneAndTheLogSaysHowMany) {
+  AGRIMAP_REQUIRE_SHARED_DATA();
+  const std::string dir = io::test::temp_dir("preprocess_classes");
+  const std::string in = shared_data("aerial/mvk-thin.las");
+  auto data = io::read_las(in);
+  ASSERT_TRUE(data.ok());
+  std::vector<std::size_t> kept;  // every point that is not ground (2) or water (9)
+  for (std::size_t i = 0; i < data->classification.size(); ++i) {
+    if (data->classification[i] != 2 && data->classification[i] != 9) kept.push_back(i);
+  }
+  ASSERT_GT(kept.size(), 100u);
+  ASSERT_LT(kept.size(), 6000u);
+  const PreprocessRun r = run_on(in, {{"drop_classes", std::string("2,9")}}, dir);
+  EXPECT_TRUE(logged(r, "classes: removed " + std::to_string(6280 - kept.size()) +
+                            " of 6280 points (of the classes 2,9)"));
+  EXPECT_EQ(r.session->context().metrics().at("classes.points_removed"),
+            static_cast<double>(6280 - kept.size()));
+  const auto a = read_raw_las(in), b = read_raw_las(r.las);
+  EXPECT_TRUE(io::test::same_las_points(a, b, kept)) << "every other point, every field of it";
+  EXPECT_TRUE(io::test::same_crs_vlrs(a, b));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace agrimap::preprocess

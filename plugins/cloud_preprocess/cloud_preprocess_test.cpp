@@ -68,7 +68,7 @@ std::size_t execs(const Session& s, const std::string& id) {
 
 TEST(CloudPreprocess, TableDeclaresEveryParameterOnceWithItsSteps) {
   auto def = make_pipeline();
-  EXPECT_EQ(def->steps.size(), 3u);
+  EXPECT_EQ(def->steps.size(), 4u);
   EXPECT_EQ(def->params.size(), param_table()->specs().size());
   for (const auto& p : def->params) {
     EXPECT_FALSE(p.affects.empty()) << p.key;
@@ -159,6 +159,15 @@ TEST(CloudPreprocess, InconsistentRoiIsRejectedWithItsKey) {
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].key, "roi");
   EXPECT_EQ(issues[0].message, "ROI minimum exceeds its maximum");
+}
+
+TEST(CloudPreprocess, AClassListThatIsNoneIsRejectedWithItsKey) {
+  Session s(make_pipeline(), noisy_plane_source());
+  auto issues = s.set_param("drop_classes", std::string("7,noise"));
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].key, "drop_classes");
+  EXPECT_EQ(issues[0].message, "'noise' is not a class code 0-255 or a range of them such as 3-5");
+  EXPECT_TRUE(s.set_param("drop_classes", std::string("7, 18")).empty());
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 #include <utility>
 
@@ -130,6 +131,51 @@ Expected<pcl::PointCloud<PointT>> voxel_grid(const pcl::PointCloud<PointT>& in, 
 }
 
 }  // namespace
+
+Expected<std::vector<std::uint8_t>> parse_classes(const std::string& text) {
+  std::array<bool, 256> named{};
+  std::stringstream in(text);
+  std::string part;
+  auto code = [](const std::string& s, int* out) {
+    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    if (b == std::string::npos) return false;
+    const std::string t = s.substr(b, e - b + 1);
+    if (t.empty() || t.size() > 3 || t.find_first_not_of("0123456789") != std::string::npos) {
+      return false;
+    }
+    *out = std::stoi(t);
+    return *out <= 255;
+  };
+  while (std::getline(in, part, ',')) {
+    if (part.find_first_not_of(" \t") == std::string::npos) continue;  // "7,,18" or "7, "
+    const auto dash = part.find('-');
+    int lo = 0, hi = 0;
+    const bool ok = dash == std::string::npos
+                        ? code(part, &lo) && code(part, &hi)
+                        : code(part.substr(0, dash), &lo) && code(part.substr(dash + 1), &hi);
+    if (!ok || lo > hi) {
+      return Error{"'" + part + "' is not a class code 0-255 or a range of them such as 3-5"};
+    }
+    for (int c = lo; c <= hi; ++c) named[static_cast<std::size_t>(c)] = true;
+  }
+  std::vector<std::uint8_t> out;
+  for (int c = 0; c < 256; ++c) {
+    if (named[static_cast<std::size_t>(c)]) out.push_back(static_cast<std::uint8_t>(c));
+  }
+  return out;
+}
+
+pcl::Indices class_kept(const std::vector<std::uint8_t>& labels,
+                        const std::vector<std::uint8_t>& drop) {
+  std::array<bool, 256> dropped{};
+  for (std::uint8_t c : drop) dropped[c] = true;
+  pcl::Indices kept;
+  kept.reserve(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (!dropped[labels[i]]) kept.push_back(static_cast<int>(i));
+  }
+  return kept;
+}
 
 pcl::Indices crop_indices(const Cloud& in, const Roi& roi) {
   pcl::Indices kept;

@@ -1,10 +1,14 @@
-// Cloud preprocessing: ROI crop, voxel downsampling and statistical outlier removal on
-// agrimap's sensor point type. Plain functions on clouds and frames, no pipeline types,
-// testable alone. Steps that drop points subset the frame with subset_points (model/cloud.h),
-// which keeps labels, instances, rgb and the source's records in step with the survivors.
+// Cloud preprocessing: class filter, ROI crop, voxel downsampling and statistical outlier removal
+// on agrimap's sensor point type. Plain functions on clouds and frames, no pipeline types, testable
+// alone. Steps that drop points subset the frame with subset_points (model/cloud.h), which keeps
+// labels, instances, rgb and the source's records in step with the survivors.
 #pragma once
 
 #include <pcl/types.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include "model/cloud.h"
 #include "model/expected.h"
@@ -16,6 +20,12 @@ namespace agrimap::preprocess {
 // The options of each stage; their member initialisers are the pipeline's defaults. Every
 // stage is off by default, so that a run on defaults keeps the whole cloud (and every LAS
 // field of it); a stage that removes points says how many in the Log and the report.
+struct ClassFilterOptions {
+  // Classes whose points are removed: comma-separated codes and ranges ("7,18", "3-5"); the
+  // source's labels (LAS classification, a recording's `label`). Empty keeps every point.
+  std::string drop;
+};
+
 struct CropOptions {
   bool enabled = false;  // apply the ROI
   Roi roi;               // [m] box and horizontal range, in the cloud's frame (+-1 km)
@@ -30,6 +40,13 @@ struct OutlierOptions {
   int neighbours = 20;     // k nearest neighbours for the mean distance
   double std_ratio = 2.0;  // threshold in standard deviations of the mean distance
 };
+
+// The classes `text` names ("7, 18", "3-5"), ascending without repeats; an error quotes the
+// part that is no class code 0-255 or range of them.
+Expected<std::vector<std::uint8_t>> parse_classes(const std::string& text);
+// Indices of the points whose label is not in `drop` (ascending codes), in input order.
+pcl::Indices class_kept(const std::vector<std::uint8_t>& labels,
+                        const std::vector<std::uint8_t>& drop);
 
 // Indices of the points inside the box and the horizontal range band of `roi` (points in
 // the ROI's frame, [m]), in input order. No single PCL filter combines a box with range limits.

@@ -217,5 +217,19 @@ TEST(Preprocess, OutlierRemovalDropsTheOutliersColourWithIt) {
   }
 }
 
+TEST(Preprocess, ClassListsTakeCodesAndRangesAndNameWhatIsWrong) {
+  EXPECT_EQ(*parse_classes("18, 7"), (std::vector<std::uint8_t>{7, 18}));
+  EXPECT_EQ(*parse_classes("3-5,4"), (std::vector<std::uint8_t>{3, 4, 5}));
+  EXPECT_EQ(*parse_classes(" 0 , 255 ,"), (std::vector<std::uint8_t>{0, 255}));
+  EXPECT_TRUE(parse_classes("")->empty());
+  for (const char* bad : {"x", "300", "5-3", "1-2-3", "7.5", "-4"}) {
+    auto r = parse_classes(std::string("2,") + bad);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_EQ(r.error(), std::string("'") + bad +
+                             "' is not a class code 0-255 or a range of them such as 3-5");
+  }
+  EXPECT_EQ(class_kept({2, 7, 5, 7, 18}, {7, 18}), (pcl::Indices{0, 2}));
+}
+
 }  // namespace
 }  // namespace agrimap::preprocess

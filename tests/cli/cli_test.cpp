@@ -43,8 +43,9 @@ TEST(Cli, ListsPluginsWithEveryParameterField) {
   }
   const json& pipe = (*pre)["pipelines"][0];
   EXPECT_EQ(pipe["id"], "cloud_preprocess");
-  ASSERT_EQ(pipe["steps"].size(), 3u);
-  EXPECT_EQ(pipe["steps"][1]["id"], "voxel");
+  ASSERT_EQ(pipe["steps"].size(), 4u);
+  EXPECT_EQ(pipe["steps"][0]["id"], "classes");
+  EXPECT_EQ(pipe["steps"][2]["id"], "voxel");
   bool found_voxel = false;
   for (const auto& p : pipe["parameters"]) {
     for (const char* k :
@@ -72,7 +73,7 @@ TEST(Cli, RunWritesProductsAndReport) {
   EXPECT_EQ(rep["state"], "done");
   EXPECT_EQ(rep["pipeline"]["id"], "cloud_preprocess");
   EXPECT_DOUBLE_EQ(rep["parameters"]["voxel_size"].get<double>(), 0.01);
-  ASSERT_EQ(rep["steps"].size(), 3u);
+  ASSERT_EQ(rep["steps"].size(), 4u);
   for (const auto& s : rep["steps"]) EXPECT_EQ(s["executions"], 1) << s["id"];
   EXPECT_EQ(rep["products"][0]["file"], "filtered.pcd");
   EXPECT_EQ(rep["inputs"][0]["hash"].get<std::string>().rfind("xxh3:", 0), 0u);

@@ -16,6 +16,7 @@ add_executable(gui_workbench_test
   inspector_images_test.cpp
   first_contact_test.cpp
   view_basics_test.cpp
+  attributes_test.cpp
   test_pipeline.cpp)
 set_target_properties(gui_workbench_test PROPERTIES
   AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

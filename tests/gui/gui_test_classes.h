@@ -13,5 +13,6 @@ std::unique_ptr<QObject> make_preset_test();     // preset_test.cpp: presets in 
 std::unique_ptr<QObject> make_inspector_images_test();  // inspector_images_test.cpp
 std::unique_ptr<QObject> make_first_contact_test();     // first_contact_test.cpp
 std::unique_ptr<QObject> make_view_basics_test();       // view_basics_test.cpp
+std::unique_ptr<QObject> make_attributes_test();        // attributes_test.cpp
 
 }  // namespace agrimap::gui_test

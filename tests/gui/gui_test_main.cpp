@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   tests.push_back(agrimap::gui_test::make_inspector_images_test());
   tests.push_back(agrimap::gui_test::make_first_contact_test());
   tests.push_back(agrimap::gui_test::make_view_basics_test());
+  tests.push_back(agrimap::gui_test::make_attributes_test());
   for (auto& t : tests) failed += QTest::qExec(t.get(), argc, argv);
   return agrimap::gui_test::exit_code(failed, AGRIMAP_GUI_SKIP_CODE);
 }

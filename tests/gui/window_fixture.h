@@ -2,6 +2,7 @@
 // the test), 1400 x 900 (the size the screenshots in the user guide have), shown.
 #pragma once
 
+#include <QTest>
 #include <memory>
 
 #include "workbench/main_window.h"
@@ -16,5 +17,17 @@ inline std::unique_ptr<workbench::MainWindow> make_window(
   window->show();
   return window;
 }
+
+// The built plugins and such a window, exposed: what a test class's initTestCase() sets up
+// (`QVERIFY(fixture.start())`) and its cleanupTestCase() ends (`fixture.window.reset()`).
+struct WindowFixture {
+  pipeline::PluginRegistry registry;
+  std::unique_ptr<workbench::MainWindow> window;
+  bool start() {
+    registry.load_directory(AGRIMAP_PLUGIN_DIR);
+    window = make_window(registry);
+    return QTest::qWaitForWindowExposed(window.get());
+  }
+};
 
 }  // namespace agrimap::gui_test

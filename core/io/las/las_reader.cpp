@@ -39,7 +39,7 @@ bool is_laz_name(const std::string& path) {
 }
 
 // VLRs sit between the header and the points; a VLR that runs past them ends the list.
-void read_vlrs(std::ifstream& in, std::uint16_t header_size, LasHeader* hd) {
+void read_vlrs(std::istream& in, std::uint16_t header_size, LasHeader* hd) {
   in.clear();
   in.seekg(header_size);
   std::uint64_t at = header_size;
@@ -66,8 +66,8 @@ void read_vlrs(std::ifstream& in, std::uint16_t header_size, LasHeader* hd) {
 }
 
 // LAS 1.4 extended VLRs after the points; only the CRS and extra-bytes ones are kept.
-void read_evlrs(std::ifstream& in, std::uint64_t start, std::uint32_t count,
-                std::uint64_t file_size, LasHeader* hd) {
+void read_evlrs(std::istream& in, std::uint64_t start, std::uint32_t count, std::uint64_t file_size,
+                LasHeader* hd) {
   in.clear();
   std::uint64_t at = start;
   for (std::uint32_t i = 0; i < count; ++i) {
@@ -254,6 +254,28 @@ Expected<LasHeader> read_las_header(const std::string& path) {
   hd.extra_fields =
       las_extra_fields(hd.vlrs, kFormatSize[hd.point_format], hd.record_length, &hd.warnings);
   return hd;
+}
+
+std::size_t las_format_size(int format) {
+  return format >= 0 && format <= 10 ? kFormatSize[format] : 0;
+}
+
+std::vector<LasVlr> las_record_vlrs(const PointRecords& records) {
+  LasHeader hd;
+  const std::string& h = records.header;
+  if (records.format != "las" || h.size() < 227) return {};
+  hd.vlr_count = get<std::uint32_t>(h.data() + 100);
+  hd.point_offset = static_cast<std::uint32_t>(h.size());
+  std::istringstream head(h);
+  read_vlrs(head, get<std::uint16_t>(h.data() + 94), &hd);
+  // The kept EVLRs hold only LASF_Projection / LASF_Spec records, one after the other.
+  std::istringstream tail(records.trailer);
+  std::uint32_t evlrs = 0;
+  for (std::size_t at = 0; at + 60 <= records.trailer.size(); ++evlrs) {
+    at += 60 + get<std::uint64_t>(records.trailer.data() + at + 20);
+  }
+  read_evlrs(tail, 0, evlrs, records.trailer.size(), &hd);
+  return hd.vlrs;
 }
 
 Expected<LasData> read_las(const std::string& path) {

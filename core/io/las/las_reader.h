@@ -69,6 +69,14 @@ Expected<LasData> read_las(const std::string& path);
 // reading the header, VLRs and CRS again; out.header is a copy of `header`.
 Expected<LasData> read_las(const std::string& path, const LasHeader& header);
 
+// [bytes] of a point record of format 0-10 without extra bytes; 0 for other formats.
+std::size_t las_format_size(int format);
+
+// The VLRs (and kept EVLRs) of the file `records` were read from, parsed again from the
+// header and trailer they carry (empty for records of another format): what a viewer needs to
+// name their extra bytes after a step subset them.
+std::vector<LasVlr> las_record_vlrs(const PointRecords& records);
+
 // Metres per CRS unit of x y z (1 1 1 without a CRS or with a geographic one): what the
 // reader multiplies (coordinate - origin) by.
 Eigen::Vector3d las_metres_per_unit(const LasHeader& header);

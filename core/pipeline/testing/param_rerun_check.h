@@ -37,6 +37,12 @@ inline std::vector<ParamValue> other_values(const ParamSpec& spec, const ParamVa
       if (c != *s) out.push_back(c);
     }
   }
+  if (const auto* s = std::get_if<std::string>(&v); s && spec.type == ParamType::kString) {
+    // Free text: the empty string, a number (a list of ids), the text with one more character.
+    for (std::string c : {std::string(), std::string("1"), *s + "1"}) {
+      if (c != *s) out.push_back(c);
+    }
+  }
   if (const auto* r = std::get_if<Roi>(&v)) {
     Roi smaller = *r;
     smaller.max_x -= 0.01 * (r->max_x - r->min_x);
