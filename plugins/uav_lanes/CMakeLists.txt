@@ -13,3 +13,11 @@ agrimap_add_plugin(uav_lanes
 if(TARGET uav_lanes_uav_e2e_test)
   target_link_libraries(uav_lanes_uav_e2e_test PRIVATE agrimap_agrisim)
 endif()
+# Table 4 (rAoC of random routes, the lanes and the reference lanes): bench/tables.sh.
+if(AGRIMAP_BUILD_BENCHMARKS)
+  add_executable(uav_raoc_bench bench/raoc_bench.cpp)
+  target_link_libraries(uav_raoc_bench PRIVATE agrimap_core)
+  set_target_properties(uav_raoc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                        ${PROJECT_BINARY_DIR}/bench)
+  agrimap_set_warnings(uav_raoc_bench)
+endif()

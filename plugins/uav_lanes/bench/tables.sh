@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Table 3 (grid and structure maps against labels.tif), Table 5 (lanes against lanes.geojson)
-# and the time and peak memory of every stage, for agrisim's uav scenes, through the CLI:
+# Table 3 (grid and structure maps against labels.tif), Table 5 (lanes against lanes.geojson),
+# Table 4 (rAoC of 500 random routes, the lanes and the reference lanes at 1.5 / 2.5 / 4.5 m,
+# build/bench/uav_raoc_bench) and the time and peak memory of every stage, for agrisim's uav
+# scenes, through the CLI:
 #   bash plugins/uav_lanes/bench/tables.sh [OUT_DIR] [BERRY_HA] [APPLE_HA]
 # Runs berry (defaults) and apple (--preset apple) at the paper's areas by default (1.6 ha,
 # 0.76 ha); reuses a simulated scene that exists. -1 in the last column: no sample within 1 m.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
 cli="$root/build/bin/agrimap-cli"
+raoc="$root/build/bench/uav_raoc_bench"
 out="${1:-/tmp/uav-bench}"
 berry_ha="${2:-1.6}"
 apple_ha="${3:-0.76}"
@@ -60,5 +63,20 @@ mem = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", tv).group(1)
 pts = json.load(open(run.replace("-run", "") + "/scene.json"))["points"]
 print("| %s | %.2f M | %s | %s | %s | %s | %s | %s | %.0f |" % (crop, pts / 1e6, sec("ground"), sec("grid"),
       sec("structure"), sec("topology"), sec("lanes"), wall, mem))
+PY
+done
+printf '\n| scene | paths | rAoC 1.5 m [%%] | rAoC 2.5 m [%%] | rAoC 4.5 m [%%] |\n|---|---|---|---|---|\n'
+for t in $times; do
+  crop=${t%%:*}; run=${t#*:}; scene=${run%-run}
+  "$raoc" "$run/lane_graph.geojson" "$run/lanes.geojson" "$scene/lanes.geojson" \
+    "$scene/labels.tif" 500 1 > "$run.raoc.json"
+  python3 - "$run.raoc.json" "$crop" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+for key, name in (("random", "%d random routes" % r["random_routes"]), ("lanes", "lanes"),
+                  ("reference", "reference centre lanes")):
+    cells = ["%.2f +- %.2f" % (r[key][w]["mean"], r[key][w]["std"]) for w in ("1.5", "2.5", "4.5")]
+    n = r[key]["1.5"]["paths"]
+    print("| %s | %s (%d) | %s |" % (sys.argv[2], name, n, " | ".join(cells)))
 PY
 done
