@@ -8,7 +8,7 @@ agrimap_add_plugin(uav_lanes
                   lanes.cpp
   LIBS agrimap_csf opencv_core opencv_imgproc
   PRESETS presets/berry.json presets/apple.json
-  TESTS structure_test.cpp topology_test.cpp lanes_test.cpp param_rerun_test.cpp
+  TESTS grid_map_test.cpp structure_test.cpp topology_test.cpp lanes_test.cpp param_rerun_test.cpp
         uav_e2e_test.cpp)
 if(TARGET uav_lanes_uav_e2e_test)
   target_link_libraries(uav_lanes_uav_e2e_test PRIVATE agrimap_agrisim)

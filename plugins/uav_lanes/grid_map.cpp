@@ -1,5 +1,6 @@
 #include "grid_map.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace agrimap::uav {
@@ -11,6 +12,7 @@ Eigen::Vector2d to_map(const CloudGeoref& g, float x, float y) {
 Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& frame, const csf::Cloth& cloth,
                                        const GridOptions& o) {
   if (!(o.cell_size > 0)) return Error{"grid: cell_size must be > 0"};
+  if (!(o.full_ratio > 0 && o.full_ratio <= 1)) return Error{"grid: full_ratio must be in (0, 1]"};
   const auto& pts = frame.cloud->points;
   // The cell in CRS units; cells line up with multiples of it in the CRS.
   const double res = o.cell_size / frame.georef.metres_per_unit.x();
@@ -44,7 +46,10 @@ Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& frame, const csf::
   OccupancyGrid grid = OccupancyGrid::make(g);
   for (std::size_t i = 0; i < grid.data.size(); ++i) {
     const double n = ground[i] + other[i];
-    if (n > 0) grid.data[i] = static_cast<std::int8_t>(std::lround(100.0 * other[i] / n));
+    if (n > 0) {
+      const double share = std::min(1.0, other[i] / n / o.full_ratio);
+      grid.data[i] = static_cast<std::int8_t>(std::lround(100.0 * share));
+    }
   }
   if (!frame.georef.crs.wkt.empty() || frame.georef.crs.epsg > 0) grid.geo = frame.georef.crs;
   return grid;

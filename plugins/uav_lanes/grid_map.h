@@ -15,12 +15,16 @@ struct GridOptions {
   // points at the berry field's 700 points/m^2 and resolves a 0.2 m crop row in two cells.
   double cell_size = 0.1;
   double height_threshold = 0.2;  // [m] above the cloth: non-ground (paper)
+  // [0..1] share of a cell's points above height_threshold at which it is 100 % occupied: the
+  // ratios are normalised by it and capped (paper: "normalised"). 1: the plain ratio. Below 1
+  // a porous canopy, through which the survey also sees the ground, still blocks its cells.
+  double full_ratio = 1.0;
 };
 
 // Map-frame (CRS) x y of a cloud point [CRS units]; the cloud's local frame without a CRS.
 Eigen::Vector2d to_map(const CloudGeoref& georef, float x, float y);
 
-// Errors: no finite point, a grid of more than 2e9 cells.
+// Errors: no finite point, a grid of more than 2e9 cells, full_ratio outside (0, 1].
 Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& cloud, const csf::Cloth& cloth,
                                        const GridOptions& options);
 

@@ -52,6 +52,12 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table() {
       .unit("m")
       .help("A point higher than this above the cloth counts as non-ground in the grid map.")
       .bind(&C::grid, &GridOptions::height_threshold);
+  t->param("full_ratio", "Full ratio")
+      .range(0.05, 1.0)
+      .help(
+          "Share of a cell's points above the height threshold at which it is fully occupied "
+          "(the ratios are normalised by it); 1: the plain ratio.")
+      .bind(&C::grid, &GridOptions::full_ratio);
   t->param("crop_width_min", "Crop width min")
       .range(0.05, 10.0)
       .unit("m")

@@ -4,7 +4,7 @@
 # build/bench/uav_raoc_bench) and the time and peak memory of every stage, for agrisim's uav
 # scenes, through the CLI:
 #   bash plugins/uav_lanes/bench/tables.sh [OUT_DIR] [BERRY_HA] [APPLE_HA]
-# Runs berry (defaults) and apple (--preset apple) at the paper's areas by default (1.6 ha,
+# Runs berry (--preset berry) and apple (--preset apple) at the paper's areas by default (1.6 ha,
 # 0.76 ha); reuses a simulated scene that exists. -1 in the last column: no sample within 1 m.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
@@ -22,8 +22,7 @@ for crop in berry apple; do
   if [ $crop = apple ]; then area=$apple_ha; fi
   scene="$out/$crop-$area"
   [ -f "$scene/uav.las" ] || "$cli" simulate uav --set crop=$crop --set area_ha=$area --out "$scene" -q
-  preset=""
-  if [ $crop = apple ]; then preset="--preset apple"; fi
+  preset="--preset $crop"
   run="$out/$crop-$area-run"
   /usr/bin/time -v -o "$run.time" "$cli" run --pipeline uav_lanes --input "$scene/uav.las" \
     $preset --out "$run" -q > /dev/null
