@@ -4,15 +4,17 @@ add_subdirectory(csf)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 agrimap_add_plugin(uav_lanes
   SOURCES plugin.cpp
-  LIBRARY_SOURCES params.cpp uav_lanes.cpp ground.cpp grid_map.cpp structure.cpp topology.cpp
+  LIBRARY_SOURCES params.cpp uav_lanes.cpp ground.cpp ground_tiles.cpp grid_map.cpp structure.cpp topology.cpp
                   lanes.cpp
   LIBS agrimap_csf opencv_core opencv_imgproc
   PRESETS presets/berry.json presets/apple.json
-  TESTS grid_map_test.cpp structure_test.cpp topology_test.cpp lanes_test.cpp param_rerun_test.cpp
+  TESTS grid_map_test.cpp ground_test.cpp structure_test.cpp topology_test.cpp lanes_test.cpp param_rerun_test.cpp
         uav_e2e_test.cpp)
-if(TARGET uav_lanes_uav_e2e_test)
-  target_link_libraries(uav_lanes_uav_e2e_test PRIVATE agrimap_agrisim)
-endif()
+foreach(t uav_lanes_uav_e2e_test uav_lanes_ground_test)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE agrimap_agrisim)
+  endif()
+endforeach()
 # Table 4 (rAoC of random routes, the lanes and the reference lanes): bench/tables.sh.
 if(AGRIMAP_BUILD_BENCHMARKS)
   add_executable(uav_raoc_bench bench/raoc_bench.cpp)
@@ -20,4 +22,12 @@ if(AGRIMAP_BUILD_BENCHMARKS)
   set_target_properties(uav_raoc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                         ${PROJECT_BINARY_DIR}/bench)
   agrimap_set_warnings(uav_raoc_bench)
+endif()
+# CSF against the aerial files' class 2, its parameter sensitivity and a grid-minimum baseline.
+if(AGRIMAP_BUILD_BENCHMARKS)
+  add_executable(uav_ground_bench bench/ground_bench.cpp)
+  target_link_libraries(uav_ground_bench PRIVATE agrimap_csf agrimap_core)
+  set_target_properties(uav_ground_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                        ${PROJECT_BINARY_DIR}/bench)
+  agrimap_set_warnings(uav_ground_bench)
 endif()

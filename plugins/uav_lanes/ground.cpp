@@ -26,12 +26,27 @@ void report_against_labels(const PointCloudFrame& in, const std::vector<std::uin
 Expected<GroundResult> filter_ground(const PointCloudFrame& in, const GroundOptions& o,
                                      pipeline::Context& ctx) {
   if (!in.cloud) return Error{"ground: the frame has no cloud"};
+  if (!(o.unit_m > 0)) return Error{"ground: unit_m must be > 0"};
+  const bool scale = o.unit_m != 1.0;
+  if (scale && !in.georef.metres_per_unit.isOnes()) {
+    return Error{"ground: the cloud's CRS gives its unit (" + in.georef.unit +
+                 "), already converted to metres: leave unit_m at 1"};
+  }
   const auto& pts = in.cloud->points;
+  std::vector<float> metres;  // x y z [m] of every point when scaled
+  if (scale) {
+    metres.reserve(3 * pts.size());
+    for (const auto& p : pts) {
+      for (float v : {p.x, p.y, p.z}) metres.push_back(static_cast<float>(v * o.unit_m));
+    }
+  }
   csf::PointView view{pts.empty() ? nullptr : &pts[0].x, pts.size(), sizeof(pts[0])};
-  csf::CsfResult r = csf::run_csf(view, o.csf, [&](int it, int total) {
+  if (scale) view = {metres.data(), pts.size(), 3 * sizeof(float)};
+  TiledCsfResult tiled = run_csf_tiled(view, o.csf, o.tiles, [&](int it, int total) {
     ctx.progress(static_cast<double>(it) / total, "cloth simulation");
     return !ctx.cancelled();
   });
+  csf::CsfResult& r = tiled.csf;
   if (r.cancelled) return Error{"cancelled"};
   if (!r.ok()) return Error{"ground: " + r.error};
   for (const auto& w : r.warnings) ctx.warn(w);
@@ -40,13 +55,22 @@ Expected<GroundResult> filter_ground(const PointCloudFrame& in, const GroundOpti
   kept.reserve(pts.size());
   GroundResult out;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    const auto& p = pts[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    if (p.z - r.cloth.height_at(p.x, p.y) > o.max_height) continue;
+    const float* p = view.at(i);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
+    if (p[2] - r.cloth.height_at(p[0], p[1]) > o.max_height) continue;
     kept.push_back(static_cast<int>(i));
   }
   out.dropped = pts.size() - kept.size();
   out.cloud = subset_points(in, kept);
+  if (scale) {
+    auto cloud = std::make_shared<Cloud>(*out.cloud.cloud);
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      const float* m = view.at(static_cast<std::size_t>(kept[k]));
+      cloud->points[k].x = m[0], cloud->points[k].y = m[1], cloud->points[k].z = m[2];
+    }
+    out.cloud.cloud = std::move(cloud);
+    out.cloud.georef.metres_per_unit = Eigen::Vector3d::Constant(o.unit_m);
+  }
   out.cloud.labels.resize(kept.size());
   for (std::size_t k = 0; k < kept.size(); ++k) {
     const bool g = r.ground[static_cast<std::size_t>(kept[k])];
@@ -55,6 +79,7 @@ Expected<GroundResult> filter_ground(const PointCloudFrame& in, const GroundOpti
   }
   out.cloth = std::move(r.cloth);
   out.iterations = r.iterations;
+  out.tiles = tiled.tiles;
   out.converged = r.converged;
   if (!out.converged) {
     ctx.warn("the cloth did not settle in " + std::to_string(o.csf.iterations) + " iterations");

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "csf.h"
+#include "ground_tiles.h"
 #include "model/cloud.h"
 #include "model/expected.h"
 #include "pipeline/context.h"
@@ -22,6 +23,11 @@ inline constexpr std::uint8_t kClassGround = 2, kClassOther = 1;  // ASPRS
 struct GroundOptions {
   csf::CsfOptions csf;
   double max_height = 2.0;  // [m] above the cloth; higher points are dropped
+  // [m per unit] of a cloud without a known unit (no CRS, e.g. a LAS in feet without its
+  // VLRs): its points are scaled to metres so that every metre parameter means metres. 1:
+  // metres. A cloud whose CRS names its unit is converted by the reader; it must stay 1 then.
+  double unit_m = 1.0;
+  TileOptions tiles;  // CSF in overlapping tiles above tiles.tile_points points
 };
 
 struct GroundResult {
@@ -29,10 +35,13 @@ struct GroundResult {
   csf::Cloth cloth;       // in the cloud's frame [m]
   std::size_t ground = 0, dropped = 0;
   int iterations = 0;
+  int tiles = 1;  // CSF tiles run (1: untiled)
   bool converged = false;
 };
 
-// Errors: CSF's (bad options, no finite point), "cancelled". Progress and cancel through ctx;
+// The kept cloud is in metres (scaled by unit_m, its georef's metres_per_unit set to it, so
+// CRS coordinates stay as stored). Errors: CSF's (bad options, no finite point), unit_m
+// given for a cloud whose CRS names its unit, "cancelled". Progress and cancel through ctx;
 // warnings (non-finite points) go to ctx. When the input carries classes (LAS), the
 // precision / recall of CSF's ground against class 2 are reported as metrics.
 Expected<GroundResult> filter_ground(const PointCloudFrame& in, const GroundOptions& options,

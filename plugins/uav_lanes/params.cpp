@@ -40,6 +40,25 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table() {
           "Points higher than this above the cloth are dropped (paper: 2.0 m, the tallest "
           "platform).")
       .bind(&C::ground, &GroundOptions::max_height);
+  t->param("unit_m", "Unit of a cloud without CRS")
+      .range(0.001, 1000.0)
+      .unit("m")
+      .help(
+          "Metres per coordinate unit of a cloud whose unit is unknown (no CRS; 0.3048 for feet), "
+          "so that metre parameters mean metres; 1 for metres or a cloud whose CRS names its "
+          "unit.")
+      .bind(&C::ground, &GroundOptions::unit_m);
+  t->param("tile_points", "Points per tile")
+      .range(0, 2'000'000'000)
+      .help(
+          "A cloud of more points is ground-filtered in overlapping tiles of about this many "
+          "points (CSF's memory is one tile's); 0: never tiled.")
+      .bind(&C::ground, &GroundOptions::tiles, &TileOptions::tile_points);
+  t->param("tile_overlap", "Tile overlap")
+      .range(0.0, 1000.0)
+      .unit("m")
+      .help("Each tile is grown by this on every side: wider than what the cloth must bridge.")
+      .bind(&C::ground, &GroundOptions::tiles, &TileOptions::overlap);
   t->param("cell_size", "Grid cell size")
       .range(0.02, 5.0)
       .unit("m")

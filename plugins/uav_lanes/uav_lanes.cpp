@@ -25,6 +25,7 @@ Status run_ground(const GroundOptions& o, StepIO& io, Context& ctx) {
   ctx.metric("ground_points", static_cast<double>(r->ground));
   ctx.metric("points_dropped", static_cast<double>(r->dropped));
   ctx.metric("iterations", r->iterations);
+  ctx.metric("tiles", r->tiles);
   ctx.info(std::to_string(r->ground) + " of " + std::to_string(in.cloud->size()) +
            " points are ground; " + std::to_string(r->dropped) + " more than " +
            std::to_string(o.max_height) + " m above the cloth dropped; cloth settled after " +
