@@ -3577,12 +3577,44 @@
         <translation>Punktmerkmale im CRS, paarweise genommen (Start, Ziel); leer: die Fahrgassen zwischen erkannten Reihen.</translation>
     </message>
     <message>
-        <source>The paper&apos;s apple orchard: crop rows 0.2-0.7 m, lanes 4.0-4.5 m.</source>
-        <translation>Die Apfelplantage des Papers: Pflanzenreihen 0.2-0.7 m, Fahrgassen 4.0-4.5 m.</translation>
+        <source>Unit of a cloud without CRS</source>
+        <translation>Einheit einer Wolke ohne KBS</translation>
     </message>
     <message>
-        <source>The paper&apos;s berry field: crop rows 0.2-0.7 m, lanes 1.0-1.5 m (the defaults).</source>
-        <translation>Das Beerenfeld des Papers: Pflanzenreihen 0.2-0.7 m, Fahrgassen 1.0-1.5 m (die Standardwerte).</translation>
+        <source>Metres per coordinate unit of a cloud whose unit is unknown (no CRS; 0.3048 for feet), so that metre parameters mean metres; 1 for metres or a cloud whose CRS names its unit.</source>
+        <translation>Meter je Koordinateneinheit einer Wolke mit unbekannter Einheit (kein KBS; 0.3048 für Fuß), damit Meter-Parameter Meter bedeuten; 1 für Meter oder eine Wolke, deren KBS die Einheit nennt.</translation>
+    </message>
+    <message>
+        <source>Points per tile</source>
+        <translation>Punkte je Kachel</translation>
+    </message>
+    <message>
+        <source>A cloud of more points is ground-filtered in overlapping tiles of about this many points (CSF&apos;s memory is one tile&apos;s); 0: never tiled.</source>
+        <translation>Eine Wolke mit mehr Punkten wird in überlappenden Kacheln mit etwa so vielen Punkten bodengefiltert (CSF braucht den Speicher einer Kachel); 0: nie gekachelt.</translation>
+    </message>
+    <message>
+        <source>Tile overlap</source>
+        <translation>Kachelüberlappung</translation>
+    </message>
+    <message>
+        <source>Each tile is grown by this on every side: wider than what the cloth must bridge.</source>
+        <translation>Jede Kachel wird auf jeder Seite um so viel vergrößert: breiter als das, was das Tuch überbrücken muss.</translation>
+    </message>
+    <message>
+        <source>Full ratio</source>
+        <translation>Vollanteil</translation>
+    </message>
+    <message>
+        <source>Share of a cell&apos;s points above the height threshold at which it is fully occupied (the ratios are normalised by it); 1: the plain ratio.</source>
+        <translation>Anteil der Punkte einer Zelle über der Höhenschwelle, ab dem sie voll belegt ist (die Anteile werden damit normiert); 1: der einfache Anteil.</translation>
+    </message>
+    <message>
+        <source>Apple orchard on trunks (spindle trees up to ~3.5 m, rows ~4.5 m apart): the height cut above the crowns (4 m), grass below 0.5 m is ground, a cell half covered by canopy points is occupied, canopies 0.8-1.5 m wide, free lanes 3.0-3.7 m.</source>
+        <translation>Apfelplantage auf Stämmen (Spindelbäume bis ~3.5 m, Reihen ~4.5 m auseinander): Höhenschnitt über den Kronen (4 m), Gras unter 0.5 m ist Boden, eine zur Hälfte von Kronenpunkten bedeckte Zelle ist belegt, Kronen 0.8-1.5 m breit, freie Fahrgassen 3.0-3.7 m.</translation>
+    </message>
+    <message>
+        <source>Berry field: the paper&apos;s crop rows 0.2-0.7 m and lanes 1.0-1.5 m; lane grass below 0.35 m is ground, a cell half covered by canopy points is occupied.</source>
+        <translation>Beerenfeld: die Pflanzenreihen 0.2-0.7 m und Fahrgassen 1.0-1.5 m des Papers; Gras in den Fahrgassen unter 0.35 m ist Boden, eine zur Hälfte von Pflanzenpunkten bedeckte Zelle ist belegt.</translation>
     </message>
 </context>
 </TS>

@@ -3577,11 +3577,43 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The paper&apos;s apple orchard: crop rows 0.2-0.7 m, lanes 4.0-4.5 m.</source>
+        <source>Unit of a cloud without CRS</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The paper&apos;s berry field: crop rows 0.2-0.7 m, lanes 1.0-1.5 m (the defaults).</source>
+        <source>Metres per coordinate unit of a cloud whose unit is unknown (no CRS; 0.3048 for feet), so that metre parameters mean metres; 1 for metres or a cloud whose CRS names its unit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points per tile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A cloud of more points is ground-filtered in overlapping tiles of about this many points (CSF&apos;s memory is one tile&apos;s); 0: never tiled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tile overlap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each tile is grown by this on every side: wider than what the cloth must bridge.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Full ratio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Share of a cell&apos;s points above the height threshold at which it is fully occupied (the ratios are normalised by it); 1: the plain ratio.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apple orchard on trunks (spindle trees up to ~3.5 m, rows ~4.5 m apart): the height cut above the crowns (4 m), grass below 0.5 m is ground, a cell half covered by canopy points is occupied, canopies 0.8-1.5 m wide, free lanes 3.0-3.7 m.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Berry field: the paper&apos;s crop rows 0.2-0.7 m and lanes 1.0-1.5 m; lane grass below 0.35 m is ground, a cell half covered by canopy points is occupied.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

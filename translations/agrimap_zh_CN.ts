@@ -3576,12 +3576,44 @@
         <translation>CRS 中的点要素，按对取用（起点，终点）；为空时：取检测到的作物行之间的行间通道。</translation>
     </message>
     <message>
-        <source>The paper&apos;s apple orchard: crop rows 0.2-0.7 m, lanes 4.0-4.5 m.</source>
-        <translation>论文中的苹果园：作物行 0.2-0.7 m，行间通道 4.0-4.5 m。</translation>
+        <source>Unit of a cloud without CRS</source>
+        <translation>无坐标系点云的单位</translation>
     </message>
     <message>
-        <source>The paper&apos;s berry field: crop rows 0.2-0.7 m, lanes 1.0-1.5 m (the defaults).</source>
-        <translation>论文中的浆果田：作物行 0.2-0.7 m，行间通道 1.0-1.5 m（默认值）。</translation>
+        <source>Metres per coordinate unit of a cloud whose unit is unknown (no CRS; 0.3048 for feet), so that metre parameters mean metres; 1 for metres or a cloud whose CRS names its unit.</source>
+        <translation>单位未知（无坐标系）的点云每个坐标单位对应的米数（英尺为 0.3048），使以米为单位的参数确实表示米；米或坐标系已给出单位的点云为 1。</translation>
+    </message>
+    <message>
+        <source>Points per tile</source>
+        <translation>每块点数</translation>
+    </message>
+    <message>
+        <source>A cloud of more points is ground-filtered in overlapping tiles of about this many points (CSF&apos;s memory is one tile&apos;s); 0: never tiled.</source>
+        <translation>点数更多的点云按每块约此点数的重叠分块进行地面滤波（CSF 只需一块的内存）；0：从不分块。</translation>
+    </message>
+    <message>
+        <source>Tile overlap</source>
+        <translation>分块重叠</translation>
+    </message>
+    <message>
+        <source>Each tile is grown by this on every side: wider than what the cloth must bridge.</source>
+        <translation>每块在各边扩展此距离：应宽于布料需要跨越的物体。</translation>
+    </message>
+    <message>
+        <source>Full ratio</source>
+        <translation>满占比</translation>
+    </message>
+    <message>
+        <source>Share of a cell&apos;s points above the height threshold at which it is fully occupied (the ratios are normalised by it); 1: the plain ratio.</source>
+        <translation>栅格中高于高度阈值的点所占比例达到此值时该栅格视为完全占据（比例按此归一化）；1：原始比例。</translation>
+    </message>
+    <message>
+        <source>Apple orchard on trunks (spindle trees up to ~3.5 m, rows ~4.5 m apart): the height cut above the crowns (4 m), grass below 0.5 m is ground, a cell half covered by canopy points is occupied, canopies 0.8-1.5 m wide, free lanes 3.0-3.7 m.</source>
+        <translation>有树干的苹果园（纺锤形树高至约 3.5 m，行距约 4.5 m）：高度截断在树冠之上（4 m），低于 0.5 m 的草视为地面，一半被树冠点覆盖的栅格视为占据，树冠宽 0.8-1.5 m，空闲行间 3.0-3.7 m。</translation>
+    </message>
+    <message>
+        <source>Berry field: the paper&apos;s crop rows 0.2-0.7 m and lanes 1.0-1.5 m; lane grass below 0.35 m is ground, a cell half covered by canopy points is occupied.</source>
+        <translation>浆果田：论文的作物行 0.2-0.7 m、行间 1.0-1.5 m；行间低于 0.35 m 的草视为地面，一半被植株点覆盖的栅格视为占据。</translation>
     </message>
 </context>
 </TS>
