@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace agrimap::uav {
 
@@ -30,7 +32,13 @@ Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& frame, const csf::
   g.origin.y = std::floor(lo[1] / res) * res;
   const double w = std::floor((hi[0] - g.origin.x) / res) + 1,
                h = std::floor((hi[1] - g.origin.y) / res) + 1;
-  if (w * h > 2e9) return Error{"grid: more than 2e9 cells: raise cell_size"};
+  // 9 bytes a cell here, and the structure step's float rasters: 4e8 cells are ~3.6 GB.
+  if (w * h > 4e8) {
+    char n[32];
+    std::snprintf(n, sizeof n, "%.2g", w * h);
+    return Error{std::string("grid: ") + n +
+                 " cells, more than 4e8: raise cell_size (or set unit_m for a cloud in feet)"};
+  }
   g.width = static_cast<int>(w);
   g.height = static_cast<int>(h);
   std::vector<std::uint32_t> ground(g.cell_count(), 0), other(g.cell_count(), 0);

@@ -24,7 +24,8 @@ struct GridOptions {
 // Map-frame (CRS) x y of a cloud point [CRS units]; the cloud's local frame without a CRS.
 Eigen::Vector2d to_map(const CloudGeoref& georef, float x, float y);
 
-// Errors: no finite point, a grid of more than 2e9 cells, full_ratio outside (0, 1].
+// Errors: no finite point, a grid of more than 4e8 cells (~3.6 GB with the structure step's
+// rasters), full_ratio outside (0, 1].
 Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& cloud, const csf::Cloth& cloth,
                                        const GridOptions& options);
 

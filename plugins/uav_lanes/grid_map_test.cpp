@@ -52,5 +52,22 @@ TEST(GridMap, FullRatioOutsideItsRangeIsAnError) {
   EXPECT_EQ(g.error(), "grid: full_ratio must be in (0, 1]");
 }
 
+// A 3 km square at 0.1 m (a cloud in feet taken as metres, say) is refused before allocating.
+TEST(GridMap, TooManyCellsIsAnErrorNotAnAllocation) {
+  auto cloud = std::make_shared<Cloud>();
+  for (float v : {0.0f, 3000.0f}) {
+    PointXYZIRT p{};
+    p.x = p.y = v;
+    cloud->push_back(p);
+  }
+  PointCloudFrame f;
+  f.cloud = cloud;
+  auto g = build_grid_map(f, flat_cloth(), GridOptions{});
+  ASSERT_FALSE(g.ok());
+  EXPECT_EQ(
+      g.error(),
+      "grid: 9e+08 cells, more than 4e8: raise cell_size (or set unit_m for a cloud in feet)");
+}
+
 }  // namespace
 }  // namespace agrimap::uav
