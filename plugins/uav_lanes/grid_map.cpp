@@ -1,6 +1,9 @@
 #include "grid_map.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace agrimap::uav {
 
@@ -11,6 +14,7 @@ Eigen::Vector2d to_map(const CloudGeoref& g, float x, float y) {
 Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& frame, const csf::Cloth& cloth,
                                        const GridOptions& o) {
   if (!(o.cell_size > 0)) return Error{"grid: cell_size must be > 0"};
+  if (!(o.full_ratio > 0 && o.full_ratio <= 1)) return Error{"grid: full_ratio must be in (0, 1]"};
   const auto& pts = frame.cloud->points;
   // The cell in CRS units; cells line up with multiples of it in the CRS.
   const double res = o.cell_size / frame.georef.metres_per_unit.x();
@@ -28,7 +32,13 @@ Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& frame, const csf::
   g.origin.y = std::floor(lo[1] / res) * res;
   const double w = std::floor((hi[0] - g.origin.x) / res) + 1,
                h = std::floor((hi[1] - g.origin.y) / res) + 1;
-  if (w * h > 2e9) return Error{"grid: more than 2e9 cells: raise cell_size"};
+  // 9 bytes a cell here, and the structure step's float rasters: 4e8 cells are ~3.6 GB.
+  if (w * h > 4e8) {
+    char n[32];
+    std::snprintf(n, sizeof n, "%.2g", w * h);
+    return Error{std::string("grid: ") + n +
+                 " cells, more than 4e8: raise cell_size (or set unit_m for a cloud in feet)"};
+  }
   g.width = static_cast<int>(w);
   g.height = static_cast<int>(h);
   std::vector<std::uint32_t> ground(g.cell_count(), 0), other(g.cell_count(), 0);
@@ -44,7 +54,10 @@ Expected<OccupancyGrid> build_grid_map(const PointCloudFrame& frame, const csf::
   OccupancyGrid grid = OccupancyGrid::make(g);
   for (std::size_t i = 0; i < grid.data.size(); ++i) {
     const double n = ground[i] + other[i];
-    if (n > 0) grid.data[i] = static_cast<std::int8_t>(std::lround(100.0 * other[i] / n));
+    if (n > 0) {
+      const double share = std::min(1.0, other[i] / n / o.full_ratio);
+      grid.data[i] = static_cast<std::int8_t>(std::lround(100.0 * share));
+    }
   }
   if (!frame.georef.crs.wkt.empty() || frame.georef.crs.epsg > 0) grid.geo = frame.georef.crs;
   return grid;
