@@ -280,6 +280,44 @@ void declare_global_slam(pipeline::ParamTable<Config>& t) {
       .bind(&C::map, &MapOptions::miss_probability);
 }
 
+// Issue 21: how sure each match is, the doubtful stretches, loop closures that may overrule a
+// doubtful match, and the planted failure that tests it.
+void declare_match_quality(pipeline::ParamTable<Config>& t) {
+  t.param("doubt_min_margin", "Doubtful margin")
+      .range(-1.0, 1.0)
+      .help(
+          "A node is doubtful when its match scores less than this above the best pose outside "
+          "0.3 m / 10 deg of it (branch-and-bound matches only).")
+      .bind(&C::global, &G::doubt, &DoubtOptions::min_margin);
+  t.param("doubt_max_conflict_share", "Doubtful beam conflicts")
+      .range(0.0, 1.0)
+      .help("A node is doubtful when more than this share of its beams cross submap walls.")
+      .bind(&C::global, &G::doubt, &DoubtOptions::max_conflict_share);
+  t.param("doubtful_cauchy_scale", "Doubtful node loss scale")
+      .range(0.0, 1e6)
+      .help(
+          "Cauchy loss scale on a doubtful node's local constraints, which also makes every "
+          "doubtful node search for loop closures: loop closures can then overrule its match. "
+          "0 keeps them quadratic.")
+      .bind(&C::global, &G::doubtful_cauchy_scale);
+  t.param("plant_failure_scan", "Planted failure scan")
+      .range(-1, 1000000)
+      .help(
+          "Test hook: the match of this frame is moved by plant_failure_distance forward and "
+          "plant_failure_angle, and local SLAM goes on from there. -1: none.")
+      .bind(&C::local, &L::plant, &PlantedFailure::scan);
+  t.param("plant_failure_distance", "Planted failure distance")
+      .range(-10.0, 10.0)
+      .unit("m")
+      .help("How far forward the planted failure moves its match.")
+      .bind(&C::local, &L::plant, &PlantedFailure::distance);
+  t.param("plant_failure_angle", "Planted failure angle")
+      .range(-180.0, 180.0)
+      .degrees()
+      .help("How far the planted failure turns its match.")
+      .bind(&C::local, &L::plant, &PlantedFailure::angle);
+}
+
 std::vector<Issue> cross_check(const Config& c) {
   std::vector<Issue> out;
   if (c.roi.min_height >= c.roi.max_height) {
@@ -315,6 +353,7 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
   declare_cloud_stages(*t);
   declare_local_slam(*t);
   declare_global_slam(*t);
+  declare_match_quality(*t);
   t->check(cross_check);
   return t;
 }

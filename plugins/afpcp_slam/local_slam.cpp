@@ -63,6 +63,22 @@ Checked free_space_consistent(const MatchResult& first, const Pose2& first_searc
   return out;
 }
 
+// Applies the planted failure when this is its frame.
+bool plant(MatchResult& match, std::size_t frame, const PlantedFailure& p) {
+  if (p.scan < 0 || frame != static_cast<std::size_t>(p.scan)) return false;
+  match.pose = compose(match.pose, Pose2{p.distance, 0.0, p.angle});
+  return true;
+}
+
+// The beam-conflict share at the pose kept: the first match's when it is that pose, else
+// measured again (0 when the check is off).
+double conflict_share_at(const ProbabilityGrid& grid, const RangeData& rd, const Pose2& pose,
+                         const LocalSlamOptions& o, bool moved, double first_share) {
+  if (o.conflict_share >= 1.0) return 0.0;
+  if (!moved) return first_share;
+  return beam_conflict_share(grid, rd.returns, pose, kConflictMargin * grid.resolution());
+}
+
 }  // namespace
 
 std::size_t product_bytes(const std::shared_ptr<const LocalSlamState>& state) {
@@ -179,6 +195,11 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
       } else {
         up.match = refine(predicted, predicted);
       }
+      up.planted = plant(up.match, next->frames.size(), o.plant);
+      const double share = conflict_share_at(target.grid, *rd, up.match.pose, o,
+                                             up.conflict_replaced || up.planted, up.conflict_share);
+      up.quality =
+          measure_match_quality(grids, scores, *pts, up.match.pose, predicted, window, share);
     } else {
       const Pose2 initial =
           !o.online_correlative
@@ -187,6 +208,7 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
                        : match_correlative(target.grid, *pts, predicted, o.correlative))
                     .pose;
       up.match = refine(predicted, initial);
+      up.planted = plant(up.match, next->frames.size(), o.plant);
     }
     up.pose = up.match.pose;
     up.matched = true;
@@ -209,7 +231,7 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
       next->submaps.push_back(fresh);
       next->active.push_back(static_cast<int>(next->submaps.size()) - 1);
     }
-    Node node{scan.stamp, up.pose, rd, pts, {}};
+    Node node{scan.stamp, up.pose, rd, pts, {}, up.quality};
     std::vector<int> still_active;
     for (int i : next->active) {
       auto copy = std::make_shared<Submap>(*next->submaps[static_cast<std::size_t>(i)]);

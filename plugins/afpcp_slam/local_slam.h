@@ -13,6 +13,7 @@
 #include "ceres_matcher.h"
 #include "correlative_matcher.h"
 #include "deskew.h"
+#include "match_quality.h"
 #include "model/laser_scan.h"
 #include "probability_grid.h"
 
@@ -33,6 +34,7 @@ struct Node {
   std::shared_ptr<const RangeData> range_data;                       // in the base frame
   std::shared_ptr<const std::vector<Eigen::Vector2d>> match_points;  // sparser, base frame
   std::vector<int> submaps;  // indices of the submaps it went into
+  MatchQuality quality;      // of its scan-to-submap match (not measured for the first)
 };
 
 // The pose of every frame, with the last node at or before it.
@@ -63,6 +65,14 @@ std::size_t product_bytes(const std::shared_ptr<const LocalSlamState>& state);
 // score_field.h), for logs that keep only a scan every 0.5-1 m.
 enum class MatchScore { kProbability, kLikelihood };
 
+// A test hook (issue 21): the match of frame `scan` is moved by `distance` [m] forward and
+// `angle` [rad] in the base frame before local SLAM goes on from it, as a wrong match would.
+struct PlantedFailure {
+  int scan = -1;  // frame index; -1: none
+  double distance = 0.5;
+  double angle = 10.0 * kDegree;
+};
+
 // Parameters of local SLAM (config.cpp declares them; these initialisers are the defaults).
 struct LocalSlamOptions {
   double resolution = 0.05;                  // [m/cell]
@@ -87,6 +97,7 @@ struct LocalSlamOptions {
   double motion_filter_distance = 0.2;         // [m]
   double motion_filter_angle = 1.0 * kDegree;  // [rad]
   double motion_filter_time = 5.0;             // [s]
+  PlantedFailure plant;
 };
 
 // What add_scan did.
@@ -99,6 +110,8 @@ struct LocalSlamUpdate {
   bool odometry_used = false;
   double conflict_share = 0.0;     // beams of the first branch-and-bound match crossing walls
   bool conflict_replaced = false;  // the beam-conflict check kept another pose
+  MatchQuality quality;            // of the pose kept (branch and bound only)
+  bool planted = false;            // options.plant moved this match
   std::vector<Eigen::Vector2d> returns_local;  // this scan's returns in the local frame [m]
 };
 

@@ -9,6 +9,7 @@
 #include "model/cloud.h"
 #include "model/laser_scan.h"
 #include "model/planar_cloud.h"
+#include "quality_report.h"
 
 namespace agrimap::afpcp {
 
@@ -100,6 +101,10 @@ Status run_local_slam(const LocalSlamOptions& o, StepIO& io, Context& ctx) {
              std::to_string(static_cast<int>(std::lround(100.0 * up.conflict_share))) +
              " % of the scan's beams through walls; another pose kept");
   }
+  if (up.planted) {
+    ctx.warn("planted failure: this frame's match moved by " + std::to_string(o.plant.distance) +
+             " m and " + std::to_string(o.plant.angle / kDegree) + " deg (plant_failure_scan)");
+  }
   if (up.matched && up.match.score < 0.2) {
     ctx.warn("weak scan match (score " + std::to_string(up.match.score) + ")");
   }
@@ -136,6 +141,7 @@ Status run_global_slam(const GlobalSlamOptions& o, StepIO& io, Context& ctx) {
   ctx.metric("loop_closures", g.loop_closures);
   ctx.metric("optimiser_converged", g.converged ? 1.0 : 0.0);
   ctx.metric("mean_weak_scan_share", shares.empty() ? 0.0 : share_sum / shares.size());
+  io.output("match_quality", report_match_quality(*state, g, o.doubt, ctx));
   io.output("trajectory", assemble_trajectory(*state, g));
   io.output("pose_graph", std::move(g));
   return {};
@@ -162,7 +168,9 @@ const char* kGlobalHelp =
     "Pose graph over submaps and nodes, branch-and-bound loop closure, sparse pose adjustment "
     "(Ceres, Huber loss).";
 
-void add_slam_steps(PipelineBuilder<Config>& b) {
+// `quality_csv`: the scan pipeline also exports match_quality.csv (the cloud pipelines' outputs
+// stay as they were: trajectory and map).
+void add_slam_steps(PipelineBuilder<Config>& b, bool quality_csv = false) {
   b.step(StepDef::per_frame("local_slam", "Local SLAM")
              .reads({"scan", "odom"})
              .writes({"local_state", "pose", "scan_map", "submap"})
@@ -171,7 +179,7 @@ void add_slam_steps(PipelineBuilder<Config>& b) {
          run_local_slam, &Config::local);
   b.step(StepDef::batch("global_slam", "Global SLAM")
              .reads({"local_state"})
-             .writes({"pose_graph", "trajectory"})
+             .writes({"pose_graph", "trajectory", "match_quality"})
              .describe(kGlobalHelp),
          run_global_slam, &Config::global);
   b.step(StepDef::batch("map", "Map")
@@ -179,7 +187,12 @@ void add_slam_steps(PipelineBuilder<Config>& b) {
              .writes({"map"})
              .describe("The optimised occupancy grid."),
          run_map, &Config::map);
-  b.exports({"trajectory", "map"});  // TUM + CSV; PGM + Nav2 YAML + GeoTIFF
+  // TUM + CSV; PGM + Nav2 YAML + GeoTIFF; match_quality.csv
+  if (quality_csv) {
+    b.exports({"trajectory", "map", "match_quality"});
+  } else {
+    b.exports({"trajectory", "map"});
+  }
 }
 
 InputSpec odometry_input() {
@@ -238,7 +251,7 @@ std::shared_ptr<const pipeline::PipelineDef> make_scan_pipeline() {
       "odometry is used when the recording has it.");
   b.input(InputSpec::stream("scan", "LaserScan").describe("The planar laser scans."));
   b.input(odometry_input().may_be_absent());
-  add_slam_steps(b);
+  add_slam_steps(b, true);
   return b.build();
 }
 

@@ -34,15 +34,28 @@ struct SpaCost {
   }
 };
 
-std::vector<Constraint> intra_submap_constraints(const LocalSlamState& state) {
+std::vector<Constraint> intra_submap_constraints(const LocalSlamState& state,
+                                                 const DoubtOptions& doubt) {
   std::vector<Constraint> out;
   for (std::size_t j = 0; j < state.nodes.size(); ++j) {
+    const bool doubtful = is_doubtful(state.nodes[j].quality, doubt);
     for (int s : state.nodes[j].submaps) {
       const Pose2& sp = state.submaps[static_cast<std::size_t>(s)]->local_pose;
-      out.push_back({s, static_cast<int>(j), compose(inverse(sp), state.nodes[j].local_pose)});
+      out.push_back({s, static_cast<int>(j), compose(inverse(sp), state.nodes[j].local_pose), false,
+                     0.0, doubtful});
     }
   }
   return out;
+}
+
+// The loss of a constraint's residual: Huber on loop closures, Cauchy on a doubtful node's
+// local constraints when enabled, none (quadratic) otherwise. Ceres takes ownership.
+ceres::LossFunction* loss_of(const Constraint& c, const GlobalSlamOptions& o) {
+  if (c.loop) return new ceres::HuberLoss(o.huber_scale);
+  if (c.doubtful && o.doubtful_cauchy_scale > 0.0) {
+    return new ceres::CauchyLoss(o.doubtful_cauchy_scale);
+  }
+  return nullptr;
 }
 
 // One search round. `poses` gives every node's and submap's current pose in the map frame:
@@ -58,10 +71,12 @@ void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
   for (const auto& c : res.constraints) {
     if (c.loop) done.emplace(c.submap, c.node);
   }
-  for (std::size_t j = 0; j < n; j += stride) {
+  const bool search_doubtful = o.doubtful_cauchy_scale > 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Node& node = state.nodes[j];
+    if (j % stride != 0 && !(search_doubtful && is_doubtful(node.quality, o.doubt))) continue;
     if (ctx.cancelled()) return;
     ctx.progress(static_cast<double>(j) / static_cast<double>(n), "loop closure search");
-    const Node& node = state.nodes[j];
     if (!node.match_points || node.match_points->empty()) continue;
     for (std::size_t s = 0; s < state.submaps.size(); ++s) {
       const Submap& sm = *state.submaps[s];
@@ -103,8 +118,7 @@ void solve(const GlobalSlamOptions& o, PoseGraphResult& res) {
   for (const auto& c : res.constraints) {
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SpaCost, 3, 3, 3>(
                                  new SpaCost{c.relative, o.translation_weight, o.rotation_weight}),
-                             c.loop ? new ceres::HuberLoss(o.huber_scale) : nullptr,
-                             s[static_cast<std::size_t>(c.submap)].data(),
+                             loss_of(c, o), s[static_cast<std::size_t>(c.submap)].data(),
                              v[static_cast<std::size_t>(c.node)].data());
   }
   if (!s.empty() && problem.HasParameterBlock(s[0].data())) {
@@ -142,7 +156,7 @@ PoseGraphResult optimize_pose_graph(const LocalSlamState& state, const GlobalSla
   PoseGraphResult res;
   for (const auto& n : state.nodes) res.node_poses.push_back(n.local_pose);
   for (const auto& s : state.submaps) res.submap_poses.push_back(s->local_pose);
-  res.constraints = intra_submap_constraints(state);
+  res.constraints = intra_submap_constraints(state, o.doubt);
   res.converged = true;  // local SLAM's poses satisfy every intra-submap constraint
   std::vector<std::unique_ptr<PrecomputedGrids>> grids(state.submaps.size());
   // Each round searches from the poses the previous round's optimisation left, so loops

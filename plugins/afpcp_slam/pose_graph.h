@@ -18,9 +18,10 @@ namespace agrimap::afpcp {
 // A relative pose T_submap_node measured by local SLAM or a loop closure.
 struct Constraint {
   int submap = 0, node = 0;
-  Pose2 relative;      // T_submap_node
-  bool loop = false;   // from loop closure (robust loss)
-  double score = 0.0;  // matcher score of a loop closure
+  Pose2 relative;         // T_submap_node
+  bool loop = false;      // from loop closure (robust loss)
+  double score = 0.0;     // matcher score of a loop closure
+  bool doubtful = false;  // local SLAM's, of a doubtful node (GlobalSlamOptions::doubt)
 };
 
 // Parameters of global SLAM (config.cpp declares them; these initialisers are the defaults).
@@ -43,6 +44,11 @@ struct GlobalSlamOptions {
   double rotation_weight = 100.0;     // [1/rad]
   double huber_scale = 1.0;
   int iterations = 50;
+  DoubtOptions doubt;  // which nodes' matches are doubtful (match_quality.h)
+  // Issue 21: the intra-submap constraints of a doubtful node get a Cauchy loss of this scale
+  // (0: quadratic like every other), and a doubtful node is searched against finished submaps
+  // whatever node_stride says, so loop closures can overrule its local match.
+  double doubtful_cauchy_scale = 0.0;
 };
 
 // The optimised graph and the solver's status.

@@ -4,17 +4,21 @@
 // scripts/bench-afpcp.sh is the documented way to run it.
 //
 // Usage: afpcp_bench --work DIR --img DIR --cli PATH --data DIR [--parts abcd] [--quick]
+//        afpcp_bench --data DIR --parts r --log NAME [--log NAME ...] [--set KEY=VALUE ...]
+//                    [--img DIR] [--header]   (the 2D robustness rows; bench/carmen_bench.sh)
 #include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "bench_scenes.h"
+#include "pipelines.h"
 
 int main(int argc, char** argv) {
   using namespace agrimap::afpcp::bench;
   BenchOptions o;
   std::string parts = "abcd";
+  bool header = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -38,10 +42,37 @@ int main(int argc, char** argv) {
       parts = next();
     } else if (a == "--quick") {
       o.quick = true;
+    } else if (a == "--log") {
+      o.logs.push_back(next());
+    } else if (a == "--header") {
+      header = true;
+    } else if (a == "--set") {
+      const std::string kv = next();
+      const auto eq = kv.find('=');
+      const auto def = agrimap::afpcp::make_scan_pipeline();
+      const auto* spec = eq == std::string::npos ? nullptr : def->find_param(kv.substr(0, eq));
+      auto v = spec ? agrimap::pipeline::parse_value(*spec, kv.substr(eq + 1))
+                    : agrimap::Expected<agrimap::pipeline::ParamValue>(
+                          agrimap::Error{"not KEY=VALUE of cartographer2d_scan"});
+      if (!v.ok()) {
+        std::cerr << "afpcp_bench: --set " << kv << ": " << v.error() << "\n";
+        return 2;
+      }
+      o.overrides[kv.substr(0, eq)] = *v;
     } else {
       std::cerr << "afpcp_bench: unknown argument '" << a << "'\n";
       return 2;
     }
+  }
+  if (parts == "r") {  // the 2D robustness rows need only the data
+    if (o.data.empty() || (o.logs.empty() && !header)) {
+      std::cerr << "usage: afpcp_bench --data DIR --parts r [--header] --log NAME ...\n";
+      return 2;
+    }
+    if (!o.img.empty()) std::filesystem::create_directories(o.img);
+    if (header) std::cout << carmen_header();
+    for (const auto& l : o.logs) std::cout << carmen_row(o, l) << std::flush;
+    return 0;
   }
   if (o.work.empty() || o.img.empty() || o.cli.empty() || o.data.empty()) {
     std::cerr << "usage: afpcp_bench --work DIR --img DIR --cli PATH --data DIR [--img-link REL]"

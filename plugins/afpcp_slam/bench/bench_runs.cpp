@@ -68,6 +68,7 @@ Expected<RunOutput> run_pipeline(const std::shared_ptr<const pipeline::PipelineD
   }
   for (const auto& w : s.context().warnings()) r.warnings.push_back(w.message);
   for (const auto& st : s.stats()) r.step_seconds[st.id] = st.total_ms * 1e-3;
+  r.metrics = s.context().metrics();
   return r;
 }
 

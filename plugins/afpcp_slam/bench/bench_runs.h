@@ -29,6 +29,7 @@ struct RunOutput {
   std::size_t frames = 0;  // frames processed
   std::vector<std::string> warnings;
   std::map<std::string, double> step_seconds;  // total per step
+  std::map<std::string, double> metrics;       // the report's, "<step>.<name>"
 };
 
 // Runs `pipeline_def` on the dataset at `input` with `params` over the defaults.
