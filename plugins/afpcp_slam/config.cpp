@@ -128,7 +128,8 @@ void declare_local_slam(pipeline::ParamTable<Config>& t) {
           "between neighbouring beams 9 m away (0.15 m for 1 deg beams, 0.075 m for 0.5 deg): a "
           "wall seen at a glancing angle is a row of isolated hits, and a narrower field leaves "
           "the gaps scoring nothing.")
-      .bind(&C::local, &L::likelihood_sigma);
+      .bind(&C::local, &L::likelihood_sigma)
+      .bind(&C::global, &G::rematch_sigma);
   t.param("likelihood_unknown", "Likelihood unknown score")
       .range(0.0, 1.0)
       .help(
@@ -280,8 +281,8 @@ void declare_global_slam(pipeline::ParamTable<Config>& t) {
       .bind(&C::map, &MapOptions::miss_probability);
 }
 
-// Issue 21: how sure each match is, the doubtful stretches, loop closures that may overrule a
-// doubtful match, and the planted failure that tests it.
+// Issue 21: how sure each match is, the doubtful stretches, re-matching a doubtful node, and
+// the planted failure that tests it.
 void declare_match_quality(pipeline::ParamTable<Config>& t) {
   t.param("doubt_min_margin", "Doubtful margin")
       .range(-1.0, 1.0)
@@ -293,13 +294,22 @@ void declare_match_quality(pipeline::ParamTable<Config>& t) {
       .range(0.0, 1.0)
       .help("A node is doubtful when more than this share of its beams cross submap walls.")
       .bind(&C::global, &G::doubt, &DoubtOptions::max_conflict_share);
-  t.param("doubtful_cauchy_scale", "Doubtful node loss scale")
-      .range(0.0, 1e6)
+  t.param("rematch_doubtful", "Re-match doubtful nodes")
       .help(
-          "Cauchy loss scale on a doubtful node's local constraints, which also makes every "
-          "doubtful node search for loop closures: loop closures can then overrule its match. "
-          "0 keeps them quadratic.")
-      .bind(&C::global, &G::doubtful_cauchy_scale);
+          "After the loop rounds, match each doubtful node again against its neighbours' scans "
+          "at their optimised poses (without its own) and keep a confident result.")
+      .bind(&C::global, &G::rematch_doubtful);
+  t.param("rematch_neighbours", "Re-match neighbours")
+      .range(1, 100)
+      .help("Nodes before and after a doubtful node whose scans it is matched against.")
+      .bind(&C::global, &G::rematch_neighbours);
+  t.param("loop_likelihood", "Loop closure on the likelihood field")
+      .help(
+          "Score loop closures on each finished submap's likelihood field (likelihood_sigma) "
+          "instead of its probabilities; loop_min_score is then a mean likelihood. For large "
+          "halls seen by sparse beams, whose young submaps never reach a mean probability of "
+          "0.55.")
+      .bind(&C::global, &G::loop_likelihood);
   t.param("plant_failure_scan", "Planted failure scan")
       .range(-1, 1000000)
       .help(

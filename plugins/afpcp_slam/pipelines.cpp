@@ -139,6 +139,10 @@ Status run_global_slam(const GlobalSlamOptions& o, StepIO& io, Context& ctx) {
   ctx.metric("nodes", static_cast<double>(state->nodes.size()));
   ctx.metric("submaps", static_cast<double>(state->submaps.size()));
   ctx.metric("loop_closures", g.loop_closures);
+  if (o.rematch_doubtful) {
+    ctx.info(std::to_string(g.rematched) + " doubtful nodes matched again and moved");
+    ctx.metric("rematched_nodes", g.rematched);
+  }
   ctx.metric("optimiser_converged", g.converged ? 1.0 : 0.0);
   ctx.metric("mean_weak_scan_share", shares.empty() ? 0.0 : share_sum / shares.size());
   io.output("match_quality", report_match_quality(*state, g, o.doubt, ctx));

@@ -10,9 +10,12 @@
 
 #include "fast_correlative_matcher.h"
 #include "geometry2d.h"
+#include "rematch.h"
 
 namespace agrimap::afpcp {
 namespace {
+
+constexpr double kLoopUnknownScore = 0.3;  // likelihood in unseen space, as the presets' local
 
 // Sparse pose adjustment residual of one constraint: the error of T_submap^-1 T_node against
 // the measured T_submap_node, translation in the submap frame, weighted by sqrt-information.
@@ -34,28 +37,15 @@ struct SpaCost {
   }
 };
 
-std::vector<Constraint> intra_submap_constraints(const LocalSlamState& state,
-                                                 const DoubtOptions& doubt) {
+std::vector<Constraint> intra_submap_constraints(const LocalSlamState& state) {
   std::vector<Constraint> out;
   for (std::size_t j = 0; j < state.nodes.size(); ++j) {
-    const bool doubtful = is_doubtful(state.nodes[j].quality, doubt);
     for (int s : state.nodes[j].submaps) {
       const Pose2& sp = state.submaps[static_cast<std::size_t>(s)]->local_pose;
-      out.push_back({s, static_cast<int>(j), compose(inverse(sp), state.nodes[j].local_pose), false,
-                     0.0, doubtful});
+      out.push_back({s, static_cast<int>(j), compose(inverse(sp), state.nodes[j].local_pose)});
     }
   }
   return out;
-}
-
-// The loss of a constraint's residual: Huber on loop closures, Cauchy on a doubtful node's
-// local constraints when enabled, none (quadratic) otherwise. Ceres takes ownership.
-ceres::LossFunction* loss_of(const Constraint& c, const GlobalSlamOptions& o) {
-  if (c.loop) return new ceres::HuberLoss(o.huber_scale);
-  if (c.doubtful && o.doubtful_cauchy_scale > 0.0) {
-    return new ceres::CauchyLoss(o.doubtful_cauchy_scale);
-  }
-  return nullptr;
 }
 
 // One search round. `poses` gives every node's and submap's current pose in the map frame:
@@ -64,19 +54,17 @@ ceres::LossFunction* loss_of(const Constraint& c, const GlobalSlamOptions& o) {
 void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
                         const PoseGraphResult& poses, pipeline::Context& ctx,
                         std::vector<std::unique_ptr<PrecomputedGrids>>& grids,
-                        PoseGraphResult& res) {
+                        std::vector<std::unique_ptr<ScoreField>>& fields, PoseGraphResult& res) {
   const std::size_t n = state.nodes.size();
   const auto stride = static_cast<std::size_t>(std::max(1, o.node_stride));
   std::set<std::pair<int, int>> done;
   for (const auto& c : res.constraints) {
     if (c.loop) done.emplace(c.submap, c.node);
   }
-  const bool search_doubtful = o.doubtful_cauchy_scale > 0.0;
-  for (std::size_t j = 0; j < n; ++j) {
-    const Node& node = state.nodes[j];
-    if (j % stride != 0 && !(search_doubtful && is_doubtful(node.quality, o.doubt))) continue;
+  for (std::size_t j = 0; j < n; j += stride) {
     if (ctx.cancelled()) return;
     ctx.progress(static_cast<double>(j) / static_cast<double>(n), "loop closure search");
+    const Node& node = state.nodes[j];
     if (!node.match_points || node.match_points->empty()) continue;
     for (std::size_t s = 0; s < state.submaps.size(); ++s) {
       const Submap& sm = *state.submaps[s];
@@ -88,7 +76,15 @@ void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
       const std::pair<int, int> key{static_cast<int>(s), static_cast<int>(j)};
       if (done.count(key) > 0) continue;
       if (distance(poses.node_poses[j], poses.submap_poses[s]) > o.max_distance) continue;
-      if (!grids[s]) grids[s] = std::make_unique<PrecomputedGrids>(sm.grid, o.branch_depth);
+      if (!grids[s]) {
+        if (o.loop_likelihood) {
+          fields[s] = std::make_unique<ScoreField>(
+              ScoreField::likelihood(sm.grid, o.rematch_sigma, kLoopUnknownScore));
+          grids[s] = std::make_unique<PrecomputedGrids>(*fields[s], o.branch_depth);
+        } else {
+          grids[s] = std::make_unique<PrecomputedGrids>(sm.grid, o.branch_depth);
+        }
+      }
       // Grids live in the local frame: the node's current pose relative to the submap, put
       // at the submap's local pose, is the initial estimate there.
       const Pose2 initial =
@@ -97,7 +93,9 @@ void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
           match_branch_and_bound(*grids[s], *node.match_points, initial, o.search);
       if (!coarse.converged) continue;
       const MatchResult fine =
-          match_ceres(sm.grid, *node.match_points, coarse.pose, coarse.pose, o.refine);
+          fields[s]
+              ? match_ceres(*fields[s], *node.match_points, coarse.pose, coarse.pose, o.refine)
+              : match_ceres(sm.grid, *node.match_points, coarse.pose, coarse.pose, o.refine);
       if (fine.score < o.search.min_score) continue;
       res.constraints.push_back({static_cast<int>(s), static_cast<int>(j),
                                  compose(inverse(sm.local_pose), fine.pose), true, fine.score});
@@ -118,7 +116,8 @@ void solve(const GlobalSlamOptions& o, PoseGraphResult& res) {
   for (const auto& c : res.constraints) {
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SpaCost, 3, 3, 3>(
                                  new SpaCost{c.relative, o.translation_weight, o.rotation_weight}),
-                             loss_of(c, o), s[static_cast<std::size_t>(c.submap)].data(),
+                             c.loop ? new ceres::HuberLoss(o.huber_scale) : nullptr,
+                             s[static_cast<std::size_t>(c.submap)].data(),
                              v[static_cast<std::size_t>(c.node)].data());
   }
   if (!s.empty() && problem.HasParameterBlock(s[0].data())) {
@@ -156,20 +155,28 @@ PoseGraphResult optimize_pose_graph(const LocalSlamState& state, const GlobalSla
   PoseGraphResult res;
   for (const auto& n : state.nodes) res.node_poses.push_back(n.local_pose);
   for (const auto& s : state.submaps) res.submap_poses.push_back(s->local_pose);
-  res.constraints = intra_submap_constraints(state, o.doubt);
+  res.constraints = intra_submap_constraints(state);
   res.converged = true;  // local SLAM's poses satisfy every intra-submap constraint
   std::vector<std::unique_ptr<PrecomputedGrids>> grids(state.submaps.size());
+  std::vector<std::unique_ptr<ScoreField>> fields(state.submaps.size());
   // Each round searches from the poses the previous round's optimisation left, so loops
   // that local SLAM's drift had put out of reach come into the window (iterated closest
   // loops; Cartographer gets the same by optimising while it maps).
   for (int round = 0; o.loop_closure && round < std::max(1, o.rounds); ++round) {
     const int before = res.loop_closures;
     const PoseGraphResult poses = res;
-    find_loop_closures(state, o, poses, ctx, grids, res);
+    find_loop_closures(state, o, poses, ctx, grids, fields, res);
     if (ctx.cancelled()) return res;
     if (res.loop_closures == before) break;
     solve(o, res);
     if (!res.converged) res.warnings.push_back("sparse pose adjustment did not converge");
+  }
+  if (o.rematch_doubtful && !ctx.cancelled()) {
+    res.rematched = rematch_doubtful_nodes(state, o, res);
+    if (res.rematched > 0) {
+      solve(o, res);
+      if (!res.converged) res.warnings.push_back("sparse pose adjustment did not converge");
+    }
   }
   ctx.progress(1.0, "pose graph");
   return res;

@@ -18,10 +18,9 @@ namespace agrimap::afpcp {
 // A relative pose T_submap_node measured by local SLAM or a loop closure.
 struct Constraint {
   int submap = 0, node = 0;
-  Pose2 relative;         // T_submap_node
-  bool loop = false;      // from loop closure (robust loss)
-  double score = 0.0;     // matcher score of a loop closure
-  bool doubtful = false;  // local SLAM's, of a doubtful node (GlobalSlamOptions::doubt)
+  Pose2 relative;      // T_submap_node
+  bool loop = false;   // from loop closure (robust loss)
+  double score = 0.0;  // matcher score of a loop closure
 };
 
 // Parameters of global SLAM (config.cpp declares them; these initialisers are the defaults).
@@ -45,10 +44,19 @@ struct GlobalSlamOptions {
   double huber_scale = 1.0;
   int iterations = 50;
   DoubtOptions doubt;  // which nodes' matches are doubtful (match_quality.h)
-  // Issue 21: the intra-submap constraints of a doubtful node get a Cauchy loss of this scale
-  // (0: quadratic like every other), and a doubtful node is searched against finished submaps
-  // whatever node_stride says, so loop closures can overrule its local match.
-  double doubtful_cauchy_scale = 0.0;
+  // Issue 21: after the loop rounds, each doubtful node is matched again against the scans of
+  // its rematch_neighbours nodes before and after it at their optimised poses (its own scan,
+  // which the submaps hold at the doubtful pose, left out), and a confident result replaces
+  // its local constraints. Off: false.
+  bool rematch_doubtful = false;
+  int rematch_neighbours = 5;
+  double rematch_sigma = 0.05;  // [m] likelihood field (the same key as local SLAM's)
+  // Issue 21: score loop closures on each finished submap's likelihood field (sigma
+  // rematch_sigma, as local SLAM's) instead of its probabilities; search.min_score then is a
+  // mean likelihood. Large halls seen by sparse 1 deg beams never reach a mean probability of
+  // 0.55 (Acapulco and Edmonton: no loop closure at all).
+  bool loop_likelihood = false;
+  BranchAndBoundOptions rematch_window{1.5, 45.0 * kDegree, 0.0};
 };
 
 // The optimised graph and the solver's status.
@@ -57,6 +65,7 @@ struct PoseGraphResult {
   std::vector<Pose2> submap_poses;  // T_map_submap per submap
   std::vector<Constraint> constraints;
   int loop_closures = 0;
+  int rematched = 0;  // doubtful nodes whose match was replaced
   bool converged = false;
   double initial_cost = 0.0, final_cost = 0.0;
   std::vector<std::string> warnings;

@@ -1,0 +1,49 @@
+// Issue 21, "no single wrong match survives": CSAIL (406 keyframes, 0.5 deg beams) with the
+// shipped preset and one local match planted wrong (plant_failure_scan: scan 150 moved 0.5 m
+// forward and turned 10 deg before local SLAM goes on from it). The wrong match must be
+// flagged as doubtful, and re-matching the doubtful nodes must bring the map back.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "carmen_test_run.h"
+
+namespace agrimap::afpcp {
+namespace {
+
+constexpr int kPlanted = 150;
+
+bool names_stretch_from(const std::vector<std::string>& warnings, int node) {
+  const std::string head = "doubtful trajectory: nodes " + std::to_string(node) + "-";
+  for (const auto& w : warnings) {
+    if (w.rfind(head, 0) == 0) return true;
+  }
+  return false;
+}
+
+TEST(CarmenPlantedFailure, IsFlaggedAndReMatchingRecoversTheMap) {
+  AGRIMAP_REQUIRE_SHARED_DATA();
+  const auto run = testing::run_carmen(
+      "csail", "carmen-keyframes-0.5deg",
+      {{"plant_failure_scan", std::int64_t{kPlanted}}, {"rematch_doubtful", true}});
+  ASSERT_TRUE(run.ok);
+  ASSERT_GT(run.state->nodes.size(), static_cast<std::size_t>(kPlanted));
+  // Flagged: measured margin -0.585 (a pose outside 0.3 m / 10 deg scores that much more) and
+  // 76 % of its beams through walls; the Log and the report name the stretch nodes 150-155.
+  const MatchQuality& q = run.state->nodes[kPlanted].quality;
+  EXPECT_LT(q.margin, -0.3);
+  EXPECT_GT(q.conflict_share, 0.4);
+  EXPECT_TRUE(names_stretch_from(run.warnings, kPlanted));
+  EXPECT_GE(run.metrics.at("global_slam.rematched_nodes"), 1.0);
+  // Recovered: without the planted failure CSAIL ends at APE RMSE 0.112 m, max 0.304 m, the
+  // node's own error 0.120 m; planted and not re-matched RMSE 0.104 m but max 0.593 m, the node
+  // 0.477 m off (local SLAM found its way back at the next scan; the node stayed where it was
+  // put). Measured with re-matching (13 doubtful nodes moved): RMSE 0.097 m, max 0.231 m, the
+  // planted node 0.104 m off.
+  EXPECT_LT(run.ape.translation.rmse, 0.13);
+  EXPECT_LT(run.ape.translation.max, 0.35);
+  EXPECT_LT(run.ape.translation_errors.at(kPlanted), 0.2);
+}
+
+}  // namespace
+}  // namespace agrimap::afpcp
