@@ -289,11 +289,18 @@ void declare_match_quality(pipeline::ParamTable<Config>& t) {
       .help(
           "A node is doubtful when its match scores less than this above the best pose outside "
           "0.3 m / 10 deg of it (branch-and-bound matches only).")
-      .bind(&C::global, &G::doubt, &DoubtOptions::min_margin);
+      .bind(&C::global, &G::doubt, &DoubtOptions::min_margin)
+      .bind(&C::local, &L::doubt, &DoubtOptions::min_margin);
   t.param("doubt_max_conflict_share", "Doubtful beam conflicts")
       .range(0.0, 1.0)
       .help("A node is doubtful when more than this share of its beams cross submap walls.")
-      .bind(&C::global, &G::doubt, &DoubtOptions::max_conflict_share);
+      .bind(&C::global, &G::doubt, &DoubtOptions::max_conflict_share)
+      .bind(&C::local, &L::doubt, &DoubtOptions::max_conflict_share);
+  t.param("doubtful_hold", "Hold after a doubtful match")
+      .help(
+          "Without odometry: after a doubtful match, predict the next scan at its pose instead "
+          "of repeating its motion (constant velocity spins a wrong turn on).")
+      .bind(&C::local, &L::doubtful_hold);
   t.param("rematch_doubtful", "Re-match doubtful nodes")
       .help(
           "After the loop rounds, match each doubtful node again against its neighbours' scans "

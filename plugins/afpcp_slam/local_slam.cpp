@@ -139,7 +139,7 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
   if (odom_now && next->last_odometry) {
     predicted = compose(last, compose(inverse(*next->last_odometry), *odom_now));
     up.odometry_used = true;
-  } else if (!odom_now && next->frames.size() >= 2) {
+  } else if (!odom_now && next->frames.size() >= 2 && !(o.doubtful_hold && next->last_doubtful)) {
     // No odometry: constant velocity, the last frame-to-frame motion once more (what
     // Cartographer's pose extrapolator does without odometry or IMU).
     const Pose2& before = next->frames[next->frames.size() - 2].local_pose;
@@ -213,6 +213,7 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
     up.pose = up.match.pose;
     up.matched = true;
     next->last_score = up.match.score;
+    next->last_doubtful = is_doubtful(up.quality, o.doubt);
   }
 
   // Motion filter.

@@ -54,6 +54,7 @@ struct LocalSlamState {
   double last_insert_stamp = 0.0;      // [s]
   Pose2 last_insert_pose;              // T_local_base of the last node
   double last_score = 0.0;             // of the last match
+  bool last_doubtful = false;          // the last match was doubtful (options.doubt)
 };
 
 // The step's memory estimate: the active grids plus the scan list (finished submaps are
@@ -98,6 +99,11 @@ struct LocalSlamOptions {
   double motion_filter_angle = 1.0 * kDegree;  // [rad]
   double motion_filter_time = 5.0;             // [s]
   PlantedFailure plant;
+  // Issue 21: without odometry, a doubtful match's motion is not repeated as the next
+  // prediction (constant velocity would spin a wrong turn on: fhw node 58, 68 deg off, then
+  // 120-175 deg per step); the next scan is predicted at the doubtful pose instead.
+  bool doubtful_hold = false;
+  DoubtOptions doubt;  // the same keys as global SLAM's
 };
 
 // What add_scan did.
