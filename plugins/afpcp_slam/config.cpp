@@ -128,7 +128,8 @@ void declare_local_slam(pipeline::ParamTable<Config>& t) {
           "between neighbouring beams 9 m away (0.15 m for 1 deg beams, 0.075 m for 0.5 deg): a "
           "wall seen at a glancing angle is a row of isolated hits, and a narrower field leaves "
           "the gaps scoring nothing.")
-      .bind(&C::local, &L::likelihood_sigma);
+      .bind(&C::local, &L::likelihood_sigma)
+      .bind(&C::global, &G::rematch_sigma);
   t.param("likelihood_unknown", "Likelihood unknown score")
       .range(0.0, 1.0)
       .help(
@@ -280,6 +281,60 @@ void declare_global_slam(pipeline::ParamTable<Config>& t) {
       .bind(&C::map, &MapOptions::miss_probability);
 }
 
+// Issue 21: how sure each match is, the doubtful stretches, re-matching a doubtful node, and
+// the planted failure that tests it.
+void declare_match_quality(pipeline::ParamTable<Config>& t) {
+  t.param("doubt_min_margin", "Doubtful margin")
+      .range(-1.0, 1.0)
+      .help(
+          "A node is doubtful when its match scores less than this above the best pose outside "
+          "0.3 m / 10 deg of it (branch-and-bound matches only).")
+      .bind(&C::global, &G::doubt, &DoubtOptions::min_margin)
+      .bind(&C::local, &L::doubt, &DoubtOptions::min_margin);
+  t.param("doubt_max_conflict_share", "Doubtful beam conflicts")
+      .range(0.0, 1.0)
+      .help("A node is doubtful when more than this share of its beams cross submap walls.")
+      .bind(&C::global, &G::doubt, &DoubtOptions::max_conflict_share)
+      .bind(&C::local, &L::doubt, &DoubtOptions::max_conflict_share);
+  t.param("doubtful_hold", "Hold after a doubtful match")
+      .help(
+          "Without odometry: after a doubtful match, predict the next scan at its pose instead "
+          "of repeating its motion (constant velocity spins a wrong turn on).")
+      .bind(&C::local, &L::doubtful_hold);
+  t.param("rematch_doubtful", "Re-match doubtful nodes")
+      .help(
+          "After the loop rounds, match each doubtful node again against its neighbours' scans "
+          "at their optimised poses (without its own) and keep a confident result.")
+      .bind(&C::global, &G::rematch_doubtful);
+  t.param("rematch_neighbours", "Re-match neighbours")
+      .range(1, 100)
+      .help("Nodes before and after a doubtful node whose scans it is matched against.")
+      .bind(&C::global, &G::rematch_neighbours);
+  t.param("loop_likelihood", "Loop closure on the likelihood field")
+      .help(
+          "Score loop closures on each finished submap's likelihood field (likelihood_sigma) "
+          "instead of its probabilities; loop_min_score is then a mean likelihood. For large "
+          "halls seen by sparse beams, whose young submaps never reach a mean probability of "
+          "0.55.")
+      .bind(&C::global, &G::loop_likelihood);
+  t.param("plant_failure_scan", "Planted failure scan")
+      .range(-1, 1000000)
+      .help(
+          "Test hook: the match of this frame is moved by plant_failure_distance forward and "
+          "plant_failure_angle, and local SLAM goes on from there. -1: none.")
+      .bind(&C::local, &L::plant, &PlantedFailure::scan);
+  t.param("plant_failure_distance", "Planted failure distance")
+      .range(-10.0, 10.0)
+      .unit("m")
+      .help("How far forward the planted failure moves its match.")
+      .bind(&C::local, &L::plant, &PlantedFailure::distance);
+  t.param("plant_failure_angle", "Planted failure angle")
+      .range(-180.0, 180.0)
+      .degrees()
+      .help("How far the planted failure turns its match.")
+      .bind(&C::local, &L::plant, &PlantedFailure::angle);
+}
+
 std::vector<Issue> cross_check(const Config& c) {
   std::vector<Issue> out;
   if (c.roi.min_height >= c.roi.max_height) {
@@ -315,6 +370,7 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table(Variant variant)
   declare_cloud_stages(*t);
   declare_local_slam(*t);
   declare_global_slam(*t);
+  declare_match_quality(*t);
   t->check(cross_check);
   return t;
 }
