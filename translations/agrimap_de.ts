@@ -3671,5 +3671,77 @@
         <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud&apos;s own classes (LAS classification, a recording&apos;s label field). Empty (the default) keeps every point.</source>
         <translation>Klassen, deren Punkte entfernt werden, als kommagetrennte Codes und Bereiche: 7,18 verwirft LAS-Rauschen, 3-5 die Vegetationsklassen. Die eigenen Klassen der Wolke (LAS-Klassifikation, das Label-Feld einer Aufzeichnung). Leer (Standard) behält jeden Punkt.</translation>
     </message>
+    <message>
+        <source>Doubtful margin</source>
+        <translation>Zweifelsgrenze (Abstand)</translation>
+    </message>
+    <message>
+        <source>A node is doubtful when its match scores less than this above the best pose outside 0.3 m / 10 deg of it (branch-and-bound matches only).</source>
+        <translation>Ein Knoten ist zweifelhaft, wenn sein Abgleich weniger als diesen Wert über der besten Pose außerhalb von 0.3 m / 10° liegt (nur Branch-and-Bound-Abgleiche).</translation>
+    </message>
+    <message>
+        <source>Doubtful beam conflicts</source>
+        <translation>Zweifelhafte Strahlkonflikte</translation>
+    </message>
+    <message>
+        <source>A node is doubtful when more than this share of its beams cross submap walls.</source>
+        <translation>Ein Knoten ist zweifelhaft, wenn mehr als dieser Anteil seiner Strahlen Wände der Submap durchquert.</translation>
+    </message>
+    <message>
+        <source>Hold after a doubtful match</source>
+        <translation>Nach zweifelhaftem Abgleich halten</translation>
+    </message>
+    <message>
+        <source>Without odometry: after a doubtful match, predict the next scan at its pose instead of repeating its motion (constant velocity spins a wrong turn on).</source>
+        <translation>Ohne Odometrie: nach einem zweifelhaften Abgleich den nächsten Scan an dessen Pose vorhersagen, statt seine Bewegung zu wiederholen (konstante Geschwindigkeit setzt eine falsche Drehung fort).</translation>
+    </message>
+    <message>
+        <source>Re-match doubtful nodes</source>
+        <translation>Zweifelhafte Knoten neu abgleichen</translation>
+    </message>
+    <message>
+        <source>After the loop rounds, match each doubtful node again against its neighbours&apos; scans at their optimised poses (without its own) and keep a confident result.</source>
+        <translation>Nach den Schleifenrunden jeden zweifelhaften Knoten erneut gegen die Scans seiner Nachbarn an deren optimierten Posen abgleichen (ohne seinen eigenen) und ein sicheres Ergebnis übernehmen.</translation>
+    </message>
+    <message>
+        <source>Re-match neighbours</source>
+        <translation>Nachbarn für Neuabgleich</translation>
+    </message>
+    <message>
+        <source>Nodes before and after a doubtful node whose scans it is matched against.</source>
+        <translation>Knoten vor und nach einem zweifelhaften Knoten, gegen deren Scans er abgeglichen wird.</translation>
+    </message>
+    <message>
+        <source>Loop closure on the likelihood field</source>
+        <translation>Schleifenschluss auf dem Likelihood-Feld</translation>
+    </message>
+    <message>
+        <source>Score loop closures on each finished submap&apos;s likelihood field (likelihood_sigma) instead of its probabilities; loop_min_score is then a mean likelihood. For large halls seen by sparse beams, whose young submaps never reach a mean probability of 0.55.</source>
+        <translation>Schleifenschlüsse auf dem Likelihood-Feld jeder fertigen Submap (likelihood_sigma) statt auf ihren Wahrscheinlichkeiten bewerten; loop_min_score ist dann eine mittlere Likelihood. Für große Hallen mit spärlichen Strahlen, deren junge Submaps nie eine mittlere Wahrscheinlichkeit von 0.55 erreichen.</translation>
+    </message>
+    <message>
+        <source>Planted failure scan</source>
+        <translation>Gepflanzter Fehler: Scan</translation>
+    </message>
+    <message>
+        <source>Test hook: the match of this frame is moved by plant_failure_distance forward and plant_failure_angle, and local SLAM goes on from there. -1: none.</source>
+        <translation>Testhaken: der Abgleich dieses Frames wird um plant_failure_distance nach vorn und um plant_failure_angle verschoben, und das lokale SLAM macht von dort weiter. -1: keiner.</translation>
+    </message>
+    <message>
+        <source>Planted failure distance</source>
+        <translation>Gepflanzter Fehler: Abstand</translation>
+    </message>
+    <message>
+        <source>How far forward the planted failure moves its match.</source>
+        <translation>Wie weit der gepflanzte Fehler seinen Abgleich nach vorn verschiebt.</translation>
+    </message>
+    <message>
+        <source>Planted failure angle</source>
+        <translation>Gepflanzter Fehler: Winkel</translation>
+    </message>
+    <message>
+        <source>How far the planted failure turns its match.</source>
+        <translation>Wie weit der gepflanzte Fehler seinen Abgleich dreht.</translation>
+    </message>
 </context>
 </TS>

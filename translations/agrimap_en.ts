@@ -3671,5 +3671,77 @@
         <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud&apos;s own classes (LAS classification, a recording&apos;s label field). Empty (the default) keeps every point.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Doubtful margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A node is doubtful when its match scores less than this above the best pose outside 0.3 m / 10 deg of it (branch-and-bound matches only).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Doubtful beam conflicts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A node is doubtful when more than this share of its beams cross submap walls.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold after a doubtful match</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Without odometry: after a doubtful match, predict the next scan at its pose instead of repeating its motion (constant velocity spins a wrong turn on).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-match doubtful nodes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After the loop rounds, match each doubtful node again against its neighbours&apos; scans at their optimised poses (without its own) and keep a confident result.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-match neighbours</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nodes before and after a doubtful node whose scans it is matched against.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop closure on the likelihood field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score loop closures on each finished submap&apos;s likelihood field (likelihood_sigma) instead of its probabilities; loop_min_score is then a mean likelihood. For large halls seen by sparse beams, whose young submaps never reach a mean probability of 0.55.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planted failure scan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Test hook: the match of this frame is moved by plant_failure_distance forward and plant_failure_angle, and local SLAM goes on from there. -1: none.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planted failure distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How far forward the planted failure moves its match.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planted failure angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How far the planted failure turns its match.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

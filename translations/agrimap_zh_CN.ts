@@ -3670,5 +3670,77 @@
         <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud&apos;s own classes (LAS classification, a recording&apos;s label field). Empty (the default) keeps every point.</source>
         <translation>要删除其点的类别，以逗号分隔的代码和范围表示：7,18 删除 LAS 噪声，3-5 删除植被类别。使用点云自身的类别（LAS 分类、记录的 label 字段）。为空（默认）时保留所有点。</translation>
     </message>
+    <message>
+        <source>Doubtful margin</source>
+        <translation>可疑裕度</translation>
+    </message>
+    <message>
+        <source>A node is doubtful when its match scores less than this above the best pose outside 0.3 m / 10 deg of it (branch-and-bound matches only).</source>
+        <translation>若节点匹配得分比其 0.3 m / 10° 之外的最佳位姿高出不到此值，则该节点可疑（仅限分支定界匹配）。</translation>
+    </message>
+    <message>
+        <source>Doubtful beam conflicts</source>
+        <translation>可疑光束冲突</translation>
+    </message>
+    <message>
+        <source>A node is doubtful when more than this share of its beams cross submap walls.</source>
+        <translation>若节点穿过子图墙体的光束比例超过此值，则该节点可疑。</translation>
+    </message>
+    <message>
+        <source>Hold after a doubtful match</source>
+        <translation>可疑匹配后保持</translation>
+    </message>
+    <message>
+        <source>Without odometry: after a doubtful match, predict the next scan at its pose instead of repeating its motion (constant velocity spins a wrong turn on).</source>
+        <translation>无里程计时：可疑匹配之后，在其位姿处预测下一帧扫描，而不是重复其运动（匀速模型会延续错误的转向）。</translation>
+    </message>
+    <message>
+        <source>Re-match doubtful nodes</source>
+        <translation>重新匹配可疑节点</translation>
+    </message>
+    <message>
+        <source>After the loop rounds, match each doubtful node again against its neighbours&apos; scans at their optimised poses (without its own) and keep a confident result.</source>
+        <translation>闭环轮次之后，将每个可疑节点在其邻居优化后的位姿处与邻居扫描（不含自身）重新匹配，并保留可信的结果。</translation>
+    </message>
+    <message>
+        <source>Re-match neighbours</source>
+        <translation>重新匹配的邻居数</translation>
+    </message>
+    <message>
+        <source>Nodes before and after a doubtful node whose scans it is matched against.</source>
+        <translation>可疑节点前后用于匹配其扫描的节点数。</translation>
+    </message>
+    <message>
+        <source>Loop closure on the likelihood field</source>
+        <translation>基于似然场的闭环</translation>
+    </message>
+    <message>
+        <source>Score loop closures on each finished submap&apos;s likelihood field (likelihood_sigma) instead of its probabilities; loop_min_score is then a mean likelihood. For large halls seen by sparse beams, whose young submaps never reach a mean probability of 0.55.</source>
+        <translation>在每个已完成子图的似然场（likelihood_sigma）上而非其概率上为闭环打分；此时 loop_min_score 为平均似然。适用于光束稀疏的大厅，其新子图的平均概率达不到 0.55。</translation>
+    </message>
+    <message>
+        <source>Planted failure scan</source>
+        <translation>植入故障的扫描</translation>
+    </message>
+    <message>
+        <source>Test hook: the match of this frame is moved by plant_failure_distance forward and plant_failure_angle, and local SLAM goes on from there. -1: none.</source>
+        <translation>测试钩子：此帧的匹配向前移动 plant_failure_distance 并旋转 plant_failure_angle，局部 SLAM 从此处继续。-1：无。</translation>
+    </message>
+    <message>
+        <source>Planted failure distance</source>
+        <translation>植入故障的距离</translation>
+    </message>
+    <message>
+        <source>How far forward the planted failure moves its match.</source>
+        <translation>植入故障将其匹配向前移动的距离。</translation>
+    </message>
+    <message>
+        <source>Planted failure angle</source>
+        <translation>植入故障的角度</translation>
+    </message>
+    <message>
+        <source>How far the planted failure turns its match.</source>
+        <translation>植入故障将其匹配旋转的角度。</translation>
+    </message>
 </context>
 </TS>
