@@ -44,8 +44,10 @@ struct Outcome {
 Outcome run(const std::shared_ptr<const pipeline::PipelineDef>& def,
             std::vector<MemoryFrameSource::Frame> frames) {
   pipeline::Session s(def, std::make_shared<MemoryFrameSource>(std::move(frames)));
-  // With the LiDAR at base_link the trajectory is the LiDAR's.
-  EXPECT_TRUE(s.set_params({{"sensor_height", 0.0}, {"sensor_tilt", 0.0}}).empty());
+  // With the LiDAR at base_link the trajectory is the LiDAR's; the room's floor is a surface
+  // to match, not ground rings that move with the sensor.
+  EXPECT_TRUE(s.set_params({{"sensor_height", 0.0}, {"sensor_tilt", 0.0}, {"remove_ground", false}})
+                  .empty());
   const auto out = s.run();
   EXPECT_EQ(out.state, pipeline::RunState::kDone) << out.error;
   Outcome r;

@@ -28,12 +28,16 @@ void declare_shared(pipeline::ParamTable<Config>& t) {
       .range(-10.0, 10.0)
       .unit("m")
       .help("LiDAR origin above base_link (agrisim maize: 1.2); turns LiDAR poses into base poses.")
+      .bind(&C::filter, &FilterOptions::sensor, &SensorOptions::height)
+      .bind(&C::features, &FeatureOptions::sensor, &SensorOptions::height)
       .bind(&C::trajectory, &TrajectoryOptions::sensor, &SensorOptions::height)
       .bind(&C::map, &MapOptions::sensor, &SensorOptions::height);
   t.param("sensor_tilt", "LiDAR tilt")
       .range(-90.0, 90.0)
       .degrees()
       .help("Mounting pitch of the LiDAR, down < 0 (agrisim maize: -10).")
+      .bind(&C::filter, &FilterOptions::sensor, &SensorOptions::tilt)
+      .bind(&C::features, &FeatureOptions::sensor, &SensorOptions::tilt)
       .bind(&C::trajectory, &TrajectoryOptions::sensor, &SensorOptions::tilt)
       .bind(&C::map, &MapOptions::sensor, &SensorOptions::tilt);
   t.param("map_voxel_size", "Map voxel size")
@@ -49,6 +53,20 @@ void declare_gicp(pipeline::ParamTable<Config>& t) {
       .unit("m")
       .help("Sweeps are merged per voxel (centroid) before GICP; 0 keeps every point.")
       .bind(&C::filter, &FilterOptions::voxel_size);
+  t.param("remove_ground", "Remove ground")
+      .help(
+          "Drop points lower than ground_height above base_link before registration. The ground "
+          "rings "
+          "of a tilted LiDAR lie at the same place in every sweep and pull GICP towards zero "
+          "motion (agrisim maize: 72 % of the true motion with them, 96 % without).")
+      .bind(&C::filter, &FilterOptions::remove_ground)
+      .bind(&C::features, &FeatureOptions::remove_ground);
+  t.param("ground_height", "Ground height")
+      .range(-10.0, 10.0)
+      .unit("m")
+      .help("With remove_ground: points below this height above base_link (flat ground) go.")
+      .bind(&C::filter, &FilterOptions::ground_height)
+      .bind(&C::features, &FeatureOptions::ground_height);
   t.param("solver", "GICP solver")
       .choices({"pcl", "own"})  // GicpSolver's order
       .help(

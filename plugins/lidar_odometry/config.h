@@ -14,9 +14,12 @@ namespace agrimap::lidar_odometry {
 
 // The GICP pipeline's sweep filter.
 struct FilterOptions {
-  double range_min = 0.4;    // [m] the RS-LiDAR-32's minimum range
-  double range_max = 100.0;  // [m]
-  double voxel_size = 0.1;   // [m] centroid per voxel before matching; 0 keeps every point
+  double range_min = 0.4;       // [m] the RS-LiDAR-32's minimum range
+  double range_max = 100.0;     // [m]
+  double voxel_size = 0.1;      // [m] centroid per voxel before matching; 0 keeps every point
+  bool remove_ground = true;    // drop points below ground_height above base_link
+  double ground_height = 0.15;  // [m] above base_link, through the mounting `sensor`
+  SensorOptions sensor;         // the LiDAR mounting, shared with the batch steps
 };
 
 struct Config {

@@ -17,11 +17,13 @@ struct Ring {
 // Finite points within the range band, per ring, sorted by azimuth.
 std::map<int, Ring> rings_of(const Cloud& cloud, const FeatureOptions& o, std::size_t* used) {
   std::map<int, std::vector<std::pair<float, Eigen::Vector3f>>> by_ring;
+  const Eigen::Isometry3d T_base_lidar = base_to_sensor(o.sensor);
   for (const auto& q : cloud) {
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
     const Eigen::Vector3f v(q.x, q.y, q.z);
     const double r = v.norm();
     if (r < o.range_min || r > o.range_max) continue;
+    if (o.remove_ground && (T_base_lidar * v.cast<double>()).z() < o.ground_height) continue;
     by_ring[q.ring].emplace_back(std::atan2(q.y, q.x), v);
     ++*used;
   }

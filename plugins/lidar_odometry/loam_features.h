@@ -22,6 +22,9 @@ struct FeatureOptions {
   double edge_threshold = 0.1;     // [m^2] curvature above: an edge candidate (A-LOAM: 0.1)
   double plane_threshold = 0.1;    // [m^2] curvature below: a planar candidate
   double less_flat_voxel = 0.2;    // [m] voxel of the less-flat cloud (A-LOAM: 0.2)
+  bool remove_ground = true;       // drop points below ground_height (LeGO-LOAM-like)
+  double ground_height = 0.15;     // [m] above base_link, through the mounting `sensor`
+  SensorOptions sensor;            // the LiDAR mounting
 };
 
 // The sweep's features, LiDAR frame.

@@ -26,9 +26,16 @@ double plane_distance(const Eigen::Vector3d& p) {
       {10.0 - std::abs(p.x()), 6.0 - std::abs(p.y()), std::abs(p.z()), std::abs(3.0 - p.z())});
 }
 
+// The synthetic room's floor is a surface to match, not ground rings moving with the sensor.
+FeatureOptions room_options() {
+  FeatureOptions o;
+  o.remove_ground = false;
+  return o;
+}
+
 TEST(LoamFeatures, EdgesLieOnPolesOrCornersAndPlanesOnSurfaces) {
   const Eigen::Isometry3d T = testing::pose_at(0.0);
-  const LoamFeatures f = extract_features(testing::sweep(T, 0.0), FeatureOptions{});
+  const LoamFeatures f = extract_features(testing::sweep(T, 0.0), room_options());
   ASSERT_TRUE(f.usable()) << f.warning;
   EXPECT_EQ(f.warning, "");
   EXPECT_GT(f.sharp->size(), 40u);
@@ -62,7 +69,7 @@ TEST(LoamFeatures, EdgesLieOnPolesOrCornersAndPlanesOnSurfaces) {
 TEST(LoamFeatures, ACloudWithoutRingsGetsAWarningAndNoFeatures) {
   PointCloudFrame f = testing::sweep(testing::pose_at(0.0), 0.0);
   f.fields = {"x", "y", "z", "intensity"};
-  const LoamFeatures out = extract_features(f, FeatureOptions{});
+  const LoamFeatures out = extract_features(f, room_options());
   EXPECT_FALSE(out.usable());
   EXPECT_EQ(out.warning,
             "the cloud has no 'ring' field: LOAM needs the scan lines for its curvature; no "
@@ -72,8 +79,8 @@ TEST(LoamFeatures, ACloudWithoutRingsGetsAWarningAndNoFeatures) {
 TEST(LoamRegistration, RecoversAKnown6DofMotionScanToScan) {
   const Eigen::Isometry3d A = testing::pose_at(0.0), B = testing::pose_at(0.3);
   const Eigen::Isometry3d truth = A.inverse() * B;
-  const LoamFeatures fa = extract_features(testing::sweep(A, 0.0), FeatureOptions{});
-  const LoamFeatures fb = extract_features(testing::sweep(B, 0.3), FeatureOptions{});
+  const LoamFeatures fa = extract_features(testing::sweep(A, 0.0), room_options());
+  const LoamFeatures fb = extract_features(testing::sweep(B, 0.3), room_options());
   ScanToScanStatePtr s0, s1;
   ScanToScanOptions o;
   o.registration.rounds = 4;

@@ -12,7 +12,7 @@
 
 #include "eval/trajectory.h"
 #include "io/dataset.h"
-#include "maize_pipeline.h"
+#include "maize_scene.h"
 #include "model/cloud.h"
 #include "pipeline/exportable.h"
 #include "pipeline/session.h"
@@ -35,21 +35,7 @@ std::string days() {
 }
 
 fs::path simulate() {
-  static const fs::path dir = [] {
-    const fs::path d =
-        fs::temp_directory_path() /
-        ("lio_e2e_" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-    fs::create_directories(d);
-    Session s(agrisim::make_maize_pipeline(),
-              std::make_shared<pipeline::MemoryFrameSource>(
-                  std::vector<pipeline::MemoryFrameSource::Frame>{{0.0, {}}}));
-    EXPECT_TRUE(s.set_params({{"duration", duration()}, {"growth_days", days()}}).empty());
-    EXPECT_EQ(s.run().state, RunState::kDone);
-    const auto* rec = s.products().at("recording").get<pipeline::ExportablePtr>();
-    EXPECT_TRUE((*rec)->write(d.string(), s.context()).ok());
-    return d;
-  }();
-  return dir;
+  return simulate_maize("e2e", {{"duration", duration()}, {"growth_days", days()}});
 }
 
 struct Result {
@@ -125,17 +111,17 @@ TEST(MaizeEndToEnd, GicpAndLoamFollowTheRowAt48Days) {
   report("loam", loam, el, length);
   std::cout << "time per frame own/pcl: " << own.seconds / pcl.seconds << "\n";
   if (duration() == 20.0 && days() == "48") {
-    // Measured (2026-12-17): own 1.44 m APE rmse, end point 2.34 m (23.4 %); pcl 1.54 m, 2.47 m
-    // (24.7 %); loam 3.01 m, 4.95 m (49.5 %). Both GICPs and LOAM come up short along the row
-    // (about 0.38 instead of 0.5 m/s, see the README); a pipeline that did not move would be
-    // 10 m (100 %) off.
+    // Measured (2026-12-18, remove_ground on): own 0.69 m APE rmse, end point 1.31 m (13.1 %);
+    // pcl 0.69 m, 1.32 m (13.2 %); loam 0.15 m, 0.23 m (2.25 %). Without the ground cut (the
+    // ground rings pull the registration towards zero motion, docs/benchmarks/maize.md):
+    // 23.4 / 24.7 / 49.5 %. A pipeline that did not move would be 10 m (100 %) off.
     EXPECT_GT(length, 9.0);
-    EXPECT_LT(eo.ape_rmse, 2.0);
-    EXPECT_LT(ep.ape_rmse, 2.0);
-    EXPECT_LT(el.ape_rmse, 4.0);
-    EXPECT_LT(eo.relative, 0.35);
-    EXPECT_LT(ep.relative, 0.35);
-    EXPECT_LT(el.relative, 0.65);
+    EXPECT_LT(eo.ape_rmse, 1.0);
+    EXPECT_LT(ep.ape_rmse, 1.0);
+    EXPECT_LT(el.ape_rmse, 0.3);
+    EXPECT_LT(eo.relative, 0.18);
+    EXPECT_LT(ep.relative, 0.18);
+    EXPECT_LT(el.relative, 0.04);
     EXPECT_LT(std::abs(eo.end_point - ep.end_point), 0.5);  // the two solvers agree
     EXPECT_EQ(own.warnings, 0u);
     EXPECT_GT(own.map_points, 1000u);

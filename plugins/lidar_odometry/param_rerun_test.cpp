@@ -31,7 +31,11 @@ TEST(DerivedAffects, SharedParametersAffectTheStepsOfTheirPipeline) {
   using Ids = std::vector<std::string>;
   EXPECT_EQ(make_gicp_pipeline()->find_param("range_min")->affects, (Ids{"downsample"}));
   EXPECT_EQ(make_loam_pipeline()->find_param("range_min")->affects, (Ids{"features"}));
-  EXPECT_EQ(make_gicp_pipeline()->find_param("sensor_tilt")->affects, (Ids{"trajectory", "map"}));
+  // The ground cut of both pipelines' first step reads the mounting.
+  EXPECT_EQ(make_gicp_pipeline()->find_param("sensor_tilt")->affects,
+            (Ids{"downsample", "trajectory", "map"}));
+  EXPECT_EQ(make_loam_pipeline()->find_param("sensor_tilt")->affects,
+            (Ids{"features", "trajectory", "map"}));
   EXPECT_EQ(make_loam_pipeline()->find_param("huber_scale")->affects,
             (Ids{"scan_to_scan", "mapping"}));
   EXPECT_EQ(make_gicp_pipeline()->find_param("huber_scale"), nullptr);

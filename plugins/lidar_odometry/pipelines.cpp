@@ -24,6 +24,7 @@ XyzCloudPtr feature_cloud(const LoamFeatures& f) {
 Status run_downsample(const FilterOptions& o, StepIO& io, Context& ctx) {
   const auto& in = io.require<PointCloudFrame>("cloud");
   XyzCloud kept = in.cloud ? finite_in_range(*in.cloud, o.range_min, o.range_max) : XyzCloud{};
+  if (o.remove_ground) kept = above_ground(kept, o.sensor, o.ground_height);
   if (in.cloud && kept.size() < in.cloud->size()) {
     ctx.metric("points_removed", static_cast<double>(in.cloud->size() - kept.size()));
   }

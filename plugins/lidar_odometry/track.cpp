@@ -113,4 +113,14 @@ XyzCloud finite_in_range(const Cloud& in, double range_min, double range_max) {
   return out;
 }
 
+XyzCloud above_ground(const XyzCloud& in, const SensorOptions& sensor, double height) {
+  const Eigen::Isometry3d T_base_lidar = base_to_sensor(sensor);
+  XyzCloud out;
+  out.reserve(in.size());
+  for (const auto& p : in) {
+    if ((T_base_lidar * p.getVector3fMap().cast<double>()).z() >= height) out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace agrimap::lidar_odometry

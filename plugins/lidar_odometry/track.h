@@ -63,4 +63,9 @@ XyzCloud voxel_downsample(const XyzCloud& in, double leaf);
 // Finite points of `in` whose distance from the sensor lies in [range_min, range_max] [m].
 XyzCloud finite_in_range(const Cloud& in, double range_min, double range_max);
 
+// The points of `in` (LiDAR frame) at least `height` [m] above base_link through the mounting
+// `sensor`: a flat-ground cut that removes the ground rings, which a tilted LiDAR draws at the
+// same place in every sweep (they pull GICP towards zero motion, see the README).
+XyzCloud above_ground(const XyzCloud& in, const SensorOptions& sensor, double height);
+
 }  // namespace agrimap::lidar_odometry
