@@ -3743,5 +3743,21 @@
         <source>How far the planted failure turns its match.</source>
         <translation>Wie weit der gepflanzte Fehler seinen Abgleich dreht.</translation>
     </message>
+    <message>
+        <source>Remove ground</source>
+        <translation>Boden entfernen</translation>
+    </message>
+    <message>
+        <source>Drop points lower than ground_height above base_link before registration. The ground rings of a tilted LiDAR lie at the same place in every sweep and pull GICP towards zero motion (agrisim maize: 72 % of the true motion with them, 96 % without).</source>
+        <translation>Punkte unterhalb von ground_height über base_link vor der Registrierung verwerfen. Die Bodenringe eines geneigten LiDAR liegen in jedem Sweep an derselben Stelle und ziehen GICP zur Bewegung null (agrisim-Mais: mit ihnen 72 % der wahren Bewegung, ohne 96 %).</translation>
+    </message>
+    <message>
+        <source>Ground height</source>
+        <translation>Bodenhöhe</translation>
+    </message>
+    <message>
+        <source>With remove_ground: points below this height above base_link (flat ground) go.</source>
+        <translation>Mit remove_ground: Punkte unterhalb dieser Höhe über base_link (ebener Boden) werden verworfen.</translation>
+    </message>
 </context>
 </TS>

@@ -3743,5 +3743,21 @@
         <source>How far the planted failure turns its match.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Remove ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drop points lower than ground_height above base_link before registration. The ground rings of a tilted LiDAR lie at the same place in every sweep and pull GICP towards zero motion (agrisim maize: 72 % of the true motion with them, 96 % without).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With remove_ground: points below this height above base_link (flat ground) go.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

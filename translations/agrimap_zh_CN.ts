@@ -3742,5 +3742,21 @@
         <source>How far the planted failure turns its match.</source>
         <translation>植入故障将其匹配旋转的角度。</translation>
     </message>
+    <message>
+        <source>Remove ground</source>
+        <translation>去除地面</translation>
+    </message>
+    <message>
+        <source>Drop points lower than ground_height above base_link before registration. The ground rings of a tilted LiDAR lie at the same place in every sweep and pull GICP towards zero motion (agrisim maize: 72 % of the true motion with them, 96 % without).</source>
+        <translation>配准前删除低于 base_link 之上 ground_height 的点。倾斜激光雷达的地面环在每一帧中位于同一位置，会把 GICP 拉向零运动（agrisim 玉米场景：保留地面时为真实运动的 72%，去除后为 96%）。</translation>
+    </message>
+    <message>
+        <source>Ground height</source>
+        <translation>地面高度</translation>
+    </message>
+    <message>
+        <source>With remove_ground: points below this height above base_link (flat ground) go.</source>
+        <translation>启用 remove_ground 时：删除低于 base_link 之上此高度的点（平坦地面）。</translation>
+    </message>
 </context>
 </TS>
