@@ -56,7 +56,9 @@ LayersDock::LayersDock(render::VtkView& view, QWidget* parent)
   auto* form = new QFormLayout;
   colour_label_ = new QLabel(tr("Colour by"));
   colour_label_->setObjectName("colour_label");
-  form->addRow(colour_label_, colour_);
+  // "Colour map_cloud by" on a line of its own: beside the list it was cut to "Colour map_clo".
+  form->addRow(colour_label_);
+  form->addRow(colour_);
   classes_ = new QToolButton;
   classes_->setObjectName("class_filter");
   classes_->setPopupMode(QToolButton::InstantPopup);
