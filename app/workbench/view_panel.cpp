@@ -95,8 +95,7 @@ QString ViewPanel::describe(const render::VtkView::PointPick& pick) {
     for (const io::PointField& field : io::point_fields(*f)) {
       if (field.source != io::PointField::Source::kRecord) continue;  // shown above
       const double v = io::point_field_value(*f, field, pick.index);
-      const bool flag = field.name == "synthetic" || field.name == "key_point" ||
-                        field.name == "withheld" || field.name == "overlap";
+      const bool flag = field.record.flag();
       if (flag && v == 0.0) continue;
       parts << QString::fromStdString(field.name) + " " +
                    (flag ? QString() : QString::number(v, 'g', field.name == "gps_time" ? 15 : 6));

@@ -17,6 +17,7 @@
 #include "workbench/layers_dock.h"
 #include "workbench/main_window.h"
 #include "workbench/session_worker.h"
+#include "workbench/view_panel.h"
 
 namespace agrimap::gui_test {
 
@@ -93,6 +94,10 @@ class AttributesTest : public QObject {
     QVERIFY(wait_full_frame(view));
     const auto pick = centre_pick(view);
     QVERIFY2(pick && pick->frame, "a point near the centre of the tile");
+    const QString info = workbench::ViewPanel::describe(*pick);
+    for (const char* field : {"return_number ", "gps_time ", "point_source_id ", "scan_angle "}) {
+      QVERIFY2(info.contains(field), qPrintable(info));
+    }
     // A replaced layer (a new frame of the stream) keeps the field the user chose.
     view.set_cloud_layer("input", pick->frame, render::ColorMode::kField);
     QCOMPARE(view.layer_color_field("input"), std::string("return_number"));

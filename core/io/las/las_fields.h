@@ -35,6 +35,8 @@ struct LasRecordField {
   bool categorical = false;  // ids, counts and flags: one colour per value, not a ramp
   Kind kind = Kind::kExtra;
   LasExtraField extra;  // for kExtra
+  // A one-bit flag (synthetic, key-point, withheld, overlap).
+  bool flag() const { return kind >= Kind::kSynthetic && kind <= Kind::kOverlap; }
 };
 
 // The fields the records' point format has, in R15 order, then their extra bytes (opaque

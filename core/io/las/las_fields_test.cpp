@@ -63,6 +63,11 @@ TEST(LasFields, ExtendedFormat8WithExtraBytes) {
   EXPECT_NEAR(gps->values[2], 0.246913578, 1e-6);
   EXPECT_EQ(gps->field.unit, "s");
   EXPECT_FALSE(point_field_values(f, "tree_height"));
+  for (const auto& p : point_fields(f)) {
+    const bool flag = p.name == "synthetic" || p.name == "key_point" || p.name == "withheld" ||
+                      p.name == "overlap";
+    EXPECT_EQ(p.record.flag(), flag) << p.name;
+  }
 }
 
 TEST(LasFields, LegacyFormat1BitsAndOffsets) {
