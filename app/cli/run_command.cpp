@@ -9,6 +9,7 @@
 #include "cancel.h"
 #include "commands.h"
 #include "edit/apply_edits.h"
+#include "edit/constraint_edit.h"
 #include "io/atomic_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/registry.h"
@@ -156,6 +157,8 @@ int run_command(const RunOptions& opt) {
   if (auto issues = session.set_params(*values); !issues.empty()) {
     return print_error("parameter '" + issues[0].key + "': " + issues[0].message), 2;
   }
+  // Pose-graph corrections are an input of the pipeline's step, not a change of its products.
+  session.set_input(kPoseGraphEditsInput, edit::pose_graph_edits_product(spec->edits));
   attach_progress(session.context(), opt.quiet);
   cancel_on_signals(session.context());
   const auto t0 = std::chrono::steady_clock::now();

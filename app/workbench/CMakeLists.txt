@@ -16,6 +16,8 @@ add_library(agrimap_workbench STATIC
   main_window_edit.cpp
   map_editor.cpp
   map_editor_lanes.cpp
+  map_editor_loops.cpp
+  loop_tool.cpp
   param_editors.cpp
   param_panel.cpp
   pipeline_dock.cpp

@@ -14,6 +14,12 @@ QString label(const edit::Edit& e) {
   if (std::string(kind) == "line") {
     return QCoreApplication::translate("EditCommand", "Line on %1").arg(product);
   }
+  if (const auto* c = std::get_if<PoseConstraintEdit>(&e.op)) {
+    return c->kind == PoseConstraintEdit::Kind::kAdd
+               ? QCoreApplication::translate("EditCommand", "Loop closure added on %1").arg(product)
+               : QCoreApplication::translate("EditCommand", "Loop closure rejected on %1")
+                     .arg(product);
+  }
   if (std::holds_alternative<edit::LaneEdit>(e.op)) {
     return QCoreApplication::translate("EditCommand", "Lane edit %1 on %2")
         .arg(QString::fromLatin1(kind), product);

@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 
+#include "edit/constraint_edit.h"
 #include "model/cloud.h"
 #include "render/map_view.h"
 #include "render/vtk_view.h"
@@ -85,6 +86,13 @@ MainWindow::MainWindow(const pipeline::PluginRegistry& registry, QWidget* parent
     status_->show_snapshot(s, dataset_dock_->timeline()->start());
   });
   connect(map_editor_, &MapEditor::log, log_dock_, &LogDock::append);
+  // Pose-graph corrections are an input of the pipeline's step: the session re-runs the
+  // global steps when they change (an unchanged set is a no-op).
+  const auto feed_edits = [this] {
+    worker_->set_input(kPoseGraphEditsInput, edit::pose_graph_edits_product(map_editor_->edits()));
+  };
+  connect(map_editor_, &MapEditor::edits_changed, this, feed_edits);
+  connect(worker_.get(), &SessionWorker::opened, this, feed_edits);
   streams_ = new StreamLayers(*view_, this);
   connect(dataset_dock_, &DatasetDock::stream_toggled, this, [this](const QString& name, bool on) {
     const QString problem = streams_->set_shown(name.toStdString(), on);

@@ -32,12 +32,16 @@ MapEditor::MapEditor(QWidget* parent) : QWidget(parent), undo_(new QUndoStack(th
   lane_tool_ = std::make_unique<LaneTool>(
       lane_settings_, lane_scene_, sink,
       [this](const Eigen::Vector2d& p, double radius) { return snap(p, radius); });
+  loop_tool_ = std::make_unique<LoopTool>(sink, [this](const QString& s) {
+    if (loop_status_) loop_status_->setText(s);
+  });
   view_ = new render::MapView;
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   build_tool_bar();
   build_lane_bar();
+  build_loop_bar();
   layout->addWidget(view_, 1);
   view_->set_overlay(
       [this](QPainter& p, const render::MapView& v) { draw_lane_graph(p, v, lane_scene_); });
@@ -146,10 +150,21 @@ void MapEditor::set_tool(Tool tool) {
       lane_tool_->reset();
       view_->set_tool(lane_tool_.get());
       break;
+    case Tool::kLoops:
+      loop_tool_->reset();
+      view_->set_tool(loop_tool_.get());
+      break;
   }
+  view_->update();
 }
 
 void MapEditor::on_edit_drawn(edit::EditOp op) {
+  if (std::holds_alternative<PoseConstraintEdit>(op)) {
+    if (Status s = add_edit({loop_product_, std::move(op)}); !s.ok()) {
+      emit log(static_cast<int>(pipeline::LogLevel::kWarning), "map", q(s.error()));
+    }
+    return;
+  }
   const bool lane = std::holds_alternative<edit::LaneEdit>(op);
   if (lane && lane_product_.empty()) {
     emit log(static_cast<int>(pipeline::LogLevel::kWarning), "map",
@@ -205,7 +220,8 @@ void MapEditor::show_products(const pipeline::ProductMap& products,
                               const std::vector<std::string>& shown, bool finished) {
   std::map<std::string, std::uint64_t> keys;
   for (const auto& [name, p] : products) {
-    if (p.get<OccupancyGrid>() || p.get<Trajectory>() || p.get<LaneGraph>()) {
+    if (p.get<OccupancyGrid>() || p.get<Trajectory>() || p.get<LaneGraph>() ||
+        p.get<PoseGraph2D>()) {
       keys[name] = p.key();
     }
   }
@@ -217,6 +233,7 @@ void MapEditor::show_products(const pipeline::ProductMap& products,
     reported_ = false;
     choose_product(shown);
     choose_lane_product();
+    choose_loop_product();
     refresh();
   }
   if (finished && !reported_) {

@@ -19,10 +19,12 @@
 #include "pipeline/product.h"
 #include "workbench/gap_tools.h"
 #include "workbench/lane_tool.h"
+#include "workbench/loop_tool.h"
 
 class QActionGroup;
 class QComboBox;
 class QDoubleSpinBox;
+class QLabel;
 class QUndoStack;
 
 namespace agrimap::render {
@@ -35,7 +37,7 @@ class MapEditor : public QWidget {
   Q_OBJECT
 
  public:
-  enum class Tool { kPan, kBrush, kLine, kRowGaps, kLanes };
+  enum class Tool { kPan, kBrush, kLine, kRowGaps, kLanes, kLoops };
 
   explicit MapEditor(QWidget* parent = nullptr);
   ~MapEditor() override;
@@ -64,6 +66,8 @@ class MapEditor : public QWidget {
   const LaneScene& lane_scene() const { return lane_scene_; }  // what the map draws
   std::string lane_product() const { return lane_product_; }   // the lane graph edited
   void set_lane_mode(LaneMode mode);
+  LoopTool* loop_tool() const { return loop_tool_.get(); }
+  std::string loop_product() const { return loop_product_; }  // the pose graph corrected
 
  signals:
   void edits_changed();
@@ -78,6 +82,8 @@ class MapEditor : public QWidget {
   void refresh_lanes();  // lane_scene_ from the stack
   void choose_lane_product();
   std::optional<Eigen::Vector2d> snap(const Eigen::Vector2d& p, double radius) const;
+  void build_loop_bar();
+  void choose_loop_product();  // the PoseGraph2D product of the latest run
 
   edit::EditStack stack_;
   QUndoStack* undo_;
@@ -90,6 +96,9 @@ class MapEditor : public QWidget {
   std::unique_ptr<LaneTool> lane_tool_;
   std::string lane_product_;  // LaneGraph product being edited ("" none)
   QComboBox* lane_mode_box_ = nullptr;
+  std::unique_ptr<LoopTool> loop_tool_;
+  std::string loop_product_;  // PoseGraph2D product corrected ("" none)
+  QLabel* loop_status_ = nullptr;
   render::MapView* view_;
   QComboBox* product_box_;
   QComboBox* value_box_;

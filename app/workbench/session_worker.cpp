@@ -120,6 +120,18 @@ void SessionWorker::apply_params(const std::string& key, const pipeline::ParamVa
   });
 }
 
+void SessionWorker::set_input(const std::string& name, const pipeline::Product& product) {
+  queue([this, name, product] {
+    if (!session_) return;
+    const bool had_results = session_->frames_done() > 0 || session_->batch_steps_done() > 0;
+    session_->set_input(name, product);
+    if (had_results && session_->frames_done() == 0) {
+      since_report_.restart();
+      finish(run_from_start(&pipeline::Session::rerun));
+    }
+  });
+}
+
 void SessionWorker::step() {
   queue([this] {
     if (!session_) return finish({pipeline::RunState::kFailed, tr("no session").toStdString()});

@@ -38,6 +38,9 @@ class SessionWorker : public QObject {
   // Several values at once, validated together (for `--set a=.. --set b=..` where each
   // alone would fail a cross-field check). Reported with an empty key.
   void set_params(const pipeline::ParamValues& values);
+  // A project-supplied input (Session::set_input: the pose-graph corrections); a changed one
+  // brings the results back up to date in the background, like a parameter change.
+  void set_input(const std::string& name, const pipeline::Product& product);
   void step();
   void run();
   void run_to(double stamp);  // [s] frames with stamp <= `stamp`, then stops

@@ -1,5 +1,6 @@
 #include "edit/apply_edits.h"
 
+#include "edit/constraint_edit.h"
 #include "edit/edit_json.h"
 #include "edit/lane_plan.h"
 #include "pipeline/hash.h"
@@ -53,6 +54,10 @@ std::vector<EditOutcome> apply_edits(pipeline::ProductMap& products,
   std::map<std::string, std::vector<std::string>> applied;     // product -> edit texts
   std::map<std::string, std::vector<std::size_t>> lane_edits;  // product -> edit indices
   for (std::size_t i = 0; i < edits.size(); ++i) {
+    if (std::holds_alternative<PoseConstraintEdit>(edits[i].op)) {
+      outcomes.push_back(check_constraint_edit(i, edits[i], products));  // the run applied it
+      continue;
+    }
     if (std::holds_alternative<LaneEdit>(edits[i].op)) {
       lane_edits[edits[i].product].push_back(i);
       outcomes.emplace_back();  // filled below

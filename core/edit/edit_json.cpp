@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "edit/constraint_edit.h"
 #include "edit/json_reader.h"
 
 namespace agrimap::edit {
@@ -72,6 +73,8 @@ json edit_to_json(const Edit& e) {
     j["to"] = point_json(l->to);
   } else if (const auto* lane = std::get_if<LaneEdit>(&e.op)) {
     detail::lane_edit_to(*lane, j);
+  } else if (const auto* c = std::get_if<PoseConstraintEdit>(&e.op)) {
+    detail::constraint_edit_to(*c, j);
   } else {
     const auto& g = std::get<RowGapEdit>(e.op);
     j["polygon"] = points_json(g.polygon);
@@ -90,7 +93,8 @@ Expected<Edit> edit_from_json(const json& j, const std::string& where) {
   Expected<EditOp> op = Error{where + "unknown kind '" + *kind +
                               "' (use stroke, line, close_row_gaps, lane_move_node, lane_add_node, "
                               "lane_delete_node, lane_add_edge, lane_delete_edge, lane_split_edge, "
-                              "lane_block_edge, lane_edge_cost or lane_route)"};
+                              "lane_block_edge, lane_edge_cost, lane_route, add_constraint or "
+                              "remove_constraint)"};
   if (*kind == "stroke") {
     op = stroke_from(r);
   } else if (*kind == "line") {
@@ -99,6 +103,8 @@ Expected<Edit> edit_from_json(const json& j, const std::string& where) {
     op = gaps_from(r, j);
   } else if (auto lane = detail::lane_edit_from(*kind, r)) {
     op = std::move(*lane);
+  } else if (auto c = detail::constraint_edit_from(*kind, r)) {
+    op = std::move(*c);
   }
   if (!op.ok()) return Error{op.error()};
   if (!product.ok()) return Error{product.error()};

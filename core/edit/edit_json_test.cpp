@@ -62,7 +62,7 @@ TEST(EditJson, ErrorsNameTheEditAndTheKey) {
       err(R"({"kind": "smudge", "product": "map"})"),
       "p.json: edits[0]: unknown kind 'smudge' (use stroke, line, close_row_gaps, lane_move_node, "
       "lane_add_node, lane_delete_node, lane_add_edge, lane_delete_edge, lane_split_edge, "
-      "lane_block_edge, lane_edge_cost or lane_route)");
+      "lane_block_edge, lane_edge_cost, lane_route, add_constraint or remove_constraint)");
   EXPECT_EQ(err(R"({"product": "map"})"), "p.json: edits[0]: missing 'kind'");
   EXPECT_EQ(err(R"({"kind": "line", "value": "free", "radius": 0, "from": [0, 0],
                     "to": [1, 1]})"),

@@ -2,12 +2,17 @@
 
 #include <utility>
 
+#include "edit/constraint_edit.h"
+
 namespace agrimap::edit {
 
 EditOutcome EditStack::apply(std::size_t i) {
   Entry& e = entries_[i];
   e.changes.clear();
   if (std::holds_alternative<LaneEdit>(e.edit.op)) return replan(e.edit.product, i + 1);
+  if (std::holds_alternative<PoseConstraintEdit>(e.edit.op)) {
+    return check_constraint_edit(i, e.edit, base_);  // the re-run applies it
+  }
   return apply_to_grids(i, e.edit, base_, grids_, &e.changes);
 }
 

@@ -215,6 +215,9 @@ const char* kind_name(const EditOp& op) {
   if (std::holds_alternative<StrokeEdit>(op)) return "stroke";
   if (std::holds_alternative<LineEdit>(op)) return "line";
   if (const auto* l = std::get_if<LaneEdit>(&op)) return lane_kind_name(l->op);
+  if (const auto* c = std::get_if<PoseConstraintEdit>(&op)) {
+    return c->kind == PoseConstraintEdit::Kind::kAdd ? "add_constraint" : "remove_constraint";
+  }
   return "close_row_gaps";
 }
 

@@ -23,6 +23,7 @@
 
 #include "edit/lane_edit.h"
 #include "model/occupancy_grid.h"
+#include "model/pose_graph_2d.h"
 
 namespace agrimap::edit {
 
@@ -55,8 +56,9 @@ struct RowGapEdit {
                                          // the polygon's long axis (row_direction())
 };
 
-// LaneEdit (lane_edit.h) edits a LaneGraph product; the others an OccupancyGrid.
-using EditOp = std::variant<StrokeEdit, LineEdit, RowGapEdit, LaneEdit>;
+// LaneEdit (lane_edit.h) edits a LaneGraph product, PoseConstraintEdit (constraint_edit.h) is
+// an input of a pose-graph step; the others edit an OccupancyGrid.
+using EditOp = std::variant<StrokeEdit, LineEdit, RowGapEdit, LaneEdit, PoseConstraintEdit>;
 
 // One edit on one product, named as the pipeline names it (e.g. "map").
 struct Edit {

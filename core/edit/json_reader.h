@@ -75,6 +75,20 @@ class Reader {
     }
     return out;
   }
+  // A list of exactly `n` finite numbers, e.g. a pose [x, y, yaw].
+  Expected<std::vector<double>> numbers(const std::string& key, std::size_t n) const {
+    if (!j_.contains(key)) return missing(key);
+    const json& v = j_[key];
+    std::vector<double> out;
+    for (std::size_t i = 0; v.is_array() && i < v.size(); ++i) {
+      if (v[i].is_number() && std::isfinite(v[i].get<double>())) out.push_back(v[i].get<double>());
+    }
+    if (!v.is_array() || v.size() != n || out.size() != n) {
+      return Error{where_ + "'" + key + "' must be a list of " + std::to_string(n) +
+                   " finite numbers"};
+    }
+    return out;
+  }
   const std::string& where() const { return where_; }
   bool has(const std::string& key) const { return j_.contains(key); }
   Expected<bool> flag(const std::string& key) const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -56,6 +57,17 @@ double wrap_angle(double angle);
 // Signed smallest rotation taking `from` to `to`, in (-pi, pi] [rad] (179 deg vs -179 deg is
 // -2 deg, not 358 deg).
 double angle_difference(double to, double from);
+// T_a_c = T_a_b * T_b_c of planar poses.
+inline Pose2 compose(const Pose2& a_b, const Pose2& b_c) {
+  const double c = std::cos(a_b.yaw), s = std::sin(a_b.yaw);
+  return {a_b.x + c * b_c.x - s * b_c.y, a_b.y + s * b_c.x + c * b_c.y,
+          wrap_angle(a_b.yaw + b_c.yaw)};
+}
+// T_b_a from T_a_b.
+inline Pose2 inverse(const Pose2& a_b) {
+  const double c = std::cos(a_b.yaw), s = std::sin(a_b.yaw);
+  return {-c * a_b.x - s * a_b.y, s * a_b.x - c * a_b.y, wrap_angle(-a_b.yaw)};
+}
 // Projects an SE(3) pose onto the x-y plane: translation x, y and yaw about +z [rad].
 Pose2 to_pose2(const Eigen::Isometry3d& T);
 // Lifts a planar pose to SE(3) at height z [m] with zero roll and pitch.

@@ -68,6 +68,20 @@ std::vector<Issue> Session::set_params(const ParamValues& values) {
   return {};
 }
 
+void Session::set_input(const std::string& name, Product product) {
+  auto it = side_.find(name);
+  const bool had = it != side_.end();
+  if (product.empty() ? !had : had && it->second.key() == product.key()) return;
+  if (product.empty()) {
+    side_.erase(it);
+  } else {
+    side_[name] = std::move(product);
+  }
+  resume_frames_ = std::max(resume_frames_, next_frame_);
+  resume_batch_ = std::max(resume_batch_, batch_done_);
+  reset();
+}
+
 void Session::reset() {
   next_frame_ = 0;
   batch_done_ = 0;
@@ -143,6 +157,7 @@ RunOutcome Session::run_frame() {
     h.add("frame").add(source_->key(i)).add(name);
     available[name] = p.rekeyed(h.digest());
   }
+  for (const auto& [name, p] : side_) available.emplace(name, p);
   for (std::size_t s = 0; s < first_batch_; ++s) {
     RunOutcome o = execute(s, available);
     if (o.state != RunState::kIdle) return o;
@@ -156,6 +171,7 @@ RunOutcome Session::run_batch_step() {
   const std::size_t s = first_batch_ + batch_done_;
   if (s >= pipeline_->steps.size()) return {RunState::kDone, {}};
   ProductMap available = latest_;
+  for (const auto& [name, p] : side_) available.emplace(name, p);
   RunOutcome o = execute(s, available);
   if (o.state != RunState::kIdle) return o;
   for (const auto& name : pipeline_->steps[s].outputs) {

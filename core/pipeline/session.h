@@ -56,6 +56,11 @@ class Session {
   // results of unaffected steps are reused) and remembers where the session was for rerun().
   std::vector<Issue> set_param(const std::string& key, const ParamValue& value);
   std::vector<Issue> set_params(const ParamValues& values);
+  // A product the project supplies rather than the frames: an operator's corrections that a
+  // step reads as an input (e.g. "pose_graph_edits"). Every step reading `name` sees it and
+  // its key enters theirs; a product under another key invalidates like a parameter change
+  // (rerun() brings the results back up to date), an empty one removes the input.
+  void set_input(const std::string& name, Product product);
 
   RunOutcome step();                     // one frame, or one batch step after the frames
   RunOutcome run();                      // to the end, or until paused/cancelled
@@ -99,6 +104,7 @@ class Session {
   std::size_t batch_done_ = 0;
   std::size_t resume_frames_ = 0, resume_batch_ = 0;
   ProductMap latest_;
+  ProductMap side_;                       // set_input()'s products
   std::vector<ProductMap> prev_outputs_;  // per step: outputs at the previous frame
   std::vector<std::uint64_t> prev_keys_;  // per step: key at the previous frame
   std::vector<StepStats> stats_;

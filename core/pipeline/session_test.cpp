@@ -69,9 +69,11 @@ std::shared_ptr<const PipelineDef> make_pipeline() {
         return {};
       });
   b.step(
-      StepDef::batch("total", "Total").reads({"sum"}).writes({"total"}),
+      StepDef::batch("total", "Total").reads({"sum", "bonus"}).writes({"total"}),
       [](const Config::Total& c, StepIO& io, Context&) -> Status {
-        io.output("total", c.label + ":" + std::to_string(io.require<double>("sum")));
+        const double* bonus = io.input<double>("bonus");  // Session::set_input's, optional
+        io.output("total",
+                  c.label + ":" + std::to_string(io.require<double>("sum") + (bonus ? *bonus : 0)));
         return {};
       },
       &Config::total);
@@ -171,6 +173,24 @@ TEST(Session, RerunResumesWhereTheChangeFoundIt) {
   s.rerun();
   EXPECT_EQ(s.frames_done(), 4u);
   EXPECT_EQ(execs(s, "scale"), 8u);
+}
+
+TEST(Session, ASetInputReachesItsReaderAndAChangedOneRerunsOnlyThem) {
+  Session s(make_pipeline(), make_source(3));
+  ASSERT_EQ(s.run().state, RunState::kDone);
+  EXPECT_EQ(*s.products().at("total").get<std::string>(), "a:9.000000");  // (0+1) + (2+1) + (4+1)
+  s.set_input("bonus", Product::make(100.0, 7));
+  EXPECT_EQ(s.frames_done(), 0u);
+  ASSERT_EQ(s.rerun().state, RunState::kDone);
+  EXPECT_EQ(*s.products().at("total").get<std::string>(), "a:109.000000");
+  EXPECT_EQ(execs(s, "scale"), 3u);  // the frames came from the cache
+  EXPECT_EQ(execs(s, "total"), 2u);
+  s.set_input("bonus", Product::make(100.0, 7));  // the same key: nothing to do
+  EXPECT_TRUE(s.finished());
+  s.set_input("bonus", Product{});  // removed: the first result again, from the cache
+  ASSERT_EQ(s.rerun().state, RunState::kDone);
+  EXPECT_EQ(*s.products().at("total").get<std::string>(), "a:9.000000");
+  EXPECT_EQ(execs(s, "total"), 2u);
 }
 
 TEST(Session, InvalidValuesAreRejectedWithMessages) {

@@ -7,14 +7,19 @@ agrimap_add_plugin(afpcp_slam
                   correlative_matcher.cpp ceres_matcher.cpp local_slam.cpp
                   fast_correlative_matcher.cpp pose_graph.cpp pipelines.cpp score_field.cpp
                   degeneracy.cpp free_space.cpp match_quality.cpp
-                  quality_report.cpp rematch.cpp
+                  quality_report.cpp rematch.cpp manual_closure.cpp
   LIBS Ceres::ceres opencv_core opencv_imgproc
   PRESETS presets/carmen-keyframes.json presets/carmen-keyframes-0.5deg.json
   TESTS cloud_stages_test.cpp deskew_test.cpp fast_correlative_matcher_test.cpp matcher_test.cpp score_field_test.cpp pipelines_test.cpp pose_graph_test.cpp
         param_rerun_test.cpp
         degeneracy_test.cpp free_space_test.cpp match_quality_test.cpp carmen_scan_only_test.cpp
-        carmen_planted_failure_test.cpp
+        carmen_planted_failure_test.cpp carmen_manual_closure_test.cpp
         greenhouse_e2e_test.cpp)
+if(TARGET afpcp_slam_carmen_manual_closure_test)
+  # It writes a project with pose-graph edits and replays it with agrimap-cli.
+  target_link_libraries(afpcp_slam_carmen_manual_closure_test PRIVATE agrimap_edit)
+  add_dependencies(afpcp_slam_carmen_manual_closure_test agrimap-cli)
+endif()
 foreach(t afpcp_slam_greenhouse_e2e_test afpcp_slam_deskew_test)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE agrimap_agrisim)

@@ -225,6 +225,18 @@ void declare_global_slam(pipeline::ParamTable<Config>& t) {
       .degrees()
       .help("Half size of the loop-closure search in yaw.")
       .bind(&C::global, &G::search, &BranchAndBoundOptions::angular_window);
+  t.param("manual_linear_window", "Manual closure linear window")
+      .range(0.0, 10.0)
+      .unit("m")
+      .help(
+          "Half size in x and y of the search around an operator's placement of a scan over a "
+          "submap (a manual loop closure): how far off the placement may be.")
+      .bind(&C::global, &G::manual_window, &BranchAndBoundOptions::linear_window);
+  t.param("manual_angular_window", "Manual closure angular window")
+      .range(0.0, 180.0)
+      .degrees()
+      .help("Half size in yaw of the search around an operator's placement.")
+      .bind(&C::global, &G::manual_window, &BranchAndBoundOptions::angular_window);
   t.param("loop_max_distance", "Loop search distance")
       .range(0.0, 1000.0)
       .unit("m")

@@ -6,6 +6,7 @@
 #include "cloud_stages.h"
 #include "degeneracy.h"
 #include "deskew.h"
+#include "manual_closure.h"
 #include "model/cloud.h"
 #include "model/laser_scan.h"
 #include "model/planar_cloud.h"
@@ -121,11 +122,36 @@ Status run_local_slam(const LocalSlamOptions& o, StepIO& io, Context& ctx) {
   return {};
 }
 
+// The operator's corrections in the Log: each manual closure with its score, the rejected
+// closures, and every correction that found no pose (reported, never dropped).
+void log_pose_graph_edits(const LocalSlamState& state, const PoseGraphResult& g, Context& ctx) {
+  const auto say = [&](const char* what, const Constraint& c, const char* tail) {
+    char b[160];
+    std::snprintf(b, sizeof b,
+                  "%s loop closure: the node at %.3f s onto the submap of %.3f s, "
+                  "score %.3f%s",
+                  what, state.nodes[static_cast<std::size_t>(c.node)].stamp,
+                  submap_stamp(state, c.submap), c.score, tail);
+    ctx.info(b);
+  };
+  for (const auto& c : g.constraints) {
+    if (c.manual) say("manual", c, "");
+  }
+  for (const auto& c : g.rejected) say("rejected", c, ", left out");
+  for (const auto& p : g.edit_problems) ctx.warn(p);
+  if (g.manual_closures > 0 || !g.rejected.empty()) {
+    ctx.metric("manual_loop_closures", g.manual_closures);
+    ctx.metric("rejected_loop_closures", static_cast<double>(g.rejected.size()));
+  }
+}
+
 Status run_global_slam(const GlobalSlamOptions& o, StepIO& io, Context& ctx) {
   const auto& state = io.require<LocalSlamStatePtr>("local_state");
   if (!state) return Error{"local SLAM produced no state"};
-  PoseGraphResult g = optimize_pose_graph(*state, o, ctx);
+  PoseGraphResult g =
+      optimize_pose_graph(*state, o, ctx, io.input<PoseGraphEdits>(kPoseGraphEditsInput));
   for (const auto& w : g.warnings) ctx.warn(w);
+  log_pose_graph_edits(*state, g, ctx);
   ctx.info(std::to_string(state->nodes.size()) + " nodes, " +
            std::to_string(state->submaps.size()) + " submaps, " + std::to_string(g.loop_closures) +
            " loop closures");
@@ -147,6 +173,7 @@ Status run_global_slam(const GlobalSlamOptions& o, StepIO& io, Context& ctx) {
   ctx.metric("mean_weak_scan_share", shares.empty() ? 0.0 : share_sum / shares.size());
   io.output("match_quality", report_match_quality(*state, g, o.doubt, ctx));
   io.output("trajectory", assemble_trajectory(*state, g));
+  io.output("loop_closures", graph_view(state, g, o));
   io.output("pose_graph", std::move(g));
   return {};
 }
@@ -182,8 +209,8 @@ void add_slam_steps(PipelineBuilder<Config>& b, bool quality_csv = false) {
              .describe(kLocalHelp),
          run_local_slam, &Config::local);
   b.step(StepDef::batch("global_slam", "Global SLAM")
-             .reads({"local_state"})
-             .writes({"pose_graph", "trajectory", "match_quality"})
+             .reads({"local_state", kPoseGraphEditsInput})
+             .writes({"pose_graph", "trajectory", "match_quality", "loop_closures"})
              .describe(kGlobalHelp),
          run_global_slam, &Config::global);
   b.step(StepDef::batch("map", "Map")

@@ -10,6 +10,7 @@
 
 #include "fast_correlative_matcher.h"
 #include "geometry2d.h"
+#include "manual_closure.h"
 #include "rematch.h"
 
 namespace agrimap::afpcp {
@@ -54,13 +55,15 @@ std::vector<Constraint> intra_submap_constraints(const LocalSlamState& state) {
 void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
                         const PoseGraphResult& poses, pipeline::Context& ctx,
                         std::vector<std::unique_ptr<PrecomputedGrids>>& grids,
-                        std::vector<std::unique_ptr<ScoreField>>& fields, PoseGraphResult& res) {
+                        std::vector<std::unique_ptr<ScoreField>>& fields,
+                        const std::set<std::pair<int, int>>& rejected, PoseGraphResult& res) {
   const std::size_t n = state.nodes.size();
   const auto stride = static_cast<std::size_t>(std::max(1, o.node_stride));
   std::set<std::pair<int, int>> done;
   for (const auto& c : res.constraints) {
     if (c.loop) done.emplace(c.submap, c.node);
   }
+  for (const auto& c : res.rejected) done.emplace(c.submap, c.node);
   for (std::size_t j = 0; j < n; j += stride) {
     if (ctx.cancelled()) return;
     ctx.progress(static_cast<double>(j) / static_cast<double>(n), "loop closure search");
@@ -97,8 +100,13 @@ void find_loop_closures(const LocalSlamState& state, const GlobalSlamOptions& o,
               ? match_ceres(*fields[s], *node.match_points, coarse.pose, coarse.pose, o.refine)
               : match_ceres(sm.grid, *node.match_points, coarse.pose, coarse.pose, o.refine);
       if (fine.score < o.search.min_score) continue;
-      res.constraints.push_back({static_cast<int>(s), static_cast<int>(j),
-                                 compose(inverse(sm.local_pose), fine.pose), true, fine.score});
+      const Constraint c{static_cast<int>(s), static_cast<int>(j),
+                         compose(inverse(sm.local_pose), fine.pose), true, fine.score};
+      if (rejected.count(key) > 0) {
+        res.rejected.push_back(c);  // found, but the operator took it out
+        continue;
+      }
+      res.constraints.push_back(c);
       ++res.loop_closures;
     }
   }
@@ -116,7 +124,7 @@ void solve(const GlobalSlamOptions& o, PoseGraphResult& res) {
   for (const auto& c : res.constraints) {
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SpaCost, 3, 3, 3>(
                                  new SpaCost{c.relative, o.translation_weight, o.rotation_weight}),
-                             c.loop ? new ceres::HuberLoss(o.huber_scale) : nullptr,
+                             c.loop && !c.manual ? new ceres::HuberLoss(o.huber_scale) : nullptr,
                              s[static_cast<std::size_t>(c.submap)].data(),
                              v[static_cast<std::size_t>(c.node)].data());
   }
@@ -147,11 +155,11 @@ void solve(const GlobalSlamOptions& o, PoseGraphResult& res) {
 
 std::size_t product_bytes(const PoseGraphResult& g) {
   return sizeof(g) + (g.node_poses.size() + g.submap_poses.size()) * sizeof(Pose2) +
-         g.constraints.size() * sizeof(Constraint);
+         (g.constraints.size() + g.rejected.size()) * sizeof(Constraint);
 }
 
 PoseGraphResult optimize_pose_graph(const LocalSlamState& state, const GlobalSlamOptions& o,
-                                    pipeline::Context& ctx) {
+                                    pipeline::Context& ctx, const PoseGraphEdits* edits) {
   PoseGraphResult res;
   for (const auto& n : state.nodes) res.node_poses.push_back(n.local_pose);
   for (const auto& s : state.submaps) res.submap_poses.push_back(s->local_pose);
@@ -159,13 +167,24 @@ PoseGraphResult optimize_pose_graph(const LocalSlamState& state, const GlobalSla
   res.converged = true;  // local SLAM's poses satisfy every intra-submap constraint
   std::vector<std::unique_ptr<PrecomputedGrids>> grids(state.submaps.size());
   std::vector<std::unique_ptr<ScoreField>> fields(state.submaps.size());
+  // The operator's closures go in first and are optimised before any search, so that the
+  // searches start from the corrected poses; the rejected pairs are never added.
+  ResolvedEdits resolved;
+  if (edits) resolved = resolve_pose_graph_edits(state, o, *edits);
+  res.edit_problems = resolved.problems;
+  for (const auto& c : resolved.manual) res.constraints.push_back(c);
+  res.manual_closures = static_cast<int>(resolved.manual.size());
+  if (!resolved.manual.empty()) {
+    solve(o, res);
+    if (!res.converged) res.warnings.push_back("sparse pose adjustment did not converge");
+  }
   // Each round searches from the poses the previous round's optimisation left, so loops
   // that local SLAM's drift had put out of reach come into the window (iterated closest
   // loops; Cartographer gets the same by optimising while it maps).
   for (int round = 0; o.loop_closure && round < std::max(1, o.rounds); ++round) {
     const int before = res.loop_closures;
     const PoseGraphResult poses = res;
-    find_loop_closures(state, o, poses, ctx, grids, fields, res);
+    find_loop_closures(state, o, poses, ctx, grids, fields, resolved.rejected, res);
     if (ctx.cancelled()) return res;
     if (res.loop_closures == before) break;
     solve(o, res);

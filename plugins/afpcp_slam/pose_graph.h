@@ -11,6 +11,7 @@
 #include "fast_correlative_matcher.h"
 #include "local_slam.h"
 #include "model/occupancy_grid.h"
+#include "model/pose_graph_2d.h"
 #include "pipeline/context.h"
 
 namespace agrimap::afpcp {
@@ -18,9 +19,10 @@ namespace agrimap::afpcp {
 // A relative pose T_submap_node measured by local SLAM or a loop closure.
 struct Constraint {
   int submap = 0, node = 0;
-  Pose2 relative;      // T_submap_node
-  bool loop = false;   // from loop closure (robust loss)
-  double score = 0.0;  // matcher score of a loop closure
+  Pose2 relative;       // T_submap_node
+  bool loop = false;    // from loop closure (robust loss)
+  double score = 0.0;   // matcher score of a loop closure
+  bool manual = false;  // an operator's closure (manual_closure.h): loop, but no robust loss
 };
 
 // Parameters of global SLAM (config.cpp declares them; these initialisers are the defaults).
@@ -57,6 +59,8 @@ struct GlobalSlamOptions {
   // 0.55 (Acapulco and Edmonton: no loop closure at all).
   bool loop_likelihood = false;
   BranchAndBoundOptions rematch_window{1.5, 45.0 * kDegree, 0.0};
+  // Issue 19: the search window of a manual loop closure around the operator's guess.
+  BranchAndBoundOptions manual_window{1.0, 20.0 * kDegree, 0.0};
 };
 
 // The optimised graph and the solver's status.
@@ -65,7 +69,10 @@ struct PoseGraphResult {
   std::vector<Pose2> submap_poses;  // T_map_submap per submap
   std::vector<Constraint> constraints;
   int loop_closures = 0;
-  int rematched = 0;  // doubtful nodes whose match was replaced
+  int rematched = 0;                       // doubtful nodes whose match was replaced
+  int manual_closures = 0;                 // operator closures in `constraints`
+  std::vector<Constraint> rejected;        // automatic closures found but rejected by the operator
+  std::vector<std::string> edit_problems;  // corrections that found no pose
   bool converged = false;
   double initial_cost = 0.0, final_cost = 0.0;
   std::vector<std::string> warnings;
@@ -73,8 +80,9 @@ struct PoseGraphResult {
 
 // Builds and solves the graph; reports progress and honours cancel through `ctx`. Without
 // loop closure (or with none found) the poses are local SLAM's.
+// `edits` (may be null): the operator's corrections (manual_closure.h).
 PoseGraphResult optimize_pose_graph(const LocalSlamState& state, const GlobalSlamOptions& options,
-                                    pipeline::Context& ctx);
+                                    pipeline::Context& ctx, const PoseGraphEdits* edits = nullptr);
 
 // Every frame's pose in the map frame: its last node's correction applied to its local pose.
 Trajectory assemble_trajectory(const LocalSlamState& state, const PoseGraphResult& graph);

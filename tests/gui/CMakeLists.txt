@@ -129,6 +129,24 @@ if(AGRIMAP_XVFB_RUN)
   set_tests_properties(gui_lane_edit PROPERTIES LABELS gui TIMEOUT 900)
 endif()
 
+# Manual loop closure on the Intel log through cartographer2d_scan (loop_closure_test.cpp).
+add_executable(gui_loop_closure_test loop_closure_test.cpp gui_test_util.cpp)
+set_target_properties(gui_loop_closure_test PROPERTIES
+  AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_link_libraries(gui_loop_closure_test PRIVATE agrimap_workbench Qt6::Test)
+target_include_directories(gui_loop_closure_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(gui_loop_closure_test PRIVATE
+  AGRIMAP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  AGRIMAP_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_dependencies(gui_loop_closure_test agrimap_plugin_afpcp_slam)
+agrimap_set_warnings(gui_loop_closure_test)
+if(AGRIMAP_XVFB_RUN)
+  add_test(NAME gui_loop_closure
+           COMMAND ${AGRIMAP_XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                   $<TARGET_FILE:gui_loop_closure_test>)
+  set_tests_properties(gui_loop_closure PROPERTIES LABELS gui TIMEOUT 900)
+endif()
+
 # The Sweep dock: sweep.csv as a table beside the selected cell's map (sweep_dock_test.cpp).
 add_executable(gui_sweep_dock_test sweep_dock_test.cpp)
 set_target_properties(gui_sweep_dock_test PROPERTIES

@@ -60,15 +60,9 @@ class LaneEditTest : public QObject {
     p.pipeline_id = "uav_lanes";
     const QString project = dir_.filePath("lanes.agrimap.json");
     QVERIFY(pipeline::save_project(p, project.toStdString()).ok());
-    window_ = std::make_unique<workbench::MainWindow>(registry_);
-    window_->set_error_dialogs(false);
-    window_->resize(1400, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    QVERIFY(window_->projects()->open(project).ok());
-    QVERIFY(run_to_end(*window_));
+    const std::string failed = open_and_run(window_, registry_, project);
+    QVERIFY2(failed.empty(), failed.c_str());
     editor_ = window_->map_editor();
-    window_->views()->setCurrentWidget(editor_);
     QTRY_COMPARE(editor_->lane_product(), std::string("lane_graph"));
     QTRY_VERIFY(editor_->lane_scene().lanes.size() >= 3);
     editor_->view()->fit();

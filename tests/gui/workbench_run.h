@@ -3,9 +3,14 @@
 
 #include <QCoreApplication>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTest>
+#include <memory>
+#include <string>
 
 #include "workbench/main_window.h"
+#include "workbench/map_editor.h"
+#include "workbench/project_controller.h"
 #include "workbench/session_worker.h"
 
 namespace agrimap::gui_test {
@@ -27,6 +32,21 @@ inline bool run_to_end(workbench::MainWindow& window, int timeout_ms = 600000) {
   QCoreApplication::processEvents();
   QTest::qWait(50);
   return ok;
+}
+
+// A 1400 x 900 main window, shown, with `project` opened and run to the end, on its Map tab;
+// an empty string, or what failed.
+inline std::string open_and_run(std::unique_ptr<workbench::MainWindow>& window,
+                                const pipeline::PluginRegistry& registry, const QString& project) {
+  window = std::make_unique<workbench::MainWindow>(registry);
+  window->set_error_dialogs(false);
+  window->resize(1400, 900);
+  window->show();
+  if (!QTest::qWaitForWindowExposed(window.get())) return "the window was not exposed";
+  if (Status s = window->projects()->open(project); !s.ok()) return s.error();
+  if (!run_to_end(*window)) return "the run did not finish";
+  window->views()->setCurrentWidget(window->map_editor());
+  return {};
 }
 
 }  // namespace agrimap::gui_test
