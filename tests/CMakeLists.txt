@@ -1,7 +1,7 @@
 # End-to-end tests through the CLI and the GUI. Unit tests sit beside the code.
 agrimap_add_test(cli_test SOURCES cli/cli_test.cpp cli/eval_cli_test.cpp cli/repro_cli_test.cpp
                  cli/preset_cli_test.cpp cli/usage_cli_test.cpp cli/check_cli_test.cpp
-                 cli/sweep_cli_test.cpp
+                 cli/sweep_cli_test.cpp cli/formats_cli_test.cpp
                  LIBS nlohmann_json::nlohmann_json LABELS cli)
 add_dependencies(cli_test agrimap-cli agrimap_plugin_cloud_preprocess agrimap_plugin_agrisim
                  agrimap_plugin_afpcp_slam agrimap_demo_data)

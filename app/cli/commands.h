@@ -44,6 +44,7 @@ struct RunOptions {
   std::string preset;                // a preset of the pipeline, applied before `sets`
   std::vector<std::string> sets;     // key=value overrides
   std::vector<std::string> streams;  // input=stream choices
+  std::vector<std::string> formats;  // FORMAT / PRODUCT.FORMAT; given: replace the project's
   std::string out;
   std::string save_project;  // write the run as a project file here (after a finished run)
   bool quiet = false;

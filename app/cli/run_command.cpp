@@ -94,6 +94,7 @@ Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
     if (!chosen.ok()) return Error{chosen.error()};
   }
   spec.sets = opt.sets;
+  if (!opt.formats.empty()) spec.formats = opt.formats;
   return spec;
 }
 
@@ -162,7 +163,10 @@ int run_command(const RunOptions& opt) {
   const pipeline::RunOutcome outcome = session.run();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  const auto h0 = std::chrono::steady_clock::now();
   const auto input_hash = pipeline::file_hash_text(input);  // one pass over the input, used twice
+  const double hash_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - h0).count();
   const std::string input_xxh3 = input_hash.ok() ? *input_hash : "";
   std::map<std::string, std::string> hashes;
   if (!input.empty()) hashes[input] = input_xxh3;
@@ -174,24 +178,34 @@ int run_command(const RunOptions& opt) {
     if (!o.applied) std::cerr << "agrimap-cli: warning: " << edit::outcome_message(o) << "\n";
   }
   const std::vector<std::string> exports = spec->export_names();
+  nlohmann::json export_ms = nlohmann::json::object();  // per product, for report.json
   if (outcome.state == pipeline::RunState::kDone) {
     for (const auto& name : exports) {
+      const auto e0 = std::chrono::steady_clock::now();
       auto it = products.find(name);
       if (it == products.end()) {
         print_error("pipeline '" + def->id + "' made no product '" + name + "'");
         rc = 1;
         continue;
       }
-      auto files = run::export_product(it->second, name, opt.out, provenance, session.context());
+      auto files = run::export_product(it->second, name, opt.out, provenance, session.context(),
+                                       spec->formats);
       if (!files.ok()) {
         print_error(files.error());
         rc = 1;
         continue;
       }
+      if (files->empty() && !opt.quiet) {
+        std::cerr << "agrimap-cli: " << name << ": none of its formats chosen, not written\n";
+      }
       for (const auto& f : *files) written.push_back({name, f, it->second.type_name()});
+      export_ms[name] =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - e0).count();
     }
   }
-  const auto report = make_report(session, outcome, {{input, input_xxh3}}, written, wall);
+  auto report = make_report(session, outcome, {{input, input_xxh3}}, written, wall);
+  report["export_ms"] = export_ms;  // what the run's wall time leaves out
+  report["input_hash_ms"] = hash_ms;
   const std::string report_path = (fs::path(opt.out) / "report.json").string();
   if (auto s = io::write_file_atomically(report_path, report.dump(2) + "\n"); !s.ok()) {
     return print_error(s.error()), 1;
@@ -230,6 +244,11 @@ Subcommand add_run_command(CLI::App& app) {
                   "Named parameter set of the pipeline (see `plugins`), applied before --set");
   cmd->add_option("--set", opt->sets, "Parameter override key=value (repeatable)");
   cmd->add_option("--stream", opt->streams, "Input binding input=stream (repeatable)");
+  cmd->add_option("--formats", opt->formats,
+                  "File formats to write, comma-separated: FORMAT (pcd, ply, las, bag, pgm, tif, "
+                  "tum, csv, geojson) for every product that has it, or PRODUCT.FORMAT; "
+                  "default: every format (replaces a project's \"formats\")")
+      ->delimiter(',');
   cmd->add_option("--out", opt->out, "Output folder for products and report.json")->required();
   cmd->add_option("--save-project", opt->save_project,
                   "Write the finished run as a project file (inputs with hashes)");

@@ -19,12 +19,10 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
-#include "model/cloud.h"
+#include "io/export.h"
 #include "model/lane_graph.h"
-#include "model/laser_scan.h"
-#include "model/occupancy_grid.h"
-#include "model/trajectory.h"
 #include "pipeline/exportable.h"
 #include "run/run_export.h"
 
@@ -37,44 +35,39 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 
 }  // namespace
 
-// The formats core/io's export_product_files writes for each product type, by file extension.
+// The formats core/io's export_product_files writes for each product type, with a label.
 std::vector<ExportFormat> export_formats(const pipeline::Product& p) {
+  static const std::map<std::string, const char*> labels = {
+      {"pcd", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (PCD)")},
+      {"ply", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (PLY)")},
+      {"las", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (LAS)")},
+      {"bag", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "ROS 1 bag")},
+      {"pgm", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nav2 map (PGM + YAML)")},
+      {"tif", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "GeoTIFF")},
+      {"tum", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "TUM trajectory")},
+      {"csv", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "CSV")},
+      {"geojson", QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "GeoJSON line")}};
   const auto label = [](const char* text) {
     return QCoreApplication::translate("agrimap::workbench::ExportDialog", text);
   };
-  if (p.get<PointCloudFrame>()) {
-    return {{label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (PCD)")),
-             {".pcd"}},
-            {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (PLY)")),
-             {".ply"}},
-            {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Point cloud (LAS)")),
-             {".las"}}};
-  }
-  if (p.get<LaserScan>())
-    return {{label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "ROS 1 bag")), {".bag"}}};
-  if (p.get<OccupancyGrid>()) {
-    return {{label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nav2 map (PGM + YAML)")),
-             {".pgm", ".yaml"}},
-            {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "GeoTIFF")), {".tif"}}};
-  }
-  if (p.get<Trajectory>()) {
-    return {
-        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "TUM trajectory")), {".tum"}},
-        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "CSV")), {".csv"}},
-        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "GeoJSON line")),
-         {".geojson"}}};
-  }
-  if (p.get<LaneGraph>()) {
-    return {
-        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nav2 route graph (GeoJSON)")),
-         {".geojson"}},
-        {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nodes and edges (CSV)")),
-         {"_nodes.csv", "_edges.csv"}}};
-  }
   if (p.get<pipeline::ExportablePtr>())
     return {
         {label(QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "The plugin's files")), {}}};
-  return {};
+  const bool graph = p.get<LaneGraph>() != nullptr;  // its GeoJSON and CSV are other files
+  std::vector<ExportFormat> out;
+  for (const auto& f : io::export_formats(p)) {
+    const char* text = labels.at(f.name);
+    if (graph && f.name == "geojson") {
+      text = QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nav2 route graph (GeoJSON)");
+    }
+    if (graph && f.name == "csv") {
+      text = QT_TRANSLATE_NOOP("agrimap::workbench::ExportDialog", "Nodes and edges (CSV)");
+    }
+    QStringList suffixes;
+    for (const auto& s : f.suffixes) suffixes << q(s);
+    out.push_back({label(text), suffixes, f.name});
+  }
+  return out;
 }
 
 ExportSummary export_products(const pipeline::ProductMap& products,
@@ -105,25 +98,19 @@ ExportSummary export_products(const pipeline::ProductMap& products,
     const auto it = products.find(choice.product);
     Expected<std::vector<std::string>> files = Error{"product '" + choice.product + "' is gone"};
     if (it != products.end()) {
+      std::vector<std::string> items;  // the chosen formats, as `agrimap-cli run --formats`
+      for (const auto& f : choice.formats) {
+        if (!f.name.empty()) items.push_back(choice.product + "." + f.name);
+      }
       pipeline::Context ctx;
       files = run::export_product(it->second, choice.product, staging.path().toStdString(),
-                                  provenance, ctx);
+                                  provenance, ctx, items);
     }
     if (!files.ok()) {
       out.errors << q(files.error());
     } else {
       for (const auto& f : *files) {
         const fs::path from = fs::path(staging.path().toStdString()) / fs::path(f).filename();
-        const QString name = q(from.filename().string());
-        const bool wanted =
-            std::any_of(choice.formats.begin(), choice.formats.end(), [&](const ExportFormat& fmt) {
-              if (fmt.suffixes.isEmpty()) return true;
-              for (const auto& s : fmt.suffixes) {
-                if (name.endsWith(s)) return true;
-              }
-              return false;
-            });
-        if (!wanted) continue;
         const fs::path to = fs::path(dir.toStdString()) / from.filename();
         std::error_code ec;
         fs::rename(from, to, ec);

@@ -3,9 +3,9 @@
 // summary of the files written.
 //
 // Files are made by run::export_product (core/io's writers, or the product's own Exportable)
-// — the same call as `agrimap-cli run` — into a staging folder inside the target, and the chosen
-// formats' files are then renamed into place, so a cancelled or failed export leaves the
-// folder's previous files as they were and the writers need no per-format switches.
+// with the chosen formats as PRODUCT.FORMAT items — the same call and selection as
+// `agrimap-cli run --formats` — into a staging folder inside the target, then renamed into
+// place, so a cancelled or failed export leaves the folder's previous files as they were.
 #pragma once
 
 #include <QDialog>
@@ -26,12 +26,14 @@ class QTreeWidget;
 
 namespace agrimap::workbench {
 
-// A format a product can be written in: its label and the file suffixes it makes.
+// A format a product can be written in: its label, io::FileFormat's name and the file suffixes
+// it makes.
 struct ExportFormat {
   QString label;
   QStringList suffixes;  // e.g. {".pgm", ".yaml"}; empty: every file (a plugin's own export)
+  std::string name;      // "pgm", ...; "" for a plugin's own export (all its files)
 };
-// The formats of a product, by type; empty when it has no writer.
+// The formats of a product, by type (io::export_formats); empty when it has no writer.
 std::vector<ExportFormat> export_formats(const pipeline::Product& product);
 
 // One product and the formats chosen for it.

@@ -1,5 +1,6 @@
 #include "io/export.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "io/atomic_file.h"
@@ -18,15 +19,71 @@
 
 namespace agrimap::io {
 
+namespace {
+
+// The type's formats; `type` names it in errors.
+std::vector<FileFormat> formats_of(const pipeline::Product& p, std::string* type = nullptr) {
+  const auto named = [&](const char* t, std::vector<FileFormat> f) {
+    if (type) *type = t;
+    return f;
+  };
+  if (p.get<PointCloudFrame>()) {
+    return named("point cloud", {{"pcd", {".pcd"}}, {"ply", {".ply"}}, {"las", {".las"}}});
+  }
+  if (p.get<LaserScan>()) return named("laser scan", {{"bag", {".bag"}}});
+  if (p.get<OccupancyGrid>()) {
+    return named("occupancy grid", {{"pgm", {".pgm", ".yaml"}}, {"tif", {".tif"}}});
+  }
+  if (p.get<Trajectory>()) {
+    return named("trajectory", {{"tum", {".tum"}}, {"csv", {".csv"}}, {"geojson", {".geojson"}}});
+  }
+  if (p.get<LaneGraph>()) {
+    return named("lane graph", {{"geojson", {".geojson"}}, {"csv", {"_nodes.csv", "_edges.csv"}}});
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<FileFormat> export_formats(const pipeline::Product& product) {
+  return formats_of(product);
+}
+
+const std::vector<std::string>& export_format_names() {
+  static const std::vector<std::string> names = {"pcd", "ply", "las", "bag",    "pgm",
+                                                 "tif", "tum", "csv", "geojson"};
+  return names;
+}
+
 Expected<std::vector<std::string>> export_product_files(const pipeline::Product& product,
                                                         const std::string& name,
                                                         const std::string& dir,
-                                                        const ExportProvenance& provenance) {
+                                                        const ExportProvenance& provenance,
+                                                        const std::vector<std::string>& formats) {
+  std::string type;
+  const std::vector<FileFormat> own = formats_of(product, &type);
+  if (own.empty()) {
+    return Error{"product '" + name + "' has no file writer yet (type " + product.type_name() +
+                 ")"};
+  }
+  for (const auto& f : formats) {
+    if (std::any_of(own.begin(), own.end(), [&](const FileFormat& o) { return o.name == f; })) {
+      continue;
+    }
+    std::string known;
+    for (const auto& o : own) known += (known.empty() ? "" : ", ") + o.name;
+    return Error{"product '" + name + "' (" + type + ") has no format '" + f +
+                 "' (its formats: " + known + ")"};
+  }
+  const auto wants = [&](const char* f) {
+    return formats.empty() || std::find(formats.begin(), formats.end(), f) != formats.end();
+  };
   const std::string base = (std::filesystem::path(dir) / name).string();
+  std::vector<std::string> files;
   if (const auto* cloud = product.get<PointCloudFrame>()) {
-    std::vector<std::string> files;
-    for (const char* ext : {".pcd", ".ply"}) {  // write_cloud_file picks the format by name
-      files.push_back(base + ext);
+    for (const char* ext : {"pcd", "ply"}) {  // write_cloud_file picks the format by name
+      if (!wants(ext)) continue;
+      files.push_back(base + "." + ext);
       if (auto s = write_cloud_file(files.back(), *cloud); !s.ok()) return Error{s.error()};
     }
     // LAS: a cloud read from LAS goes back with its records, CRS, scale/offset and units
@@ -34,11 +91,15 @@ Expected<std::vector<std::string>> export_product_files(const pipeline::Product&
     // full-scale 16 bit, k * 257, as the LAS spec asks), else 6, in its georef (a local metre
     // frame without CRS when it has none) and without creation date, so the same cloud gives
     // the same bytes. PCD and PLY hold the float points as they are (metres, local frame).
-    files.push_back(base + ".las");
-    LasWriteOptions options;
-    options.point_format = cloud->has_rgb() ? 7 : 6;
-    options.system_id = "agrimap export";
-    if (auto s = write_las_frame(files.back(), *cloud, options); !s.ok()) return Error{s.error()};
+    if (wants("las")) {
+      files.push_back(base + ".las");
+      LasWriteOptions options;
+      options.point_format = cloud->has_rgb() ? 7 : 6;
+      options.system_id = "agrimap export";
+      if (auto s = write_las_frame(files.back(), *cloud, options); !s.ok()) {
+        return Error{s.error()};
+      }
+    }
     return files;
   }
   if (const auto* scan = product.get<LaserScan>()) {  // a one-message ROS 1 bag on /scan
@@ -49,42 +110,57 @@ Expected<std::vector<std::string>> export_product_files(const pipeline::Product&
     return std::vector<std::string>{path};
   }
   if (const auto* grid = product.get<OccupancyGrid>()) {
-    auto files = write_nav2_map(*grid, base, provenance);
-    if (!files.ok()) return Error{"product '" + name + "': " + files.error()};
-    const std::string tif = base + ".tif";
-    if (auto s = write_geotiff(*grid, tif, provenance); !s.ok()) {
-      return Error{"product '" + name + "': " + s.error()};
+    if (wants("pgm")) {
+      auto nav2 = write_nav2_map(*grid, base, provenance);
+      if (!nav2.ok()) return Error{"product '" + name + "': " + nav2.error()};
+      files = std::move(*nav2);
     }
-    files->push_back(tif);
+    if (wants("tif")) {
+      files.push_back(base + ".tif");
+      if (auto s = write_geotiff(*grid, files.back(), provenance); !s.ok()) {
+        return Error{"product '" + name + "': " + s.error()};
+      }
+    }
     return files;
   }
   if (const auto* trajectory = product.get<Trajectory>()) {
     const std::string tum = base + ".tum", csv = base + ".csv", geojson = base + ".geojson";
-    if (auto s = write_tum_with_provenance(*trajectory, tum, provenance); !s.ok()) {
-      return Error{"product '" + name + "': " + s.error()};
-    }
-    if (auto s = write_trajectory_csv(*trajectory, csv); !s.ok()) {
-      return Error{"product '" + name + "': " + s.error()};
-    }
-    if (auto s = write_trajectory_geojson(*trajectory, geojson, provenance); !s.ok()) {
-      return Error{"product '" + name + "': " + s.error()};
-    }
-    return std::vector<std::string>{tum, csv, geojson};
-  }
-  if (const auto* graph = product.get<LaneGraph>()) {
-    const std::string geojson = base + ".geojson", nodes = base + "_nodes.csv",
-                      edges = base + "_edges.csv";
-    for (const auto& [path, text] :
-         {std::pair{geojson, format_lane_graph_geojson(*graph, provenance)},
-          std::pair{nodes, format_lane_nodes_csv(*graph)},
-          std::pair{edges, format_lane_edges_csv(*graph)}}) {
-      if (auto s = write_file_atomically(path, text); !s.ok()) {
+    if (wants("tum")) {
+      if (auto s = write_tum_with_provenance(*trajectory, tum, provenance); !s.ok()) {
         return Error{"product '" + name + "': " + s.error()};
       }
+      files.push_back(tum);
     }
-    return std::vector<std::string>{geojson, nodes, edges};
+    if (wants("csv")) {
+      if (auto s = write_trajectory_csv(*trajectory, csv); !s.ok()) {
+        return Error{"product '" + name + "': " + s.error()};
+      }
+      files.push_back(csv);
+    }
+    if (wants("geojson")) {
+      if (auto s = write_trajectory_geojson(*trajectory, geojson, provenance); !s.ok()) {
+        return Error{"product '" + name + "': " + s.error()};
+      }
+      files.push_back(geojson);
+    }
+    return files;
   }
-  return Error{"product '" + name + "' has no file writer yet (type " + product.type_name() + ")"};
+  const auto& graph = *product.get<LaneGraph>();  // the last type formats_of() knows
+  std::vector<std::pair<std::string, std::string>> texts;
+  if (wants("geojson")) {
+    texts.emplace_back(base + ".geojson", format_lane_graph_geojson(graph, provenance));
+  }
+  if (wants("csv")) {
+    texts.emplace_back(base + "_nodes.csv", format_lane_nodes_csv(graph));
+    texts.emplace_back(base + "_edges.csv", format_lane_edges_csv(graph));
+  }
+  for (const auto& [path, text] : texts) {
+    if (auto s = write_file_atomically(path, text); !s.ok()) {
+      return Error{"product '" + name + "': " + s.error()};
+    }
+    files.push_back(path);
+  }
+  return files;
 }
 
 Expected<std::string> export_product(const pipeline::Product& product, const std::string& name,

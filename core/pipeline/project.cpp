@@ -54,7 +54,7 @@ Expected<Project> parse_project(
   const std::string where = path + ": ";
   auto doc = parse_document(text, where, "project", "agrimap_project", kProjectSchemaVersion,
                             {"agrimap_project", "inputs", "streams", "pipeline", "preset",
-                             "parameters", "edits", "exports"});
+                             "parameters", "edits", "exports", "formats"});
   if (!doc.ok()) return Error{doc.error()};
   const json& j = *doc;
   Project p;
@@ -130,6 +130,11 @@ Expected<Project> parse_project(
     if (!e.ok()) return Error{e.error()};
     p.exports = *e;
   }
+  if (j.contains("formats")) {  // checked against the products by run::check_exports
+    auto f = string_list(j["formats"], where + "'formats'");
+    if (!f.ok()) return Error{f.error()};
+    p.formats = *f;
+  }
   return p;
 }
 
@@ -150,6 +155,7 @@ std::string project_to_text(const Project& p) {
             {"edits", edits},
             {"exports", p.exports}};
   if (!p.preset.empty()) j["preset"] = p.preset;
+  if (!p.formats.empty()) j["formats"] = p.formats;  // absent: every format, as before
   return j.dump(2) + "\n";
 }
 

@@ -31,6 +31,9 @@ struct Project {
   ParamValues parameters;            // over the preset (or the defaults): only what differs
   std::vector<std::string> edits;    // serialised edit commands (core/edit)
   std::vector<std::string> exports;  // product names to write; empty: pipeline's
+  // The file formats to write: "FORMAT" (every product that has it) or "PRODUCT.FORMAT";
+  // empty (and absent from older projects): every format (run/run_export.h).
+  std::vector<std::string> formats;
 
   // Absolute path of input `i`, resolved against the project file's folder.
   std::string resolve(std::size_t i) const;

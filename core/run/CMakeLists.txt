@@ -8,3 +8,4 @@ install(TARGETS agrimap_run LIBRARY DESTINATION ${AGRIMAP_LIB_INSTALL_DIR})
 
 agrimap_add_test(run_run_spec_test SOURCES run_spec_test.cpp LIBS agrimap_run)
 agrimap_add_test(run_pipeline_fit_test SOURCES pipeline_fit_test.cpp LIBS agrimap_run)
+agrimap_add_test(run_run_export_test SOURCES run_export_test.cpp LIBS agrimap_run)

@@ -5,6 +5,7 @@
 #include "edit/edit_json.h"
 #include "pipeline/hash.h"
 #include "pipeline/suggest.h"
+#include "run/run_export.h"
 
 namespace agrimap::run {
 
@@ -41,6 +42,7 @@ Expected<RunSpec> open_project(const std::string& path, const PipelineLookup& lo
   spec.values = project->parameters;
   spec.edits = std::move(*edits);
   spec.exports = project->exports;
+  spec.formats = project->formats;
   return spec;
 }
 
@@ -78,7 +80,7 @@ Status check_exports(const RunSpec& spec) {
                  "' makes no such product" + pipeline::did_you_mean(name, products) +
                  " (its exports: " + known + ")"};
   }
-  return {};
+  return check_formats(spec.formats, spec.export_names());
 }
 
 Expected<pipeline::ParamValues> resolve_params(const RunSpec& spec) {
@@ -119,6 +121,7 @@ pipeline::Project to_project(const RunSpec& spec, const std::string& project_fil
   }
   edit::set_project_edits(p, spec.edits);
   p.exports = spec.exports;
+  p.formats = spec.formats;
   return p;
 }
 

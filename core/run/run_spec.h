@@ -36,6 +36,7 @@ struct RunSpec {
   std::vector<std::string> sets;               // `key=value` overrides over `values` (--set)
   std::vector<edit::Edit> edits;               // applied to the products before export
   std::vector<std::string> exports;            // product names; empty: the pipeline's
+  std::vector<std::string> formats;            // FORMAT / PRODUCT.FORMAT; empty: every format
 
   // The first input's path, "" for a pipeline without inputs.
   std::string input() const { return inputs.empty() ? std::string() : inputs[0].path; }
@@ -56,9 +57,9 @@ Expected<RunSpec> open_project(const std::string& path, const PipelineLookup& lo
 Status choose_preset(RunSpec& spec, const std::string& name,
                      const std::vector<const pipeline::Preset*>& available);
 
-// Every name in export_names() is a product of the pipeline (an input or a step's output);
-// the error names the first that is not, with the closest name. Checked before a run, so a
-// typo does not cost the whole run.
+// Every name in export_names() is a product of the pipeline (an input or a step's output),
+// and every item of `formats` a known format (check_formats); the error names the first that
+// is not, with the closest name. Checked before a run, so a typo does not cost the whole run.
 Status check_exports(const RunSpec& spec);
 
 // The complete parameter values of `spec`: the pipeline's defaults, then the preset's, then

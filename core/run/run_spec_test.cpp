@@ -9,6 +9,7 @@
 #include "io/ros1/rosbag_writer.h"
 #include "pipeline/hash.h"
 #include "run/bind_source.h"
+#include "run/run_export.h"
 
 namespace agrimap::run {
 namespace {
@@ -92,6 +93,24 @@ TEST_F(RunSpecTest, AChangedInputIsAnErrorNamingIt) {
   ASSERT_FALSE(spec.ok());
   EXPECT_NE(spec.error().find(path + ": input 'input.bin' has changed"), std::string::npos)
       << spec.error();
+}
+
+TEST_F(RunSpecTest, FormatsRoundTripAndOldProjectsLoadWithout) {
+  std::string path = project("[]");  // written without "formats", as before they existed
+  auto spec = open_project(path, lookup);
+  ASSERT_TRUE(spec.ok()) << spec.error();
+  EXPECT_TRUE(spec->formats.empty());
+  spec->formats = {"tif", "filtered.las"};
+  ASSERT_TRUE(save_project(*spec, path).ok());
+  spec = open_project(path, lookup);
+  ASSERT_TRUE(spec.ok()) << spec.error();
+  EXPECT_EQ(spec->formats, (std::vector<std::string>{"tif", "filtered.las"}));
+  EXPECT_EQ(check_formats({"tiff"}, spec->export_names()).error(),
+            "--formats 'tiff': unknown format 'tiff' (did you mean 'tif'?) (valid: pcd, ply, las, "
+            "bag, pgm, tif, tum, csv, geojson)");
+  write("p.json", R"({"agrimap_project": 1, "inputs": [{"path": "input.bin"}],
+      "pipeline": {"id": "p"}, "formats": "tif"})");
+  EXPECT_EQ(open_project(path, lookup).error(), path + ": 'formats' must be a list of strings");
 }
 
 TEST_F(RunSpecTest, ParametersResolveDefaultsThenValuesThenSets) {

@@ -21,6 +21,8 @@ using nlohmann::json;
 // report.json without what legitimately differs between runs: timings.
 json without_timings(json report) {
   report.erase("wall_time_s");
+  report.erase("input_hash_ms");
+  report.erase("export_ms");
   report["metrics"].erase("run.wall_time_s");  // docs/cli.md: the only metrics that differ
   report["metrics"].erase("run.frames_per_s");
   for (auto& s : report["steps"]) {

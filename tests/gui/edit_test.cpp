@@ -265,6 +265,19 @@ class EditTest : public QObject {
         QDir(out).entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot).size(),
         3);  // no staging folder left behind
     save_screenshot(dialog.grab().toImage(), "edit-export.png");
+    // Only GeoTIFF ticked: run::export_product is asked for map.tif alone (--formats map.tif).
+    const auto formats = workbench::export_formats(editor_->edited_products().at("map"));
+    QCOMPARE(formats.size(), std::size_t{2});
+    QCOMPARE(QString::fromStdString(formats[1].name), QString("tif"));
+    std::atomic<bool> cancel{false};
+    const QString tif_only = dir_.filePath("export_tif");
+    const auto tif = workbench::export_products(editor_->edited_products(), {{"map", {formats[1]}}},
+                                                tif_only, {}, cancel);
+    QVERIFY2(tif.errors.isEmpty(), qPrintable(tif.errors.join("; ")));
+    QCOMPARE(tif.written, QStringList{tif_only + "/map.tif"});
+    QCOMPARE(
+        QDir(tif_only).entryList(QDir::Files | QDir::Hidden | QDir::Dirs | QDir::NoDotAndDotDot),
+        QStringList{"map.tif"});
   }
 
   void keyboard_shortcuts_reset_and_step() {
