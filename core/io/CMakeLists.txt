@@ -11,7 +11,7 @@ find_package(yaml-cpp REQUIRED)  # Nav2 map YAML reading; headers stay in grid_m
 # What every format shares stays at the top; each format has its own folder.
 add_library(agrimap_io SHARED dataset.cpp export.cpp file_key.cpp read_ahead.cpp provenance.cpp
   trajectory_export.cpp
-  cloud/cloud_dataset.cpp cloud/cloud_io.cpp
+  cloud/cloud_dataset.cpp cloud/cloud_io.cpp cloud/ply_writer.cpp
   ros1/ros1_convert.cpp ros1/rosbag_dataset.cpp ros1/rosbag_writer.cpp
   ros2/cdr_reader.cpp ros2/ros2_messages.cpp ros2/ros2_dataset.cpp ros2/rosbag2_sqlite.cpp
   ros2/mcap_records.cpp ros2/mcap_dataset.cpp
@@ -28,6 +28,8 @@ agrimap_set_warnings(agrimap_io)
 install(TARGETS agrimap_io LIBRARY DESTINATION ${AGRIMAP_LIB_INSTALL_DIR})
 
 agrimap_add_test(io_cloud_io_test SOURCES cloud/cloud_io_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_ply_writer_test SOURCES cloud/ply_writer_test.cpp LIBS agrimap_io
+                 ${PCL_IO_LIBRARIES})
 agrimap_add_test(io_transform_tree_test SOURCES transform_tree_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_rosbag_test SOURCES ros1/rosbag_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_ros1_convert_test SOURCES ros1/ros1_convert_test.cpp LIBS agrimap_io PkgConfig::ROS1)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <future>
 
 #include "io/atomic_file.h"
 #include "io/cloud/cloud_io.h"
@@ -81,25 +82,36 @@ Expected<std::vector<std::string>> export_product_files(const pipeline::Product&
   const std::string base = (std::filesystem::path(dir) / name).string();
   std::vector<std::string> files;
   if (const auto* cloud = product.get<PointCloudFrame>()) {
-    for (const char* ext : {"pcd", "ply"}) {  // write_cloud_file picks the format by name
-      if (!wants(ext)) continue;
-      files.push_back(base + "." + ext);
-      if (auto s = write_cloud_file(files.back(), *cloud); !s.ok()) return Error{s.error()};
-    }
     // LAS: a cloud read from LAS goes back with its records, CRS, scale/offset and units
     // (write_las_frame); any other cloud as LAS 1.4 format 7 when it has colour (written
     // full-scale 16 bit, k * 257, as the LAS spec asks), else 6, in its georef (a local metre
     // frame without CRS when it has none) and without creation date, so the same cloud gives
     // the same bytes. PCD and PLY hold the float points as they are (metres, local frame).
+    // The LAS file is written on a second thread while PCD and PLY (PCL's global state) are
+    // written on this one: the writers only read the frame, and on a large cloud the three
+    // then take about the longest one's time, not the sum (docs/benchmarks/uav.md).
+    const std::string las = base + ".las";
+    std::future<Status> las_done;
     if (wants("las")) {
-      files.push_back(base + ".las");
-      LasWriteOptions options;
-      options.point_format = cloud->has_rgb() ? 7 : 6;
-      options.system_id = "agrimap export";
-      if (auto s = write_las_frame(files.back(), *cloud, options); !s.ok()) {
-        return Error{s.error()};
-      }
+      las_done = std::async(std::launch::async, [&] {
+        LasWriteOptions options;
+        options.point_format = cloud->has_rgb() ? 7 : 6;
+        options.system_id = "agrimap export";
+        return write_las_frame(las, *cloud, options);
+      });
     }
+    Status written;
+    for (const char* ext : {"pcd", "ply"}) {  // write_cloud_file picks the format by name
+      if (!wants(ext) || !written.ok()) continue;
+      files.push_back(base + "." + ext);
+      written = write_cloud_file(files.back(), *cloud);
+    }
+    if (las_done.valid()) {
+      const Status s = las_done.get();
+      if (written.ok()) written = s;
+      files.push_back(las);
+    }
+    if (!written.ok()) return Error{written.error()};
     return files;
   }
   if (const auto* scan = product.get<LaserScan>()) {  // a one-message ROS 1 bag on /scan

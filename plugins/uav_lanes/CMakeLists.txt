@@ -15,19 +15,16 @@ foreach(t uav_lanes_uav_e2e_test uav_lanes_ground_test)
     target_link_libraries(${t} PRIVATE agrimap_agrisim)
   endif()
 endforeach()
-# Table 4 (rAoC of random routes, the lanes and the reference lanes): bench/tables.sh.
+# The benchmarks (docs/benchmarks/uav.md): Table 4's rAoC of random routes, the lanes and the
+# reference lanes (bench/tables.sh); CSF against the aerial files' class 2, its sensitivity and
+# a grid-minimum baseline (bench/aerial.sh); reading, hashing and writing a large cloud in each
+# format (Speed).
 if(AGRIMAP_BUILD_BENCHMARKS)
-  add_executable(uav_raoc_bench bench/raoc_bench.cpp)
-  target_link_libraries(uav_raoc_bench PRIVATE agrimap_core)
-  set_target_properties(uav_raoc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-                        ${PROJECT_BINARY_DIR}/bench)
-  agrimap_set_warnings(uav_raoc_bench)
-endif()
-# CSF against the aerial files' class 2, its parameter sensitivity and a grid-minimum baseline.
-if(AGRIMAP_BUILD_BENCHMARKS)
-  add_executable(uav_ground_bench bench/ground_bench.cpp)
-  target_link_libraries(uav_ground_bench PRIVATE agrimap_csf agrimap_core)
-  set_target_properties(uav_ground_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
-                        ${PROJECT_BINARY_DIR}/bench)
-  agrimap_set_warnings(uav_ground_bench)
+  foreach(bench raoc ground export)
+    add_executable(uav_${bench}_bench bench/${bench}_bench.cpp)
+    target_link_libraries(uav_${bench}_bench PRIVATE agrimap_csf agrimap_core)
+    set_target_properties(uav_${bench}_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                          ${PROJECT_BINARY_DIR}/bench)
+    agrimap_set_warnings(uav_${bench}_bench)
+  endforeach()
 endif()

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "lane_graph_builder.h"
 namespace agrimap::uav {
 namespace {
 
@@ -258,12 +259,10 @@ TopoGraph largest_component(const TopoGraph& g, std::size_t* dropped) {
 
 }  // namespace
 
-LaneGraph to_lane_graph(const TopoGraph& g, const std::string& frame, double spacing) {
-  LaneGraph lg;
-  lg.frame_id = frame;
+Expected<LaneGraph> to_lane_graph(const TopoGraph& g, const std::string& frame, double spacing) {
+  LaneGraphBuilder lg;
   std::vector<std::uint64_t> ids(boost::num_vertices(g));
-  for (auto v : boost::make_iterator_range(boost::vertices(g)))
-    ids[v] = *lg.add_node(g[v].position);
+  for (auto v : boost::make_iterator_range(boost::vertices(g))) ids[v] = lg.node(g[v].position);
   for (auto e : boost::make_iterator_range(boost::edges(g))) {
     const TopoEdge& te = g[e];
     std::uint64_t prev = ids[boost::source(e, g)];
@@ -271,17 +270,17 @@ LaneGraph to_lane_graph(const TopoGraph& g, const std::string& frame, double spa
     for (std::size_t i = 1; i + 1 < te.polyline.size(); ++i) {
       if ((te.polyline[i] - last).norm() < spacing) continue;
       last = te.polyline[i];
-      const std::uint64_t id = *lg.add_node(last);
-      (void)lg.add_edge(prev, id, LaneEdgeKind::kLane, te.width);
-      (void)lg.add_edge(id, prev, LaneEdgeKind::kLane, te.width);
+      const std::uint64_t id = lg.node(last);
+      lg.edge(prev, id, te.width);
+      lg.edge(id, prev, te.width);
       prev = id;
     }
     const std::uint64_t end = ids[boost::target(e, g)];
     if (end == prev) continue;
-    (void)lg.add_edge(prev, end, LaneEdgeKind::kLane, te.width);
-    (void)lg.add_edge(end, prev, LaneEdgeKind::kLane, te.width);
+    lg.edge(prev, end, te.width);
+    lg.edge(end, prev, te.width);
   }
-  return lg;
+  return lg.build(frame);
 }
 
 }  // namespace agrimap::uav

@@ -46,7 +46,8 @@ Expected<TopologyResult> compute_topology(const OccupancyGrid& map, const Topolo
 
 // The graph as a LaneGraph (both directions of every edge, polyline vertices about
 // `spacing` [m] apart as nodes), in `frame`.
-LaneGraph to_lane_graph(const TopoGraph& graph, const std::string& frame, double spacing = 1.0);
+Expected<LaneGraph> to_lane_graph(const TopoGraph& graph, const std::string& frame,
+                                  double spacing = 1.0);
 
 }  // namespace agrimap::uav
 

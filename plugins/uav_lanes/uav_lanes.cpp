@@ -2,6 +2,7 @@
 #include "uav_lanes.h"
 
 #include "io/geo/geojson.h"
+#include "lane_graph_builder.h"
 
 namespace agrimap::uav {
 
@@ -72,7 +73,9 @@ Status run_topology(const TopologyOptions& o, StepIO& io, Context& ctx) {
   ctx.metric("edges", static_cast<double>(boost::num_edges(t->graph)));
   ctx.metric("pruned_ends", static_cast<double>(t->pruned_ends));
   ctx.metric("pruned_narrow", static_cast<double>(t->pruned_narrow));
-  io.output("lane_graph", to_lane_graph(t->graph, map.frame_id));
+  auto graph = to_lane_graph(t->graph, map.frame_id);
+  if (!graph.ok()) return Error{"topology: " + graph.error()};
+  io.output("lane_graph", std::move(*graph));
   io.output("topology", std::move(*t));
   return {};
 }
@@ -98,8 +101,7 @@ Status run_lanes(const LaneOptions& o, StepIO& io, Context& ctx) {
   }
   if (ends.empty()) return Error{"no rows found: fewer than two rows, so no lane between rows"};
   std::vector<Polyline> lanes;
-  LaneGraph out;
-  out.frame_id = map.frame_id;
+  LaneGraphBuilder out;
   for (const auto& [a, b] : ends) {
     auto path = shortest_lane(topo.graph, a, b);
     if (!path.ok()) {
@@ -108,15 +110,15 @@ Status run_lanes(const LaneOptions& o, StepIO& io, Context& ctx) {
     }
     Polyline lane = o.start_goal_file.empty() ? clip_to_row_ends(*path, s, a, b) : *path;
     if (lane.size() < 2) continue;
-    // The graph product keeps a vertex every 0.5 m (LaneGraph looks ids up linearly; the
-    // files keep every 0.1 m cell of the path).
-    std::uint64_t prev = *out.add_node(lane.front());
+    // The graph product keeps a vertex every 0.5 m (the files keep every 0.1 m cell of the
+    // path).
+    std::uint64_t prev = out.node(lane.front());
     Eigen::Vector2d last = lane.front();
     for (std::size_t i = 1; i < lane.size(); ++i) {
       if (i + 1 < lane.size() && (lane[i] - last).norm() < 0.5) continue;
       last = lane[i];
-      const std::uint64_t id = *out.add_node(lane[i]);
-      (void)out.add_edge(prev, id, LaneEdgeKind::kLane, 0.0);
+      const std::uint64_t id = out.node(lane[i]);
+      out.edge(prev, id, 0.0);
       prev = id;
     }
     lanes.push_back(std::move(lane));
@@ -124,7 +126,9 @@ Status run_lanes(const LaneOptions& o, StepIO& io, Context& ctx) {
   if (lanes.empty()) return Error{"lanes: no lane could be planned"};
   ctx.metric("lanes", static_cast<double>(lanes.size()));
   io.output("lane_files", make_lane_files(io.require<LaneGraph>("lane_graph"), lanes, map.geo));
-  io.output("lanes", std::move(out));
+  auto graph = out.build(map.frame_id);
+  if (!graph.ok()) return Error{"lanes: " + graph.error()};
+  io.output("lanes", std::move(*graph));
   return {};
 }
 

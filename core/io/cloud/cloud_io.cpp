@@ -16,6 +16,7 @@
 
 #include "io/atomic_file.h"
 #include "io/cloud/packed_colour.h"
+#include "io/cloud/ply_writer.h"
 
 namespace agrimap::io {
 namespace {
@@ -189,9 +190,13 @@ Status write_cloud_file(const std::string& path, const PointCloudFrame& frame) {
              "COUNT 1 1 1 1 1 1\nWIDTH 0\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\n"
              "DATA ascii\n";
       rc = out ? 0 : -1;
+    } else if (ext == ".ply") {
+      // The bytes of PCL's PLYWriter::writeBinary (colour as red / green / blue / alpha
+      // properties), ~20x faster (ply_writer.h).
+      return write_ply_binary(tmp, frame);
     } else if (frame.has_rgb()) {
-      // Colour goes out as PCL's packed `rgba` field next to the cloud's own fields (PCD) or
-      // as red / green / blue / alpha properties (PLY), which our reader and PCL's read back.
+      // Colour goes out as PCL's packed `rgba` field next to the cloud's own fields, which our
+      // reader and PCL's read back.
       pcl::PointCloud<pcl::RGB> colours;
       colours.resize(frame.cloud->size());
       for (std::size_t i = 0; i < colours.size(); ++i) {
@@ -204,12 +209,9 @@ Status write_cloud_file(const std::string& path, const PointCloudFrame& frame) {
       pcl::toPCLPointCloud2(*frame.cloud, points);
       pcl::toPCLPointCloud2(colours, rgb);
       if (!pcl::concatenateFields(points, rgb, both)) return Error{path + ": write failed"};
-      rc = ext == ".pcd" ? pcl::PCDWriter().writeBinary(tmp, both)
-                         : pcl::PLYWriter().writeBinary(tmp, both);
-    } else if (ext == ".pcd") {
-      rc = pcl::io::savePCDFileBinary(tmp, *frame.cloud);
+      rc = pcl::PCDWriter().writeBinary(tmp, both);
     } else {
-      rc = pcl::io::savePLYFileBinary(tmp, *frame.cloud);
+      rc = pcl::io::savePCDFileBinary(tmp, *frame.cloud);
     }
     if (rc < 0) return Error{path + ": write failed"};
     return {};

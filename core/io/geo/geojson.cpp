@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <unordered_map>
 
 #include "io/atomic_file.h"
 #include "model/text_fields.h"
@@ -87,6 +88,14 @@ double polyline_length(const Polyline2& line) {
   double s = 0.0;
   for (std::size_t i = 1; i < line.size(); ++i) s += (line[i] - line[i - 1]).norm();
   return s;
+}
+
+// Node positions by id, looked up once: LaneGraph::node() and length() search the nodes
+// linearly, which is quadratic over the 10^4-10^5 edges of a 1.6 ha field's graph (seconds).
+std::unordered_map<std::uint64_t, Eigen::Vector2d> node_positions(const LaneGraph& graph) {
+  std::unordered_map<std::uint64_t, Eigen::Vector2d> at;
+  for (const auto& n : graph.nodes()) at.emplace(n.id, n.position);
+  return at;
 }
 
 json line_coordinates(const Polyline2& line) {
@@ -205,18 +214,18 @@ std::string format_lane_graph_geojson(const LaneGraph& graph, const ExportProven
          {"geometry", {{"type", "Point"}, {"coordinates", {n.position.x(), n.position.y()}}}},
          {"properties", {{"id", n.id}, {"frame", graph.frame_id}}}});
   }
+  const auto at = node_positions(graph);
   for (const auto& e : graph.edges()) {
-    const auto a = graph.node(e.start_id), b = graph.node(e.end_id);
+    const Eigen::Vector2d &a = at.at(e.start_id), &b = at.at(e.end_id);  // edges join nodes
     json meta = {
-        {"kind", to_string(e.edge.kind)}, {"width_m", e.edge.width}, {"length_m", graph.length(e)}};
+        {"kind", to_string(e.edge.kind)}, {"width_m", e.edge.width}, {"length_m", (b - a).norm()}};
     // Only edited edges carry these, so unedited graphs keep their bytes.
     if (e.edge.blocked) meta["blocked"] = true;
     if (e.edge.cost_factor != 1.0) meta["cost_factor"] = e.edge.cost_factor;
     features.push_back(
         {{"type", "Feature"},
          {"geometry",
-          {{"type", "MultiLineString"},
-           {"coordinates", json::array({line_coordinates({a->position, b->position})})}}},
+          {{"type", "MultiLineString"}, {"coordinates", json::array({line_coordinates({a, b})})}}},
          {"properties",
           {{"id", e.edge.id}, {"startid", e.start_id}, {"endid", e.end_id}, {"metadata", meta}}}});
   }
@@ -324,10 +333,12 @@ std::string format_lane_nodes_csv(const LaneGraph& graph) {
 
 std::string format_lane_edges_csv(const LaneGraph& graph) {
   std::string s = "id,start_id,end_id,kind,width_m,length_m,blocked,cost_factor\n";
+  const auto at = node_positions(graph);
   for (const auto& e : graph.edges()) {
+    const double length = (at.at(e.end_id) - at.at(e.start_id)).norm();
     s += std::to_string(e.edge.id) + "," + std::to_string(e.start_id) + "," +
          std::to_string(e.end_id) + "," + to_string(e.edge.kind) + "," +
-         format_number(e.edge.width) + "," + format_number(graph.length(e)) + "," +
+         format_number(e.edge.width) + "," + format_number(length) + "," +
          (e.edge.blocked ? "1" : "0") + "," + format_number(e.edge.cost_factor) + "\n";
   }
   return s;
