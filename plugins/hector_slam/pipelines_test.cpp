@@ -11,28 +11,17 @@
 #include "eval/trajectory.h"
 #include "pipeline/preset.h"
 #include "pipeline/session.h"
+#include "pipeline/testing/stream_source.h"
 #include "test_scenes.h"
 
 namespace agrimap::hector {
 namespace {
 
-using pipeline::MemoryFrameSource;
-using pipeline::Product;
 using pipeline::RunState;
 using pipeline::Session;
 
-std::shared_ptr<pipeline::FrameSource> source_of(const std::vector<LaserScan>& scans) {
-  std::vector<MemoryFrameSource::Frame> frames;
-  for (const auto& s : scans) frames.push_back({s.stamp, {{"scan", Product::make(s, 0)}}});
-  return std::make_shared<MemoryFrameSource>(frames);
-}
-
-bool logged(Session& s, const std::string& text) {
-  for (const auto& w : s.context().warnings()) {
-    if (w.message.find(text) != std::string::npos) return true;
-  }
-  return false;
-}
+using pipeline::testing::stream_source;
+using pipeline::testing::warned;
 
 TEST(HectorPipeline, DefinitionReadsWellAndUsesHectorsDefaults) {
   const auto def = make_hector_pipeline();
@@ -83,7 +72,7 @@ TEST(HectorPipeline, RoomLoopWithoutOdometryStaysCloseToTheTruth) {
     scans.push_back(testing::scan_of(walls, poses[k], t, 720));
     truth.poses.push_back(Pose3{t, to_isometry(poses[k])});
   }
-  Session s(make_hector_pipeline(), source_of(scans));
+  Session s(make_hector_pipeline(), stream_source(scans));
   const std::clock_t c0 = std::clock();  // CPU time: the run is single-threaded
   const auto out = s.run();
   const double seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
@@ -112,7 +101,7 @@ TEST(HectorPipeline, RoomLoopWithoutOdometryStaysCloseToTheTruth) {
   ASSERT_NE(map, nullptr);
   EXPECT_TRUE(map->valid());
   EXPECT_DOUBLE_EQ(map->resolution(), 0.05);
-  EXPECT_FALSE(logged(s, "weak"));
+  EXPECT_FALSE(warned(s, "weak"));
 }
 
 TEST(HectorPipeline, BadScansInTheStreamAreSkippedWithAWarning) {
@@ -123,11 +112,11 @@ TEST(HectorPipeline, BadScansInTheStreamAreSkippedWithAWarning) {
   for (auto& r : scans[3].ranges) r = std::numeric_limits<float>::quiet_NaN();  // all NaN
   for (auto& r : scans[4].ranges) r = 0.0f;                                     // zero ranges
   scans[5] = testing::scan_of(walls, {0.1, 0, 0}, 0.5, 271);                    // other beams
-  Session s(make_hector_pipeline(), source_of(scans));
+  Session s(make_hector_pipeline(), stream_source(scans));
   const auto out = s.run();
   ASSERT_EQ(out.state, RunState::kDone) << out.error;
-  EXPECT_TRUE(logged(s, "no usable return"));
-  EXPECT_TRUE(logged(s, "3 of 8 scans had no usable return"));
+  EXPECT_TRUE(warned(s, "no usable return"));
+  EXPECT_TRUE(warned(s, "3 of 8 scans had no usable return"));
   const auto* est = s.products().at("trajectory").get<Trajectory>();
   ASSERT_NE(est, nullptr);
   ASSERT_EQ(est->size(), 8u);

@@ -3,12 +3,13 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 agrimap_add_plugin(phasecorr_slam
   SOURCES plugin.cpp
-  LIBRARY_SOURCES config.cpp scan_filter.cpp scan_images.cpp registration.cpp track.cpp
+  LIBRARY_SOURCES config.cpp scan_filter.cpp scan_images.cpp registration.cpp track.cpp refine.cpp
                   pipelines.cpp
   LIBS agrimap_afpcp_slam opencv_core opencv_imgproc
-  PRESETS presets/paper.json
-  TESTS scan_filter_test.cpp registration_test.cpp track_test.cpp param_rerun_test.cpp
-        orchard_test.cpp)
+  PRESETS presets/paper.json presets/refined.json
+  TESTS scan_filter_test.cpp registration_test.cpp track_test.cpp refine_test.cpp
+        pipelines_test.cpp
+        param_rerun_test.cpp orchard_test.cpp)
 if(TARGET phasecorr_slam_orchard_test)
   target_link_libraries(phasecorr_slam_orchard_test PRIVATE agrimap_agrisim agrimap_eval)
 endif()

@@ -81,6 +81,13 @@ void declare_correlation(pipeline::ParamTable<Config>& t) {
       .range(0.0, 1.0)
       .help("A correlation peak below this is reported and the previous motion used instead.")
       .bind(&C::registration, &R::correlation, &K::min_response);
+  t.param("reject_motion", "Motion of a rejected frame")
+      .choices({"repeat", "straight"})  // RejectMotion's order
+      .help(
+          "A frame below min_response repeats the previous motion ('repeat'), or its "
+          "translation without its rotation ('straight': an empty scan past a row's end would "
+          "otherwise keep turning by the last noisy rotation).")
+      .bind(&C::registration, &R::correlation, &K::reject_motion);
   t.param("derotate", "Derotate before translating")
       .help("Rotate the current scan by the found rotation before its translation image is made.")
       .bind(&C::registration, &R::correlation, &K::derotate);
@@ -119,6 +126,56 @@ void declare_correlation(pipeline::ParamTable<Config>& t) {
           "'paper' sums the shifts as measured (Eqs. 10-12); 'world_frame' rotates each by the "
           "heading first.")
       .bind(&C::integration, &IntegrationOptions::mode);
+}
+
+void declare_refinement(pipeline::ParamTable<Config>& t) {
+  using F = RefinementOptions;
+  using afpcp::CeresMatchOptions;
+  using afpcp::CorrelativeOptions;
+  t.param("refine", "Refinement")
+      .choices({"none", "ceres", "correlative_ceres"})  // Refinement's order
+      .help(
+          "Not in the paper: each pose refined against a local map of the previous scans by "
+          "afpcp's Ceres matcher ('ceres'), or its correlative search then Ceres "
+          "('correlative_ceres'); 'none' = the paper.")
+      .bind(&C::integration, &IntegrationOptions::refine, &F::mode);
+  t.param("refine_window", "Refinement window")
+      .range(1, 5000)
+      .unit("scans")
+      .help("Previous scans drawn into the local map.")
+      .bind(&C::integration, &IntegrationOptions::refine, &F::window);
+  t.param("refine_spacing", "Refinement scan spacing")
+      .range(0.0, 5.0)
+      .unit("m")
+      .help("Only scans at least this far apart are drawn into the local map (0 = every scan).")
+      .bind(&C::integration, &IntegrationOptions::refine, &F::spacing);
+  t.param("refine_resolution", "Refinement map resolution")
+      .range(0.01, 0.5)
+      .unit("m")
+      .help("Cell size of the local map.")
+      .bind(&C::integration, &IntegrationOptions::refine, &F::resolution);
+  t.param("refine_translation_weight", "Refinement translation weight")
+      .range(0.0, 1e4)
+      .help("Ceres weight holding x, y at the phase-correlation pose.")
+      .bind(&C::integration, &IntegrationOptions::refine, &F::ceres,
+            &CeresMatchOptions::translation_weight);
+  t.param("refine_rotation_weight", "Refinement rotation weight")
+      .range(0.0, 1e4)
+      .help("Ceres weight holding the yaw at its start.")
+      .bind(&C::integration, &IntegrationOptions::refine, &F::ceres,
+            &CeresMatchOptions::rotation_weight);
+  t.param("refine_linear_window", "Refinement linear window")
+      .range(0.0, 1.0)
+      .unit("m")
+      .help("Correlative search +- in x and y ('correlative_ceres').")
+      .bind(&C::integration, &IntegrationOptions::refine, &F::correlative,
+            &CorrelativeOptions::linear_window);
+  t.param("refine_angular_window", "Refinement angular window")
+      .range(0.0, 45.0)
+      .degrees()
+      .help("Correlative search +- in yaw ('correlative_ceres').")
+      .bind(&C::integration, &IntegrationOptions::refine, &F::correlative,
+            &CorrelativeOptions::angular_window);
 }
 
 void declare_map(pipeline::ParamTable<Config>& t) {
@@ -160,6 +217,7 @@ std::shared_ptr<const pipeline::ParamTable<Config>> param_table() {
   declare_filters(*t);
   declare_images(*t);
   declare_correlation(*t);
+  declare_refinement(*t);
   declare_map(*t);
   t->check(cross_check);
   return t;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "ceres_matcher.h"  // afpcp::CeresMatchOptions, CorrelativeOptions
 #include "pipeline/param_table.h"
 #include "pose_graph.h"  // afpcp::MapOptions: the map is assembled as afpcp's
 
@@ -45,16 +46,22 @@ struct ImageOptions {
   double range_max = 4.0;       // [m] the rotation image's range axis (the filter's range_max)
 };
 
+// What a frame whose registration is rejected (low response) assumes: the previous motion
+// repeated, rotation included (ours, default), or its translation without rotation (ours: a
+// robot in a row's run-out, where the scan is empty, most likely drives straight).
+enum class RejectMotion { kRepeat, kStraight };
+
 // Stage 4 (Sec. 3.1, 3.3.2): phase correlation of the reference against the current image
 // whose border of `crop` px is zeroed (cropped and zero-padded to the same size).
 struct CorrelationOptions {
   bool hanning = true;
   int crop = 100;              // [px] per side, translation image (the paper's)
   double min_response = 0.02;  // peak response below this is reported and not used
-  bool derotate = false;       // rotate the current scan by the found rotation first
-  int passes = 1;              // rotation then translation, repeated with the current scan
-                               // moved back by the found translation (paper: 1)
-  double max_shift = 0.25;     // [m] peak searched within this of the predicted translation
+  RejectMotion reject_motion = RejectMotion::kRepeat;
+  bool derotate = false;    // rotate the current scan by the found rotation first
+  int passes = 1;           // rotation then translation, repeated with the current scan
+                            // moved back by the found translation (paper: 1)
+  double max_shift = 0.25;  // [m] peak searched within this of the predicted translation
   double max_rotation = 10 * M_PI / 180;  // [rad] and of the predicted rotation
   double keyframe_distance = 0;  // [m] register against a keyframe until this far; 0 = paper
   double keyframe_angle = 0;     // [rad] or until this much rotation
@@ -68,10 +75,25 @@ struct RegistrationOptions {
 
 enum class Integration { kPaper, kWorldFrame };
 
+// The optional stage (not in the paper): each integrated pose refined against a local
+// map of the previous scans, so that the per-pair noise is not summed. `none` = the paper.
+enum class Refinement { kNone, kCeres, kCorrelativeCeres };
+struct RefinementOptions {
+  Refinement mode = Refinement::kNone;
+  int window = 100;               // scans in the local map (the last ones at least `spacing` apart)
+  double spacing = 0.0;           // [m] between the scans drawn into the local map; 0 = every scan
+  double resolution = 0.05;       // [m/cell] of the local map
+  double hit_probability = 0.55;  // of the local map (Cartographer's local submap values)
+  double miss_probability = 0.49;
+  afpcp::CeresMatchOptions ceres;         // weights: occupied 1, x/y 10, yaw 40
+  afpcp::CorrelativeOptions correlative;  // window before Ceres in `correlative_ceres`
+};
+
 // Stage 5 (Eqs. 10-12): the paper sums the shifts as measured in the sensor frame; world_frame
-// rotates each shift by the heading before adding it.
+// rotates each shift by the heading before adding it. Then the optional refinement.
 struct IntegrationOptions {
   Integration mode = Integration::kWorldFrame;
+  RefinementOptions refine;
 };
 
 struct Config {

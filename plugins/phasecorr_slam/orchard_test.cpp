@@ -1,6 +1,6 @@
 // End to end on agrisim's orchard rows (the paper's Sec. 4.1 runs): the recording written as a
 // ROS 1 bag and read back through io, then `phasecorr` against the true trajectory: the
-// distance driven and the final heading (Table 1's figures), default and paper settings.
+// distance driven and the final heading (Table 1's figures), default, paper and refined settings.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -12,6 +12,7 @@
 #include "io/dataset.h"
 #include "orchard_sim.h"
 #include "pipeline/exportable.h"
+#include "pipeline/preset.h"
 #include "pipeline/session.h"
 #include "pipelines.h"
 
@@ -107,6 +108,21 @@ TEST(Orchard, AdditionsOnTheVineyardCanopyRow) {
   ASSERT_GT(f.frames, 400u);
   EXPECT_NEAR(f.distance, f.true_distance, 0.1 * f.true_distance);
   EXPECT_LT(f.heading_error, 25.0);
+}
+
+// The shipped `refined` preset (chosen on this row and the apple trunk row) on the vineyard
+// canopy row: 17.68 m of 18 m and 0.3 deg in the bench (docs/benchmarks/phasecorr.md).
+TEST(Orchard, RefinedPresetOnTheVineyardCanopyRow) {
+  const auto def = make_phasecorr_pipeline();
+  auto preset = pipeline::load_preset(
+      std::string(AGRIMAP_BINARY_DIR) + "/lib/agrimap/plugins/presets/refined.json",
+      [&](const std::string& id) { return id == def->id ? def : nullptr; });
+  ASSERT_TRUE(preset.ok()) << preset.error();
+  const Scene scene = simulate("vineyard", 1.2, 16.0);
+  const Figures f = run(scene, preset->values);
+  ASSERT_GT(f.frames, 400u);
+  EXPECT_NEAR(f.distance, f.true_distance, 0.05 * f.true_distance);
+  EXPECT_LT(f.heading_error, 3.0);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "model/cloud.h"
 #include "model/laser_scan.h"
 #include "model/planar_cloud.h"
+#include "refine.h"
 #include "scan_filter.h"
 #include "scan_images.h"
 #include "track.h"
@@ -89,7 +90,10 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
     // otherwise move the next window by as much again); a rejected frame repeats the step.
     f.registration =
         register_scan(st.reference, current, o.images, o.correlation, st.last_relative);
-    const Pose2 predicted = afpcp::compose(st.last_relative, st.last_step);
+    const Pose2 repeated = o.correlation.reject_motion == RejectMotion::kStraight
+                               ? Pose2{st.last_step.x, st.last_step.y, 0.0}
+                               : st.last_step;
+    const Pose2 predicted = afpcp::compose(st.last_relative, repeated);
     next->rejected = st.rejected;
     if (f.registration.accepted) {
       f.relative = f.registration.relative;
@@ -97,7 +101,7 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
     } else {
       f.fallback = true;
       f.relative = predicted;
-      next->last_step = st.last_step;
+      next->last_step = repeated;
       if (++next->rejected <= kRejectionsLogged) {
         ctx.warn("frame " + std::to_string(io.frame()) + ": correlation response " +
                  std::to_string(f.registration.translation.response).substr(0, 6) + " (shift) / " +
@@ -141,6 +145,9 @@ Status run_integration(const IntegrationOptions& o, StepIO& io, Context&) {
     node->index = (*prev)->index + 1;
     node->rejected = (*prev)->rejected + (f.fallback ? 1 : 0);
     node->pose = integrate((*prev)->reference_pose, f.relative, o.mode);
+    if (o.refine.mode != Refinement::kNone) {
+      node->pose = refine_pose(*prev, *node->points, node->pose, o.refine).pose;
+    }
   }
   node->reference_pose =
       f.becomes_reference || !prev || !*prev ? node->pose : (*prev)->reference_pose;
@@ -210,7 +217,8 @@ std::shared_ptr<const pipeline::PipelineDef> make_phasecorr_pipeline() {
              .reads({"registration", "row_scan"})
              .writes({"track", "pose", "scan_map"})
              .keeps_state()
-             .describe("The registrations summed into poses (Eqs. 10-12, or in the world frame)."),
+             .describe("The registrations summed into poses (Eqs. 10-12, or in the world frame), "
+                       "optionally refined against a local map of the previous scans."),
          run_integration, &Config::integration);
   b.step_without_params(StepDef::batch("trajectory", "Trajectory")
                             .reads({"track"})

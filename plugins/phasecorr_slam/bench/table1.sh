@@ -28,7 +28,7 @@ for v in apple vineyard; do
 done
 scenes+=("vineyard-60-1.2")
 
-methods=(phasecorr phasecorr-paper phasecorr-additions phasecorr-no-window hector)
+methods=(phasecorr phasecorr-paper phasecorr-additions phasecorr-no-window phasecorr-refined hector)
 # pipeline and options of a method
 method_args() {
   case $1 in
@@ -39,6 +39,7 @@ method_args() {
       echo "phasecorr --set image_size=512 --set cell_size=0.02 --set crop=50" \
         "--set rotation_method=sides --set passes=2 --set hanning=false --set derotate=true" \
         "--set keyframe_distance=0.3 --set keyframe_angle=10" ;;
+    phasecorr-refined) echo "phasecorr --preset refined" ;;
     hector) echo "hector --preset tim310-rows" ;;
   esac
 }
