@@ -13,6 +13,8 @@
 # Writes OUT_DIR/table1.md (one row per run and method, then each method's mean +- std of the
 # absolute errors over the paper's eight runs) and keeps every run's products.
 set -euo pipefail
+# APE translation RMSE [m] from `eval traj --json` (its "ape" holds rotation_deg first)
+ape_rmse() { python3 -c 'import json,sys; print(json.load(sys.stdin)["ape"]["translation_m"]["rmse"])'; }
 build=$(cd "$1" && pwd)
 out=$2
 jobs=${3:-1}
@@ -73,12 +75,12 @@ one_run() {
   read -r d t h frames <<< "$(score "$dir/trajectory.tum" "$out/$scene/sim/ground_truth.tum")"
   local ape
   ape=$("$cli" eval traj --ref "$out/$scene/sim/ground_truth.tum" --est "$dir/trajectory.tum" \
-        --align se2 --json 2>/dev/null | grep -o '"rmse": *[0-9.e+-]*' | head -1 | grep -o '[0-9.e+-]*$')
+        --align se2 --json 2>/dev/null | ape_rmse)
   awk -v s="$scene" -v m="$name" -v d="$d" -v t="$t" -v h="$h" -v a="${ape:-nan}" \
       -v f="$frames" -v w="$wall" \
       'BEGIN{printf "| %s | %s | %.2f | %.2f | %.2f | %.1f | %.3f | %.0f |\n", s, m, d, t, (d>t?d-t:t-d), h, a, f/w}'
 }
-export -f one_run score method_args
+export -f ape_rmse one_run score method_args
 export out cli
 
 for scene in "${scenes[@]}"; do
