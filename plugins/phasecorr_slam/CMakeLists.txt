@@ -13,3 +13,12 @@ agrimap_add_plugin(phasecorr_slam
 if(TARGET phasecorr_slam_orchard_test)
   target_link_libraries(phasecorr_slam_orchard_test PRIVATE agrimap_agrisim agrimap_eval)
 endif()
+
+if(AGRIMAP_BUILD_BENCHMARKS)
+  add_executable(phasecorr_fft_bench bench/fft_bench.cpp)
+  target_include_directories(phasecorr_fft_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(phasecorr_fft_bench PRIVATE agrimap_phasecorr_slam opencv_core)
+  set_target_properties(phasecorr_fft_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                        ${PROJECT_BINARY_DIR}/bench)
+  agrimap_set_warnings(phasecorr_fft_bench)
+endif()
