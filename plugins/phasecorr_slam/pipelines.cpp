@@ -82,8 +82,11 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
   if (!prev || !*prev) {
     f.first = f.becomes_reference = true;
     f.registration.accepted = true;
-    io.output("translation_surface", GrayImage{});  // nothing to correlate with yet
-    io.output("rotation_surface", GrayImage{});
+    // nothing to correlate with yet
+    for (const char* name : {"translation_surface", "rotation_surface",
+                             "reference_translation_image", "reference_rotation_image"}) {
+      io.output(name, GrayImage{});
+    }
   } else {
     const RegistrationState& st = **prev;
     // The search is centred on the previous frame's pose (no velocity: a wrong step would
@@ -112,6 +115,11 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
     }
     f.becomes_reference = f.fallback || exceeds(f.relative, o.correlation);
     const int reduce = std::max(1, current.translation.cols / 128);
+    // The pair the operator compares: the reference's images beside the current ones.
+    io.output("reference_translation_image",
+              to_gray_image(st.reference.translation, "reference translation image"));
+    io.output("reference_rotation_image",
+              to_gray_image(st.reference.rotation, "reference rotation image"));
     io.output("translation_surface",
               correlation_surface(st.reference.translation, current.translation, 64, reduce,
                                   f.registration.translation,
@@ -205,14 +213,14 @@ std::shared_ptr<const pipeline::PipelineDef> make_phasecorr_pipeline() {
       "registered by FFT phase correlation, no odometry.");
   b.input(InputSpec::stream("scan", "LaserScan").describe("The planar laser scans."));
   add_scan_steps(b);
-  b.step(
-      StepDef::per_frame("registration", "Phase correlation")
-          .reads({"scan_images"})
-          .writes({"registration", "registration_state", "translation_surface", "rotation_surface"})
-          .keeps_state()
-          .describe("Rotation from the rotation images, then translation from the "
-                    "(derotated) Cartesian images, by cv::phaseCorrelate."),
-      run_registration, &Config::registration);
+  b.step(StepDef::per_frame("registration", "Phase correlation")
+             .reads({"scan_images"})
+             .writes({"registration", "registration_state", "reference_translation_image",
+                      "reference_rotation_image", "translation_surface", "rotation_surface"})
+             .keeps_state()
+             .describe("Rotation from the rotation images, then translation from the "
+                       "(derotated) Cartesian images, by cv::phaseCorrelate."),
+         run_registration, &Config::registration);
   b.step(StepDef::per_frame("integration", "Pose integration")
              .reads({"registration", "row_scan"})
              .writes({"track", "pose", "scan_map"})

@@ -2,7 +2,9 @@
 //   range_filter -> row_filter -> images -> registration -> integration | trajectory, map
 // Products: filtered_scan, row_scan (LaserScan, dropped readings NaN), scan_images
 // (ScanImages), translation_image, rotation_image (GrayImage), registration
-// (FrameRegistration), translation_surface, rotation_surface (GrayImage, the peak marked),
+// (FrameRegistration), reference_translation_image, reference_rotation_image (GrayImage: the
+// reference the frame was registered against), translation_surface, rotation_surface
+// (GrayImage, the peak marked),
 // pose (Pose3), scan_map (PointCloudFrame in the map frame), track (TrackPtr),
 // trajectory (Trajectory), map (OccupancyGrid).
 #pragma once
