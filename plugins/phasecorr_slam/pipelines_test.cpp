@@ -46,6 +46,11 @@ TEST(PhasecorrPipeline, BadScansAreRejectedWithAWarningAndTheRunEnds) {
   // 7 steps of 0.04 m; the two rejected frames repeat the motion before them.
   EXPECT_NEAR(est->poses[7].position().x(), 0.28, 0.03);
   EXPECT_NEAR(est->poses[7].position().y(), 0.0, 0.02);
+  // The Inspector's pair: the reference (frame 6) beside the current image, both 128 px.
+  const auto* ref = s.products().at("reference_translation_image").get<GrayImage>();
+  ASSERT_NE(ref, nullptr);
+  EXPECT_EQ(ref->width, 128);
+  EXPECT_EQ(ref->caption, "reference translation image");
 }
 
 TEST(PhasecorrPipeline, A681Beam240DegreeScannerIsTracked) {
