@@ -7,6 +7,7 @@
 #include "model/cloud.h"
 #include "model/laser_scan.h"
 #include "model/planar_cloud.h"
+#include "refine.h"
 #include "scan_filter.h"
 #include "scan_images.h"
 #include "track.h"
@@ -81,15 +82,21 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
   if (!prev || !*prev) {
     f.first = f.becomes_reference = true;
     f.registration.accepted = true;
-    io.output("translation_surface", GrayImage{});  // nothing to correlate with yet
-    io.output("rotation_surface", GrayImage{});
+    // nothing to correlate with yet
+    for (const char* name : {"translation_surface", "rotation_surface",
+                             "reference_translation_image", "reference_rotation_image"}) {
+      io.output(name, GrayImage{});
+    }
   } else {
     const RegistrationState& st = **prev;
     // The search is centred on the previous frame's pose (no velocity: a wrong step would
     // otherwise move the next window by as much again); a rejected frame repeats the step.
     f.registration =
         register_scan(st.reference, current, o.images, o.correlation, st.last_relative);
-    const Pose2 predicted = afpcp::compose(st.last_relative, st.last_step);
+    const Pose2 repeated = o.correlation.reject_motion == RejectMotion::kStraight
+                               ? Pose2{st.last_step.x, st.last_step.y, 0.0}
+                               : st.last_step;
+    const Pose2 predicted = afpcp::compose(st.last_relative, repeated);
     next->rejected = st.rejected;
     if (f.registration.accepted) {
       f.relative = f.registration.relative;
@@ -97,7 +104,7 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
     } else {
       f.fallback = true;
       f.relative = predicted;
-      next->last_step = st.last_step;
+      next->last_step = repeated;
       if (++next->rejected <= kRejectionsLogged) {
         ctx.warn("frame " + std::to_string(io.frame()) + ": correlation response " +
                  std::to_string(f.registration.translation.response).substr(0, 6) + " (shift) / " +
@@ -108,6 +115,11 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
     }
     f.becomes_reference = f.fallback || exceeds(f.relative, o.correlation);
     const int reduce = std::max(1, current.translation.cols / 128);
+    // The pair the operator compares: the reference's images beside the current ones.
+    io.output("reference_translation_image",
+              to_gray_image(st.reference.translation, "reference translation image"));
+    io.output("reference_rotation_image",
+              to_gray_image(st.reference.rotation, "reference rotation image"));
     io.output("translation_surface",
               correlation_surface(st.reference.translation, current.translation, 64, reduce,
                                   f.registration.translation,
@@ -141,6 +153,9 @@ Status run_integration(const IntegrationOptions& o, StepIO& io, Context&) {
     node->index = (*prev)->index + 1;
     node->rejected = (*prev)->rejected + (f.fallback ? 1 : 0);
     node->pose = integrate((*prev)->reference_pose, f.relative, o.mode);
+    if (o.refine.mode != Refinement::kNone) {
+      node->pose = refine_pose(*prev, *node->points, node->pose, o.refine).pose;
+    }
   }
   node->reference_pose =
       f.becomes_reference || !prev || !*prev ? node->pose : (*prev)->reference_pose;
@@ -198,19 +213,20 @@ std::shared_ptr<const pipeline::PipelineDef> make_phasecorr_pipeline() {
       "registered by FFT phase correlation, no odometry.");
   b.input(InputSpec::stream("scan", "LaserScan").describe("The planar laser scans."));
   add_scan_steps(b);
-  b.step(
-      StepDef::per_frame("registration", "Phase correlation")
-          .reads({"scan_images"})
-          .writes({"registration", "registration_state", "translation_surface", "rotation_surface"})
-          .keeps_state()
-          .describe("Rotation from the rotation images, then translation from the "
-                    "(derotated) Cartesian images, by cv::phaseCorrelate."),
-      run_registration, &Config::registration);
+  b.step(StepDef::per_frame("registration", "Phase correlation")
+             .reads({"scan_images"})
+             .writes({"registration", "registration_state", "reference_translation_image",
+                      "reference_rotation_image", "translation_surface", "rotation_surface"})
+             .keeps_state()
+             .describe("Rotation from the rotation images, then translation from the "
+                       "(derotated) Cartesian images, by cv::phaseCorrelate."),
+         run_registration, &Config::registration);
   b.step(StepDef::per_frame("integration", "Pose integration")
              .reads({"registration", "row_scan"})
              .writes({"track", "pose", "scan_map"})
              .keeps_state()
-             .describe("The registrations summed into poses (Eqs. 10-12, or in the world frame)."),
+             .describe("The registrations summed into poses (Eqs. 10-12, or in the world frame), "
+                       "optionally refined against a local map of the previous scans."),
          run_integration, &Config::integration);
   b.step_without_params(StepDef::batch("trajectory", "Trajectory")
                             .reads({"track"})
