@@ -1,4 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
+<?xml version='1.0' encoding='utf-8'?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
@@ -36,7 +36,7 @@
         <translation>Ein Projekt öffnen: seine Eingabe, Pipeline und Parameter.</translation>
     </message>
     <message>
-        <source>Apply the pipeline&apos;s preset NAME before --set.</source>
+        <source>Apply the pipeline's preset NAME before --set.</source>
         <translation>Das Preset NAME der Pipeline vor --set anwenden.</translation>
     </message>
     <message>
@@ -65,6 +65,14 @@
     <message>
         <source>Lane edit %1 on %2</source>
         <translation>Spurgraph-Änderung %1 an %2</translation>
+    </message>
+    <message>
+        <source>Loop closure added on %1</source>
+        <translation>Schleifenschluss hinzugefügt auf %1</translation>
+    </message>
+    <message>
+        <source>Loop closure rejected on %1</source>
+        <translation>Schleifenschluss verworfen auf %1</translation>
     </message>
 </context>
 <context>
@@ -251,7 +259,7 @@
         <translation>CSV</translation>
     </message>
     <message>
-        <source>The plugin&apos;s files</source>
+        <source>The plugin's files</source>
         <translation>Die Dateien des Plugins</translation>
     </message>
     <message>
@@ -303,7 +311,7 @@
         <translation>Exportieren nach</translation>
     </message>
     <message>
-        <source>Nothing to export: tick a product&apos;s formats first.</source>
+        <source>Nothing to export: tick a product's formats first.</source>
         <translation>Nichts zu exportieren: zuerst die Formate eines Produkts ankreuzen.</translation>
     </message>
     <message>
@@ -404,11 +412,11 @@
         <translation>Als B behalten</translation>
     </message>
     <message>
-        <source>Keep the current run&apos;s trajectory and map as run A</source>
+        <source>Keep the current run's trajectory and map as run A</source>
         <translation>Trajektorie und Karte des aktuellen Laufs als Lauf A behalten</translation>
     </message>
     <message>
-        <source>Keep the current run&apos;s trajectory and map as run B</source>
+        <source>Keep the current run's trajectory and map as run B</source>
         <translation>Trajektorie und Karte des aktuellen Laufs als Lauf B behalten</translation>
     </message>
     <message>
@@ -539,11 +547,11 @@
         <translation>Submap</translation>
     </message>
     <message>
-        <source>Per-point time; in the map cloud, the time of the point&apos;s scan</source>
+        <source>Per-point time; in the map cloud, the time of the point's scan</source>
         <translation>Zeit pro Punkt; in der Kartenwolke die Zeit des Scans des Punktes</translation>
     </message>
     <message>
-        <source>In the map cloud, the submap of the point&apos;s scan; else the ring</source>
+        <source>In the map cloud, the submap of the point's scan; else the ring</source>
         <translation>In der Kartenwolke die Submap des Scans des Punktes; sonst der Ring</translation>
     </message>
     <message>
@@ -571,7 +579,7 @@
         <translation>Klasse</translation>
     </message>
     <message>
-        <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
+        <source>The point's class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording's label field)</source>
         <translation>Die Klasse des Punkts (LAS-Klassifikation in ASPRS-Farben: Boden braun, Vegetation grün, ...; das Label-Feld einer Aufzeichnung)</translation>
     </message>
     <message>
@@ -583,7 +591,7 @@
         <translation>Klassen</translation>
     </message>
     <message>
-        <source>The per-point field &apos;%1&apos; of the source (a LAS record field or extra bytes, a plant id or label)</source>
+        <source>The per-point field '%1' of the source (a LAS record field or extra bytes, a plant id or label)</source>
         <translation>Das Punktfeld „%1“ der Quelle (ein LAS-Datensatzfeld oder Extra-Bytes, eine Pflanzen-ID oder ein Label)</translation>
     </message>
     <message>
@@ -616,6 +624,21 @@
     <message>
         <source>Log (warnings %1, errors %2)</source>
         <translation>Protokoll (Warnungen %1, Fehler %2)</translation>
+    </message>
+</context>
+<context>
+    <name>agrimap::workbench::LoopTool</name>
+    <message>
+        <source>scan at %1 s picked: drag it where it belongs, Q / E turn it, M matches</source>
+        <translation>Scan bei %1 s gewählt: an seinen Platz ziehen, Q / E dreht ihn, M gleicht ab</translation>
+    </message>
+    <message>
+        <source>no match: %1</source>
+        <translation>kein Abgleich: %1</translation>
+    </message>
+    <message>
+        <source>matched onto the submap of %1 s, score %2: Enter accepts, Esc drops</source>
+        <translation>auf die Submap von %1 s abgeglichen, Bewertung %2: Enter übernimmt, Esc verwirft</translation>
     </message>
 </context>
 <context>
@@ -904,7 +927,7 @@
         <translation>× </translation>
     </message>
     <message>
-        <source>The factor an edge&apos;s length is weighed with (a slow lane)</source>
+        <source>The factor an edge's length is weighed with (a slow lane)</source>
         <translation>Der Faktor, mit dem die Länge einer Kante gewichtet wird (eine langsame Spur)</translation>
     </message>
     <message>
@@ -914,6 +937,34 @@
     <message>
         <source>A moved node snaps to the lane centre within this radius [m]</source>
         <translation>Ein verschobener Knoten rastet innerhalb dieses Radius [m] auf der Spurmitte ein</translation>
+    </message>
+    <message>
+        <source>Loop closures</source>
+        <translation>Schleifenschlüsse</translation>
+    </message>
+    <message>
+        <source>Correct the pose graph: click a loop-closure line to reject it; click a pose to pick its scan, drag it (Q / E turn it) over where it belongs, Match, then Accept</source>
+        <translation>Posengraph korrigieren: eine Schleifenschluss-Linie anklicken verwirft sie; eine Pose anklicken wählt ihren Scan, ihn an seinen Platz ziehen (Q / E dreht ihn), Abgleichen, dann Übernehmen</translation>
+    </message>
+    <message>
+        <source>Match</source>
+        <translation>Abgleichen</translation>
+    </message>
+    <message>
+        <source>Refine the placed scan with the pipeline's scan matcher (M)</source>
+        <translation>Den platzierten Scan mit dem Scan-Matcher der Pipeline verfeinern (M)</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Add the match as a loop closure and optimise the graph again (Enter)</source>
+        <translation>Den Abgleich als Schleifenschluss hinzufügen und den Graphen neu optimieren (Enter)</translation>
+    </message>
+    <message>
+        <source>loop closures: %1</source>
+        <translation>Schleifenschlüsse: %1</translation>
     </message>
 </context>
 <context>
@@ -1123,7 +1174,7 @@
 <context>
     <name>agrimap::workbench::SessionWorker</name>
     <message>
-        <source>parameter &apos;%1&apos;: %2</source>
+        <source>parameter '%1': %2</source>
         <translation>Parameter „%1“: %2</translation>
     </message>
     <message>
@@ -1157,7 +1208,7 @@
         <translation>Zeitüberschreitung beim Warten auf Pipeline oder Ansicht</translation>
     </message>
     <message>
-        <source>unknown pipeline &apos;%1&apos;</source>
+        <source>unknown pipeline '%1'</source>
         <translation>unbekannte Pipeline „%1“</translation>
     </message>
     <message>
@@ -1177,7 +1228,7 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <source>--preset: pipeline &apos;%1&apos; has no preset &apos;%2&apos;</source>
+        <source>--preset: pipeline '%1' has no preset '%2'</source>
         <translation>--preset: Pipeline „%1“ hat kein Preset „%2“</translation>
     </message>
 </context>
@@ -1440,7 +1491,7 @@
         <translation>AF-PCP SLAM (Höhenband-Projektion eines 16-Ring-LiDAR, Entzerrung per Odometrie) und seine Cartographer-2D-Kontrollgruppe.</translation>
     </message>
     <message>
-        <source>The afpcp greenhouse paper&apos;s SLAM: height-band ROI, odometry deskew and adaptive vertical projection of a multi-ring cloud, then Cartographer-style local and global SLAM.</source>
+        <source>The afpcp greenhouse paper's SLAM: height-band ROI, odometry deskew and adaptive vertical projection of a multi-ring cloud, then Cartographer-style local and global SLAM.</source>
         <translation>Das SLAM aus dem afpcp-Gewächshaus-Paper: Höhenband-ROI, Entzerrung per Odometrie und adaptive vertikale Projektion einer Mehrring-Punktwolke, danach lokales und globales SLAM im Stil von Cartographer.</translation>
     </message>
     <message>
@@ -1528,8 +1579,8 @@
         <translation>Ringe</translation>
     </message>
     <message>
-        <source>&apos;all&apos; rings (AF-PCP) or only the ring nearest 0 deg elevation, what a 2D laser at sensor height sees (control group).</source>
-        <translation>&apos;all&apos; Ringe (AF-PCP) oder nur der Ring nächst 0 deg Elevation – das, was ein 2D-Laser in Sensorhöhe sieht (Kontrollgruppe).</translation>
+        <source>'all' rings (AF-PCP) or only the ring nearest 0 deg elevation, what a 2D laser at sensor height sees (control group).</source>
+        <translation>'all' Ringe (AF-PCP) oder nur der Ring nächst 0 deg Elevation – das, was ein 2D-Laser in Sensorhöhe sieht (Kontrollgruppe).</translation>
     </message>
     <message>
         <source>Move every point into the base frame at the sweep start with linearly interpolated wheel odometry (formulas 5-6b).</source>
@@ -1628,8 +1679,8 @@
         <translation>Matching-Score</translation>
     </message>
     <message>
-        <source>What the scan matchers score a point by: the cell&apos;s &apos;probability&apos; (Cartographer), or a &apos;likelihood&apos; field of the distance to the nearest occupied cell (Olson), for logs that keep only a scan every 0.5-1 m.</source>
-        <translation>Wonach die Scan-Matcher einen Punkt bewerten: die &apos;probability&apos; der Zelle (Cartographer) oder ein &apos;likelihood&apos;-Feld über den Abstand zur nächsten belegten Zelle (Olson), für Logs, die nur alle 0.5-1 m einen Scan behalten.</translation>
+        <source>What the scan matchers score a point by: the cell's 'probability' (Cartographer), or a 'likelihood' field of the distance to the nearest occupied cell (Olson), for logs that keep only a scan every 0.5-1 m.</source>
+        <translation>Wonach die Scan-Matcher einen Punkt bewerten: die 'probability' der Zelle (Cartographer) oder ein 'likelihood'-Feld über den Abstand zur nächsten belegten Zelle (Olson), für Logs, die nur alle 0.5-1 m einen Scan behalten.</translation>
     </message>
     <message>
         <source>Likelihood sigma</source>
@@ -1652,7 +1703,7 @@
         <translation>Strahlkonflikt-Anteil</translation>
     </message>
     <message>
-        <source>With branch and bound: when more than this share of a matched scan&apos;s beams would pass through walls of the submap, search for other poses and keep the one with the best score times free share; 1 turns it off.</source>
+        <source>With branch and bound: when more than this share of a matched scan's beams would pass through walls of the submap, search for other poses and keep the one with the best score times free share; 1 turns it off.</source>
         <translation>Mit Branch and Bound: Wenn mehr als dieser Anteil der Strahlen eines gematchten Scans durch Wände der Teilkarte ginge, nach anderen Posen suchen und die mit dem besten Produkt aus Score und Freianteil behalten; 1 schaltet dies ab.</translation>
     </message>
     <message>
@@ -1860,7 +1911,7 @@
         <translation>Karte Treffer-Wahrsch.</translation>
     </message>
     <message>
-        <source>Occupancy a hit gives an unknown cell of the final map (one hit makes it occupied under Nav2&apos;s 0.65).</source>
+        <source>Occupancy a hit gives an unknown cell of the final map (one hit makes it occupied under Nav2's 0.65).</source>
         <translation>Belegung, die ein Treffer einer unbekannten Zelle der endgültigen Karte gibt (ein Treffer macht sie unter Nav2s 0.65 belegt).</translation>
     </message>
     <message>
@@ -1868,7 +1919,7 @@
         <translation>Karte Fehl-Wahrsch.</translation>
     </message>
     <message>
-        <source>Occupancy a miss gives an unknown cell of the final map (four misses make it free under Nav2&apos;s 0.196).</source>
+        <source>Occupancy a miss gives an unknown cell of the final map (four misses make it free under Nav2's 0.196).</source>
         <translation>Belegung, die ein Fehlschlag einer unbekannten Zelle der endgültigen Karte gibt (vier Fehlschläge machen sie unter Nav2s 0.196 frei).</translation>
     </message>
     <message>
@@ -1876,7 +1927,7 @@
         <translation>Cartographer 2D (Kontrollgruppe)</translation>
     </message>
     <message>
-        <source>The paper&apos;s control group: the same SLAM on the single horizontal ring of the cloud, no height band, no deskew.</source>
+        <source>The paper's control group: the same SLAM on the single horizontal ring of the cloud, no height band, no deskew.</source>
         <translation>Die Kontrollgruppe des Papers: dasselbe SLAM auf dem einzelnen horizontalen Ring der Punktwolke, ohne Höhenband, ohne Entzerrung.</translation>
     </message>
     <message>
@@ -1892,11 +1943,11 @@
         <translation>Die planaren Laserscans.</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log&apos;s useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg.</source>
+        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg.</source>
         <translation>Reine Scan-Logs eines 2D-Lasers mit 1-deg-Strahlen, die alle 0.7-1 m und 20-90 deg einen Scan behalten (die CARMEN-Benchmark-Logs, z. B. Intel): keine Odometrie, ein Echtzeitfenster von 1.5 m / 45 deg, per Branch and Bound auf dem Likelihood-Feld durchsucht (Sigma 0.15 m, etwa der Abstand von 1-deg-Strahlen in 9 m Entfernung), mit Strahlkonflikt-Prüfung, 20 Scans je Teilkarte, Schleifenschluss in fünf Runden (4 m / 30 deg, 15 m, Huber-Skala 3). range_max auf die nutzbare Reichweite des Logs setzen (30 m für Intel) und csm_angular_window=90, wo sich Schlüsselbilder um mehr als 45 deg drehen.</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field&apos;s sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log&apos;s useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there).</source>
+        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there).</source>
         <translation>Reine Scan-Logs eines 2D-Lasers mit 0.5-deg-Strahlen, die alle 0.7-1 m einen Scan behalten (CARMEN-Benchmark-Logs wie MIT CSAIL): die carmen-keyframes-Einstellungen mit auf 0.075 m halbiertem Sigma des Likelihood-Felds (der Abstand von 0.5-deg-Strahlen in 9 m Entfernung) und einem Echtzeitfenster von 90 deg für Schlüsselbilder, die sich um mehr als 45 deg drehen. range_max auf die nutzbare Reichweite des Logs setzen (30 m für CSAIL, 50 m für den Freiburger Campus, dort mit csm_angular_window=45).</translation>
     </message>
     <message>
@@ -1912,7 +1963,7 @@
         <translation>Simuliertes Gewächshaus</translation>
     </message>
     <message>
-        <source>The afpcp paper&apos;s greenhouse: three suspended-crop rows, a 16-ring LiDAR on a differential-drive robot driving every aisle; writes a ROS 1 bag, the true trajectory and the scene.</source>
+        <source>The afpcp paper's greenhouse: three suspended-crop rows, a 16-ring LiDAR on a differential-drive robot driving every aisle; writes a ROS 1 bag, the true trajectory and the scene.</source>
         <translation>Das Gewächshaus aus dem afpcp-Paper: drei Reihen hängender Kulturen, ein 16-Ring-LiDAR auf einem Roboter mit Differentialantrieb, der jeden Gang abfährt; schreibt ein ROS-1-Bag, die wahre Trajektorie und die Szene.</translation>
     </message>
     <message>
@@ -2128,7 +2179,7 @@
         <translation>Laserhöhe</translation>
     </message>
     <message>
-        <source>0.4 m sees trunks, 1.2 m the canopy (the paper&apos;s two mountings).</source>
+        <source>0.4 m sees trunks, 1.2 m the canopy (the paper's two mountings).</source>
         <translation>0.4 m sieht Stämme, 1.2 m den Bestand (die zwei Montagehöhen des Papers).</translation>
     </message>
     <message>
@@ -2172,7 +2223,7 @@
         <translation>Simuliertes Maisfeld</translation>
     </message>
     <message>
-        <source>The semantic-LOAM paper&apos;s maize field: rows at 20-95 days of growth on uneven ground, a tilted 32-ring LiDAR at 1.2 m driving the lanes at 0.5 m/s, leaves swaying in the wind; writes a ROS 1 bag whose points carry their true class and plant id, the GNSS-like true trajectory and the scene.</source>
+        <source>The semantic-LOAM paper's maize field: rows at 20-95 days of growth on uneven ground, a tilted 32-ring LiDAR at 1.2 m driving the lanes at 0.5 m/s, leaves swaying in the wind; writes a ROS 1 bag whose points carry their true class and plant id, the GNSS-like true trajectory and the scene.</source>
         <translation>Das Maisfeld aus dem Semantic-LOAM-Paper: Reihen mit 20-95 Tagen Wachstum auf unebenem Boden, ein geneigtes 32-Ring-LiDAR auf 1.2 m, das die Fahrgassen mit 0.5 m/s abfährt, Blätter, die im Wind schwanken; schreibt ein ROS-1-Bag, dessen Punkte ihre wahre Klasse und Pflanzen-ID tragen, die GNSS-artige wahre Trajektorie und die Szene.</translation>
     </message>
     <message>
@@ -2292,7 +2343,7 @@
         <translation>Simulierte UAV-Obstanlagen-Befliegung</translation>
     </message>
     <message>
-        <source>The UAV lane-mapping paper&apos;s berry field or apple orchard as a photogrammetry-like coloured cloud (LAS 1.4 in a projected CRS) with missing plants, grass, overarching branches and trellis poles, plus its references: pole positions, a label raster and the centre lanes.</source>
+        <source>The UAV lane-mapping paper's berry field or apple orchard as a photogrammetry-like coloured cloud (LAS 1.4 in a projected CRS) with missing plants, grass, overarching branches and trellis poles, plus its references: pole positions, a label raster and the centre lanes.</source>
         <translation>Das Beerenfeld oder die Apfelplantage aus dem UAV-Fahrgassen-Paper als photogrammetrieartige farbige Punktwolke (LAS 1.4 in einem projizierten CRS) mit Fehlpflanzen, Gras, überhängenden Ästen und Spaliersäulen, dazu ihre Referenzen: Säulenpositionen, ein Label-Raster und die Fahrgassenmitten.</translation>
     </message>
     <message>
@@ -2448,7 +2499,7 @@
         <translation>Region of Interest</translation>
     </message>
     <message>
-        <source>Box (min/max x, y, z) and horizontal range band, in the cloud&apos;s frame: metres from the LAS min corner for a LAS file (feet are converted at open).</source>
+        <source>Box (min/max x, y, z) and horizontal range band, in the cloud's frame: metres from the LAS min corner for a LAS file (feet are converted at open).</source>
         <translation>Quader (min/max x, y, z) und horizontales Entfernungsband im Frame der Punktwolke: bei einer LAS-Datei Meter ab der LAS-Min.-Ecke (Fuß werden beim Öffnen umgerechnet).</translation>
     </message>
     <message>
@@ -2456,7 +2507,7 @@
         <translation>Voxelgröße</translation>
     </message>
     <message>
-        <source>Edge of the voxels whose points are merged into their centroid; 0 (the default) disables. A centroid takes the majority class, the mean colour and the other LAS fields of its voxel&apos;s first point.</source>
+        <source>Edge of the voxels whose points are merged into their centroid; 0 (the default) disables. A centroid takes the majority class, the mean colour and the other LAS fields of its voxel's first point.</source>
         <translation>Kantenlänge der Voxel, deren Punkte zu ihrem Schwerpunkt zusammengefasst werden; 0 (Standard) deaktiviert. Ein Schwerpunkt übernimmt die Mehrheitsklasse, die mittlere Farbe und die übrigen LAS-Felder des ersten Punkts seines Voxels.</translation>
     </message>
     <message>
@@ -2488,7 +2539,7 @@
         <translation>Hector SLAM</translation>
     </message>
     <message>
-        <source>Hector mapping&apos;s 2D SLAM without odometry, the baseline of the phase-correlation orchard paper.</source>
+        <source>Hector mapping's 2D SLAM without odometry, the baseline of the phase-correlation orchard paper.</source>
         <translation>2D-SLAM von Hector Mapping ohne Odometrie, die Baseline des Phasenkorrelations-Obstbau-Papers.</translation>
     </message>
     <message>
@@ -2496,7 +2547,7 @@
         <translation>Hector SLAM (Baseline)</translation>
     </message>
     <message>
-        <source>Hector mapping (Kohlbrecher et al. 2011) on a planar LaserScan stream, no odometry: Gauss-Newton scan-to-map matching on a multi-resolution log-odds grid, no loop closure. The phase-correlation orchard paper&apos;s baseline.</source>
+        <source>Hector mapping (Kohlbrecher et al. 2011) on a planar LaserScan stream, no odometry: Gauss-Newton scan-to-map matching on a multi-resolution log-odds grid, no loop closure. The phase-correlation orchard paper's baseline.</source>
         <translation>Hector Mapping (Kohlbrecher et al. 2011) auf einem planaren LaserScan-Strom, ohne Odometrie: Gauss-Newton-Scan-to-Map-Matching auf einem mehrstufigen Log-Odds-Gitter, kein Schleifenschluss. Die Baseline des Phasenkorrelations-Obstbau-Papers.</translation>
     </message>
     <message>
@@ -2576,11 +2627,11 @@
         <translation>Karten-Update Winkel</translation>
     </message>
     <message>
-        <source>The map is updated when the robot turned more since the last update (hector_mapping&apos;s default 0.9; its mapping_default.launch sets 0.06).</source>
+        <source>The map is updated when the robot turned more since the last update (hector_mapping's default 0.9; its mapping_default.launch sets 0.06).</source>
         <translation>Die Karte wird aktualisiert, wenn der Roboter sich seit dem letzten Update stärker gedreht hat (Standard von hector_mapping 0.9; dessen mapping_default.launch setzt 0.06).</translation>
     </message>
     <message>
-        <source>A SICK TiM310 (270 deg, 1 deg beams, 15 Hz, 0.05-4 m) between crop rows, as in the phase-correlation orchard paper: the sensor&apos;s own range band instead of hector_mapping&apos;s 0.4-30 m. Hector&apos;s 0.4 m minimum does not cut the row hits (the rows stand about 1.5 m either side of the lane centre; only leaves reaching within 0.4 m of the laser are lost); its 30 m maximum lets the TiM&apos;s own 4 m limit decide. The paper names no Hector settings, so its runs most likely used hector_mapping&apos;s defaults, which this pipeline&apos;s defaults are; this preset only keeps the close returns a 0.05 m sensor gives.</source>
+        <source>A SICK TiM310 (270 deg, 1 deg beams, 15 Hz, 0.05-4 m) between crop rows, as in the phase-correlation orchard paper: the sensor's own range band instead of hector_mapping's 0.4-30 m. Hector's 0.4 m minimum does not cut the row hits (the rows stand about 1.5 m either side of the lane centre; only leaves reaching within 0.4 m of the laser are lost); its 30 m maximum lets the TiM's own 4 m limit decide. The paper names no Hector settings, so its runs most likely used hector_mapping's defaults, which this pipeline's defaults are; this preset only keeps the close returns a 0.05 m sensor gives.</source>
         <translation>Ein SICK TiM310 (270 deg, 1-deg-Strahlen, 15 Hz, 0.05-4 m) zwischen Pflanzenreihen wie im Phasenkorrelations-Obstbau-Paper: das eigene Entfernungsband des Sensors statt der 0.4-30 m von hector_mapping. Hectors 0.4-m-Minimum schneidet die Reihentreffer nicht ab (die Reihen stehen etwa 1.5 m beiderseits der Fahrgassenmitte; nur Blätter, die näher als 0.4 m an den Laser reichen, gehen verloren); sein 30-m-Maximum lässt die eigene 4-m-Grenze des TiM entscheiden. Das Paper nennt keine Hector-Einstellungen, seine Läufe nutzten also höchstwahrscheinlich die Standardwerte von hector_mapping, die auch die Standardwerte dieser Pipeline sind; diese Voreinstellung behält nur die nahen Echos, die ein 0.05-m-Sensor liefert.</translation>
     </message>
     <message>
@@ -2596,7 +2647,7 @@
         <translation>GICP-Odometrie</translation>
     </message>
     <message>
-        <source>Frame-to-frame Generalized ICP (Segal et al. 2009) with a constant-velocity prior: the maize paper&apos;s GICP baseline.</source>
+        <source>Frame-to-frame Generalized ICP (Segal et al. 2009) with a constant-velocity prior: the maize paper's GICP baseline.</source>
         <translation>Frame-zu-Frame Generalized ICP (Segal et al. 2009) mit Konstantgeschwindigkeits-Prior: die GICP-Baseline des Mais-Papers.</translation>
     </message>
     <message>
@@ -2652,8 +2703,8 @@
         <translation>GICP-Solver</translation>
     </message>
     <message>
-        <source>&apos;pcl&apos;: PCL&apos;s GeneralizedIterativeClosestPoint, the reference; &apos;own&apos;: the same cost with covariances kept per sweep, TBB-parallel and Gauss-Newton on SE(3), faster.</source>
-        <translation>&apos;pcl&apos;: GeneralizedIterativeClosestPoint von PCL, die Referenz; &apos;own&apos;: dieselben Kosten mit je Umlauf vorgehaltenen Kovarianzen, TBB-parallel und Gauss-Newton auf SE(3), schneller.</translation>
+        <source>'pcl': PCL's GeneralizedIterativeClosestPoint, the reference; 'own': the same cost with covariances kept per sweep, TBB-parallel and Gauss-Newton on SE(3), faster.</source>
+        <translation>'pcl': GeneralizedIterativeClosestPoint von PCL, die Referenz; 'own': dieselben Kosten mit je Umlauf vorgehaltenen Kovarianzen, TBB-parallel und Gauss-Newton auf SE(3), schneller.</translation>
     </message>
     <message>
         <source>Max correspondence distance</source>
@@ -2700,7 +2751,7 @@
         <translation>LOAM</translation>
     </message>
     <message>
-        <source>A-LOAM-style LiDAR odometry and mapping (Zhang &amp; Singh 2014): curvature edge and planar features per ring, scan-to-scan odometry, scan-to-map refinement: the maize paper&apos;s LOAM baseline.</source>
+        <source>A-LOAM-style LiDAR odometry and mapping (Zhang &amp; Singh 2014): curvature edge and planar features per ring, scan-to-scan odometry, scan-to-map refinement: the maize paper's LOAM baseline.</source>
         <translation>LiDAR-Odometrie und -Kartierung im Stil von A-LOAM (Zhang &amp; Singh 2014): Kanten- und Flächenmerkmale nach Krümmung je Ring, Scan-to-Scan-Odometrie, Scan-to-Map-Verfeinerung: die LOAM-Baseline des Mais-Papers.</translation>
     </message>
     <message>
@@ -2828,7 +2879,7 @@
         <translation>Lok. Karte Kantenvoxel</translation>
     </message>
     <message>
-        <source>Voxel of the local map&apos;s edge points (A-LOAM: 0.4; 0.2 for thin stalks).</source>
+        <source>Voxel of the local map's edge points (A-LOAM: 0.4; 0.2 for thin stalks).</source>
         <translation>Voxel der Kantenpunkte der lokalen Karte (A-LOAM: 0.4; 0.2 für dünne Stängel).</translation>
     </message>
     <message>
@@ -2836,7 +2887,7 @@
         <translation>Lok. Karte Flächenvoxel</translation>
     </message>
     <message>
-        <source>Voxel of the local map&apos;s planar points (A-LOAM: 0.8).</source>
+        <source>Voxel of the local map's planar points (A-LOAM: 0.8).</source>
         <translation>Voxel der planaren Punkte der lokalen Karte (A-LOAM: 0.8).</translation>
     </message>
     <message>
@@ -2848,11 +2899,11 @@
         <translation>Stückweiser Bodenfilter, Stängellinien als Landmarken, Punkt-zu-Linie-Odometrie und -Kartierung.</translation>
     </message>
     <message>
-        <source>The maize paper&apos;s LiDAR odometry and mapping: piecewise ground filter, stalk seeds by DBSCAN, region growing and a RANSAC line per stalk, point-to-line odometry and mapping every 4 sweeps against a map of stalk lines.</source>
+        <source>The maize paper's LiDAR odometry and mapping: piecewise ground filter, stalk seeds by DBSCAN, region growing and a RANSAC line per stalk, point-to-line odometry and mapping every 4 sweeps against a map of stalk lines.</source>
         <translation>LiDAR-Odometrie und -Kartierung des Mais-Papers: stückweiser Bodenfilter, Stängel-Seeds per DBSCAN, Region Growing und eine RANSAC-Linie je Stängel, Punkt-zu-Linie-Odometrie und Kartierung alle 4 Umläufe gegen eine Karte von Stängellinien.</translation>
     </message>
     <message>
-        <source>The LiDAR sweeps (x y z; agrisim&apos;s label and plant_id are used for the Table 3 and 5 figures only).</source>
+        <source>The LiDAR sweeps (x y z; agrisim's label and plant_id are used for the Table 3 and 5 figures only).</source>
         <translation>Die LiDAR-Umläufe (x y z; label und plant_id von agrisim werden nur für die Abbildungen zu Tabelle 3 und 5 genutzt).</translation>
     </message>
     <message>
@@ -2884,8 +2935,8 @@
         <translation>Bodenfilter</translation>
     </message>
     <message>
-        <source>&apos;piecewise&apos; (the paper) or one plane over the ROI by Table 3&apos;s baselines: plain RANSAC, IQR gate + RANSAC, IQR gate + least squares.</source>
-        <translation>&apos;piecewise&apos; (das Paper) oder eine Ebene über die ROI nach den Baselines aus Tabelle 3: reines RANSAC, IQR-Gate + RANSAC, IQR-Gate + kleinste Quadrate.</translation>
+        <source>'piecewise' (the paper) or one plane over the ROI by Table 3's baselines: plain RANSAC, IQR gate + RANSAC, IQR gate + least squares.</source>
+        <translation>'piecewise' (das Paper) oder eine Ebene über die ROI nach den Baselines aus Tabelle 3: reines RANSAC, IQR-Gate + RANSAC, IQR-Gate + kleinste Quadrate.</translation>
     </message>
     <message>
         <source>ROI ahead</source>
@@ -2908,7 +2959,7 @@
         <translation>LiDAR über dem Boden unter dem Roboter, h der Formeln 1-2 (Paper: 1.2).</translation>
     </message>
     <message>
-        <source>Mount pitch alpha_L, down &lt; 0 (paper: 0 to -15; agrisim&apos;s default -10).</source>
+        <source>Mount pitch alpha_L, down &lt; 0 (paper: 0 to -15; agrisim's default -10).</source>
         <translation>Montage-Nickwinkel alpha_L, nach unten &lt; 0 (Paper: 0 bis -15; Standard von agrisim -10).</translation>
     </message>
     <message>
@@ -2948,7 +2999,7 @@
         <translation>Ebenen-RANSAC-Schwelle</translation>
     </message>
     <message>
-        <source>Inlier distance of the plane RANSAC; not in the paper: 2 sigma of the LiDAR&apos;s 2 cm range noise.</source>
+        <source>Inlier distance of the plane RANSAC; not in the paper: 2 sigma of the LiDAR's 2 cm range noise.</source>
         <translation>Inlier-Abstand des Ebenen-RANSAC; nicht im Paper: 2 Sigma des 2-cm-Entfernungsrauschens des LiDAR.</translation>
     </message>
     <message>
@@ -2996,7 +3047,7 @@
         <translation>Seed-Scheibe Dicke</translation>
     </message>
     <message>
-        <source>Thickness of the seed slice (paper: 0.05). 0.15 here: the paper&apos;s RS-LiDAR-32 packs its rings near the horizon, agrisim&apos;s spreads 32 rings evenly 1.29 deg apart, so 5 cm holds 0-1 ring of a stalk 3 m away (7 cm between rings) and no cluster.</source>
+        <source>Thickness of the seed slice (paper: 0.05). 0.15 here: the paper's RS-LiDAR-32 packs its rings near the horizon, agrisim's spreads 32 rings evenly 1.29 deg apart, so 5 cm holds 0-1 ring of a stalk 3 m away (7 cm between rings) and no cluster.</source>
         <translation>Dicke der Seed-Scheibe (Paper: 0.05). Hier 0.15: Der RS-LiDAR-32 des Papers bündelt seine Ringe nahe dem Horizont, der von agrisim verteilt 32 Ringe gleichmäßig im Abstand von 1.29 deg, sodass 5 cm nur 0-1 Ring eines 3 m entfernten Stängels enthalten (7 cm zwischen Ringen) und keinen Cluster.</translation>
     </message>
     <message>
@@ -3020,7 +3071,7 @@
         <translation>Seed-Breitengrenze</translation>
     </message>
     <message>
-        <source>A seed cluster wider than this is leaves or several plants; not in the paper: twice a stalk&apos;s diameter plus the 2 cm noise on both sides.</source>
+        <source>A seed cluster wider than this is leaves or several plants; not in the paper: twice a stalk's diameter plus the 2 cm noise on both sides.</source>
         <translation>Ein Seed-Cluster, der breiter ist, besteht aus Blättern oder mehreren Pflanzen; nicht im Paper: doppelter Stängeldurchmesser plus die 2 cm Rauschen auf beiden Seiten.</translation>
     </message>
     <message>
@@ -3040,7 +3091,7 @@
         <translation>Reihentoleranz</translation>
     </message>
     <message>
-        <source>Largest distance of a stalk from its planting line; not in the paper: four times agrisim&apos;s 3 cm plant jitter.</source>
+        <source>Largest distance of a stalk from its planting line; not in the paper: four times agrisim's 3 cm plant jitter.</source>
         <translation>Größter Abstand eines Stängels von seiner Pflanzlinie; nicht im Paper: das Vierfache des 3-cm-Pflanzenversatzes von agrisim.</translation>
     </message>
     <message>
@@ -3048,7 +3099,7 @@
         <translation>Region Growing</translation>
     </message>
     <message>
-        <source>The paper&apos;s box method (fast) or Jin et al.&apos;s median direction (more accurate).</source>
+        <source>The paper's box method (fast) or Jin et al.'s median direction (more accurate).</source>
         <translation>Die Box-Methode des Papers (schnell) oder die Medianrichtung nach Jin et al. (genauer).</translation>
     </message>
     <message>
@@ -3056,7 +3107,7 @@
         <translation>Wachstumsbox Größe</translation>
     </message>
     <message>
-        <source>Footprint of the box method&apos;s slice (paper: 0.10 x 0.10).</source>
+        <source>Footprint of the box method's slice (paper: 0.10 x 0.10).</source>
         <translation>Grundfläche der Scheibe der Box-Methode (Paper: 0.10 x 0.10).</translation>
     </message>
     <message>
@@ -3064,7 +3115,7 @@
         <translation>Wachstumsbox Höhe</translation>
     </message>
     <message>
-        <source>Thickness of the box method&apos;s slice (paper: 0.05).</source>
+        <source>Thickness of the box method's slice (paper: 0.05).</source>
         <translation>Dicke der Scheibe der Box-Methode (Paper: 0.05).</translation>
     </message>
     <message>
@@ -3088,7 +3139,7 @@
         <translation>Wachstumslücke</translation>
     </message>
     <message>
-        <source>Empty growing steps crossed before growing stops; not in the paper, whose 5 cm steps assume rings closer than 5 cm: agrisim&apos;s are 7 cm apart at 3 m.</source>
+        <source>Empty growing steps crossed before growing stops; not in the paper, whose 5 cm steps assume rings closer than 5 cm: agrisim's are 7 cm apart at 3 m.</source>
         <translation>Leere Wachstumsschritte, die überbrückt werden, bevor das Wachstum endet; nicht im Paper, dessen 5-cm-Schritte Ringe enger als 5 cm voraussetzen: die von agrisim liegen in 3 m 7 cm auseinander.</translation>
     </message>
     <message>
@@ -3112,7 +3163,7 @@
         <translation>Vertikale Stängellinien</translation>
     </message>
     <message>
-        <source>The RANSAC line selects the stalk&apos;s points; the landmark is then the vertical line through their mean. Not in the paper: from 2-3 rings 7 cm apart with 2 cm noise the fitted direction is off by up to 15 deg, and a tilted reference line drags the pose&apos;s pitch and roll; maize stalks stand within a few degrees of vertical.</source>
+        <source>The RANSAC line selects the stalk's points; the landmark is then the vertical line through their mean. Not in the paper: from 2-3 rings 7 cm apart with 2 cm noise the fitted direction is off by up to 15 deg, and a tilted reference line drags the pose's pitch and roll; maize stalks stand within a few degrees of vertical.</source>
         <translation>Die RANSAC-Linie wählt die Punkte des Stängels aus; die Landmarke ist dann die vertikale Linie durch ihren Mittelwert. Nicht im Paper: Aus 2-3 Ringen im Abstand von 7 cm mit 2 cm Rauschen weicht die geschätzte Richtung um bis zu 15 deg ab, und eine geneigte Referenzlinie zieht Nick- und Rollwinkel der Pose mit; Maisstängel stehen bis auf wenige Grad senkrecht.</translation>
     </message>
     <message>
@@ -3136,7 +3187,7 @@
         <translation>Stimmenanteil</translation>
     </message>
     <message>
-        <source>Share of a stalk&apos;s points that must vote for one line to associate them.</source>
+        <source>Share of a stalk's points that must vote for one line to associate them.</source>
         <translation>Anteil der Punkte eines Stängels, die für eine Linie stimmen müssen, um sie zuzuordnen.</translation>
     </message>
     <message>
@@ -3236,7 +3287,7 @@
         <translation>Odometriefreies 2D-Laser-SLAM für Obst- und Rebreihen per FFT-Phasenkorrelation gerasterter Scans.</translation>
     </message>
     <message>
-        <source>Lepej &amp; Rakun&apos;s orchard and vineyard SLAM: consecutive laser scans rasterised and registered by FFT phase correlation, no odometry.</source>
+        <source>Lepej &amp; Rakun's orchard and vineyard SLAM: consecutive laser scans rasterised and registered by FFT phase correlation, no odometry.</source>
         <translation>Obst- und Weinbau-SLAM nach Lepej &amp; Rakun: aufeinanderfolgende Laserscans gerastert und per FFT-Phasenkorrelation registriert, ohne Odometrie.</translation>
     </message>
     <message>
@@ -3280,7 +3331,7 @@
         <translation>Reihenfilter-Anteil</translation>
     </message>
     <message>
-        <source>Share of each side&apos;s readings kept around the median (1st to 5th sextile: 0.667).</source>
+        <source>Share of each side's readings kept around the median (1st to 5th sextile: 0.667).</source>
         <translation>Anteil der Messwerte jeder Seite, der um den Median behalten wird (1. bis 5. Sextil: 0.667).</translation>
     </message>
     <message>
@@ -3312,8 +3363,8 @@
         <translation>Rotation aus</translation>
     </message>
     <message>
-        <source>&apos;angle_range&apos;: one correlation of the angle x range images (the paper); &apos;sides&apos;: their left and right halves each, averaged, so that a forward step (which turns the two sides&apos; readings in opposite directions) is not taken for a rotation.</source>
-        <translation>&apos;angle_range&apos;: eine Korrelation der Winkel-x-Entfernung-Bilder (das Paper); &apos;sides&apos;: je ihre linke und rechte Hälfte, gemittelt, damit ein Vorwärtsschritt (der die Messwerte beider Seiten gegenläufig dreht) nicht als Rotation gilt.</translation>
+        <source>'angle_range': one correlation of the angle x range images (the paper); 'sides': their left and right halves each, averaged, so that a forward step (which turns the two sides' readings in opposite directions) is not taken for a rotation.</source>
+        <translation>'angle_range': eine Korrelation der Winkel-x-Entfernung-Bilder (das Paper); 'sides': je ihre linke und rechte Hälfte, gemittelt, damit ein Vorwärtsschritt (der die Messwerte beider Seiten gegenläufig dreht) nicht als Rotation gilt.</translation>
     </message>
     <message>
         <source>Dilation</source>
@@ -3364,7 +3415,7 @@
         <translation>Max. Verschiebung</translation>
     </message>
     <message>
-        <source>The peak is searched within this of the previous frame&apos;s pose; below half the plant spacing a row moved by one plant cannot be mistaken for no motion.</source>
+        <source>The peak is searched within this of the previous frame's pose; below half the plant spacing a row moved by one plant cannot be mistaken for no motion.</source>
         <translation>Das Maximum wird innerhalb dieses Abstands von der Pose des vorigen Frames gesucht; unter dem halben Pflanzabstand kann eine um eine Pflanze verschobene Reihe nicht mit Stillstand verwechselt werden.</translation>
     </message>
     <message>
@@ -3396,8 +3447,8 @@
         <translation>Integration</translation>
     </message>
     <message>
-        <source>&apos;paper&apos; sums the shifts as measured (Eqs. 10-12); &apos;world_frame&apos; rotates each by the heading first.</source>
-        <translation>&apos;paper&apos; summiert die Verschiebungen wie gemessen (Gl. 10-12); &apos;world_frame&apos; dreht jede zuvor um den Kurswinkel.</translation>
+        <source>'paper' sums the shifts as measured (Eqs. 10-12); 'world_frame' rotates each by the heading first.</source>
+        <translation>'paper' summiert die Verschiebungen wie gemessen (Gl. 10-12); 'world_frame' dreht jede zuvor um den Kurswinkel.</translation>
     </message>
     <message>
         <source>Cell size of the occupancy grid.</source>
@@ -3412,7 +3463,7 @@
         <translation>Belegung, die ein Fehlschlag einer unbekannten Zelle gibt.</translation>
     </message>
     <message>
-        <source>Lepej &amp; Rakun 2016 as published: 1024 px translation images at 0.01 m (the paper&apos;s 0.07 m cannot hold a 4 m scan) with a 100 px crop, every scan registered against the previous one, the translation image not derotated, the shifts summed unrotated (Eqs. 10-12). Use it to reproduce Table 1; the defaults (derotated, world-frame integration) are ours.</source>
+        <source>Lepej &amp; Rakun 2016 as published: 1024 px translation images at 0.01 m (the paper's 0.07 m cannot hold a 4 m scan) with a 100 px crop, every scan registered against the previous one, the translation image not derotated, the shifts summed unrotated (Eqs. 10-12). Use it to reproduce Table 1; the defaults (derotated, world-frame integration) are ours.</source>
         <translation>Lepej &amp; Rakun 2016 wie veröffentlicht: 1024-px-Translationsbilder bei 0.01 m (die 0.07 m des Papers können keinen 4-m-Scan fassen) mit 100 px Zuschnitt, jeder Scan gegen den vorigen registriert, das Translationsbild nicht derotiert, die Verschiebungen ungedreht summiert (Gl. 10-12). Damit Tabelle 1 reproduzieren; die Standardwerte (derotiert, Integration im Welt-Frame) sind unsere.</translation>
     </message>
     <message>
@@ -3428,7 +3479,7 @@
         <translation>Fahrgassen für einen Bodenroboter aus einer UAV-Photogrammetrie-Punktwolke einer Obstanlage: CSF-Boden, Gitterkarte, Strukturkarte, Voronoi-Fahrgassengraph, Dijkstra-Fahrgassen (uav-orchard-lane-mapping).</translation>
     </message>
     <message>
-        <source>The orchard&apos;s cloud.</source>
+        <source>The orchard's cloud.</source>
         <translation>Die Punktwolke der Obstanlage.</translation>
     </message>
     <message>
@@ -3456,7 +3507,7 @@
         <translation>Tuchauflösung</translation>
     </message>
     <message>
-        <source>Spacing of CSF&apos;s cloth particles; coarser bridges larger objects.</source>
+        <source>Spacing of CSF's cloth particles; coarser bridges larger objects.</source>
         <translation>Abstand der Tuchpartikel von CSF; gröber überbrückt größere Objekte.</translation>
     </message>
     <message>
@@ -3464,7 +3515,7 @@
         <translation>Steifigkeit</translation>
     </message>
     <message>
-        <source>CSF&apos;s constraint passes: 1 steep slopes, 2 relief, 3 flat terrain.</source>
+        <source>CSF's constraint passes: 1 steep slopes, 2 relief, 3 flat terrain.</source>
         <translation>Constraint-Durchgänge von CSF: 1 steile Hänge, 2 Relief, 3 flaches Gelände.</translation>
     </message>
     <message>
@@ -3472,7 +3523,7 @@
         <translation>Zeitschritt</translation>
     </message>
     <message>
-        <source>CSF&apos;s simulation time step (0.65 in the CSF paper).</source>
+        <source>CSF's simulation time step (0.65 in the CSF paper).</source>
         <translation>Simulationszeitschritt von CSF (0.65 im CSF-Paper).</translation>
     </message>
     <message>
@@ -3496,7 +3547,7 @@
         <translation>Hangglättung</translation>
     </message>
     <message>
-        <source>CSF&apos;s post-processing: put hanging particles beside settled ones onto steep terrain.</source>
+        <source>CSF's post-processing: put hanging particles beside settled ones onto steep terrain.</source>
         <translation>Nachbearbeitung von CSF: hängende Partikel neben gesetzten auf steiles Gelände legen.</translation>
     </message>
     <message>
@@ -3508,7 +3559,7 @@
         <translation>Gitterzellgröße</translation>
     </message>
     <message>
-        <source>Cell edge of the grid map (0.1 m: the label rasters&apos; cell, ~7 points per cell at 700 points/m2).</source>
+        <source>Cell edge of the grid map (0.1 m: the label rasters' cell, ~7 points per cell at 700 points/m2).</source>
         <translation>Zellkante der Gitterkarte (0.1 m: die Zelle der Label-Raster, ~7 Punkte je Zelle bei 700 Punkten/m2).</translation>
     </message>
     <message>
@@ -3588,7 +3639,7 @@
         <translation>Closing-Größe</translation>
     </message>
     <message>
-        <source>Square element of the closing after Otsu&apos;s threshold.</source>
+        <source>Square element of the closing after Otsu's threshold.</source>
         <translation>Quadratisches Element des Closings nach dem Otsu-Schwellwert.</translation>
     </message>
     <message>
@@ -3628,7 +3679,7 @@
         <translation>Punkte je Kachel</translation>
     </message>
     <message>
-        <source>A cloud of more points is ground-filtered in overlapping tiles of about this many points (CSF&apos;s memory is one tile&apos;s); 0: never tiled.</source>
+        <source>A cloud of more points is ground-filtered in overlapping tiles of about this many points (CSF's memory is one tile's); 0: never tiled.</source>
         <translation>Eine Wolke mit mehr Punkten wird in überlappenden Kacheln mit etwa so vielen Punkten bodengefiltert (CSF braucht den Speicher einer Kachel); 0: nie gekachelt.</translation>
     </message>
     <message>
@@ -3644,7 +3695,7 @@
         <translation>Vollanteil</translation>
     </message>
     <message>
-        <source>Share of a cell&apos;s points above the height threshold at which it is fully occupied (the ratios are normalised by it); 1: the plain ratio.</source>
+        <source>Share of a cell's points above the height threshold at which it is fully occupied (the ratios are normalised by it); 1: the plain ratio.</source>
         <translation>Anteil der Punkte einer Zelle über der Höhenschwelle, ab dem sie voll belegt ist (die Anteile werden damit normiert); 1: der einfache Anteil.</translation>
     </message>
     <message>
@@ -3652,7 +3703,7 @@
         <translation>Apfelplantage auf Stämmen (Spindelbäume bis ~3.5 m, Reihen ~4.5 m auseinander): Höhenschnitt über den Kronen (4 m), Gras unter 0.5 m ist Boden, eine zur Hälfte von Kronenpunkten bedeckte Zelle ist belegt, Kronen 0.8-1.5 m breit, freie Fahrgassen 3.0-3.7 m.</translation>
     </message>
     <message>
-        <source>Berry field: the paper&apos;s crop rows 0.2-0.7 m and lanes 1.0-1.5 m; lane grass below 0.35 m is ground, a cell half covered by canopy points is occupied.</source>
+        <source>Berry field: the paper's crop rows 0.2-0.7 m and lanes 1.0-1.5 m; lane grass below 0.35 m is ground, a cell half covered by canopy points is occupied.</source>
         <translation>Beerenfeld: die Pflanzenreihen 0.2-0.7 m und Fahrgassen 1.0-1.5 m des Papers; Gras in den Fahrgassen unter 0.35 m ist Boden, eine zur Hälfte von Pflanzenpunkten bedeckte Zelle ist belegt.</translation>
     </message>
     <message>
@@ -3668,7 +3719,7 @@
         <translation>Klassen verwerfen</translation>
     </message>
     <message>
-        <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud&apos;s own classes (LAS classification, a recording&apos;s label field). Empty (the default) keeps every point.</source>
+        <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud's own classes (LAS classification, a recording's label field). Empty (the default) keeps every point.</source>
         <translation>Klassen, deren Punkte entfernt werden, als kommagetrennte Codes und Bereiche: 7,18 verwirft LAS-Rauschen, 3-5 die Vegetationsklassen. Die eigenen Klassen der Wolke (LAS-Klassifikation, das Label-Feld einer Aufzeichnung). Leer (Standard) behält jeden Punkt.</translation>
     </message>
     <message>
@@ -3700,7 +3751,7 @@
         <translation>Zweifelhafte Knoten neu abgleichen</translation>
     </message>
     <message>
-        <source>After the loop rounds, match each doubtful node again against its neighbours&apos; scans at their optimised poses (without its own) and keep a confident result.</source>
+        <source>After the loop rounds, match each doubtful node again against its neighbours' scans at their optimised poses (without its own) and keep a confident result.</source>
         <translation>Nach den Schleifenrunden jeden zweifelhaften Knoten erneut gegen die Scans seiner Nachbarn an deren optimierten Posen abgleichen (ohne seinen eigenen) und ein sicheres Ergebnis übernehmen.</translation>
     </message>
     <message>
@@ -3716,7 +3767,7 @@
         <translation>Schleifenschluss auf dem Likelihood-Feld</translation>
     </message>
     <message>
-        <source>Score loop closures on each finished submap&apos;s likelihood field (likelihood_sigma) instead of its probabilities; loop_min_score is then a mean likelihood. For large halls seen by sparse beams, whose young submaps never reach a mean probability of 0.55.</source>
+        <source>Score loop closures on each finished submap's likelihood field (likelihood_sigma) instead of its probabilities; loop_min_score is then a mean likelihood. For large halls seen by sparse beams, whose young submaps never reach a mean probability of 0.55.</source>
         <translation>Schleifenschlüsse auf dem Likelihood-Feld jeder fertigen Submap (likelihood_sigma) statt auf ihren Wahrscheinlichkeiten bewerten; loop_min_score ist dann eine mittlere Likelihood. Für große Hallen mit spärlichen Strahlen, deren junge Submaps nie eine mittlere Wahrscheinlichkeit von 0.55 erreichen.</translation>
     </message>
     <message>
@@ -3758,6 +3809,98 @@
     <message>
         <source>With remove_ground: points below this height above base_link (flat ground) go.</source>
         <translation>Mit remove_ground: Punkte unterhalb dieser Höhe über base_link (ebener Boden) werden verworfen.</translation>
+    </message>
+    <message>
+        <source>Manual closure linear window</source>
+        <translation>Manueller Schleifenschluss: lineares Fenster</translation>
+    </message>
+    <message>
+        <source>Half size in x and y of the search around an operator's placement of a scan over a submap (a manual loop closure): how far off the placement may be.</source>
+        <translation>Halbe Größe in x und y der Suche um die Platzierung eines Scans über einer Submap durch den Bediener (ein manueller Schleifenschluss): wie weit die Platzierung danebenliegen darf.</translation>
+    </message>
+    <message>
+        <source>Manual closure angular window</source>
+        <translation>Manueller Schleifenschluss: Winkelfenster</translation>
+    </message>
+    <message>
+        <source>Half size in yaw of the search around an operator's placement.</source>
+        <translation>Halbe Größe der Suche im Gierwinkel um die Platzierung des Bedieners.</translation>
+    </message>
+    <message>
+        <source>Motion of a rejected frame</source>
+        <translation>Bewegung eines verworfenen Frames</translation>
+    </message>
+    <message>
+        <source>A frame below min_response repeats the previous motion ('repeat'), or its translation without its rotation ('straight': an empty scan past a row's end would otherwise keep turning by the last noisy rotation).</source>
+        <translation>Ein Frame unter min_response wiederholt die vorige Bewegung ('repeat') oder deren Verschiebung ohne Drehung ('straight': ein leerer Scan hinter dem Reihenende würde sich sonst um die letzte verrauschte Drehung weiterdrehen).</translation>
+    </message>
+    <message>
+        <source>Refinement</source>
+        <translation>Verfeinerung</translation>
+    </message>
+    <message>
+        <source>Not in the paper: each pose refined against a local map of the previous scans by afpcp's Ceres matcher ('ceres'), or its correlative search then Ceres ('correlative_ceres'); 'none' = the paper.</source>
+        <translation>Nicht im Paper: jede Pose wird gegen eine lokale Karte der vorigen Scans mit dem Ceres-Matcher von afpcp verfeinert ('ceres') oder mit dessen Korrelationssuche und dann Ceres ('correlative_ceres'); 'none' = das Paper.</translation>
+    </message>
+    <message>
+        <source>Refinement window</source>
+        <translation>Verfeinerungsfenster</translation>
+    </message>
+    <message>
+        <source>Previous scans drawn into the local map.</source>
+        <translation>Vorige Scans, die in die lokale Karte eingetragen werden.</translation>
+    </message>
+    <message>
+        <source>Refinement scan spacing</source>
+        <translation>Scanabstand der Verfeinerung</translation>
+    </message>
+    <message>
+        <source>Only scans at least this far apart are drawn into the local map (0 = every scan).</source>
+        <translation>Nur Scans mit mindestens diesem Abstand werden in die lokale Karte eingetragen (0 = jeder Scan).</translation>
+    </message>
+    <message>
+        <source>Refinement map resolution</source>
+        <translation>Kartenauflösung der Verfeinerung</translation>
+    </message>
+    <message>
+        <source>Cell size of the local map.</source>
+        <translation>Zellgröße der lokalen Karte.</translation>
+    </message>
+    <message>
+        <source>Refinement translation weight</source>
+        <translation>Verschiebungsgewicht der Verfeinerung</translation>
+    </message>
+    <message>
+        <source>Ceres weight holding x, y at the phase-correlation pose.</source>
+        <translation>Ceres-Gewicht, das x, y an der Pose der Phasenkorrelation hält.</translation>
+    </message>
+    <message>
+        <source>Refinement rotation weight</source>
+        <translation>Drehgewicht der Verfeinerung</translation>
+    </message>
+    <message>
+        <source>Ceres weight holding the yaw at its start.</source>
+        <translation>Ceres-Gewicht, das den Gierwinkel am Startwert hält.</translation>
+    </message>
+    <message>
+        <source>Refinement linear window</source>
+        <translation>Lineares Fenster der Verfeinerung</translation>
+    </message>
+    <message>
+        <source>Correlative search +- in x and y ('correlative_ceres').</source>
+        <translation>Korrelationssuche +- in x und y ('correlative_ceres').</translation>
+    </message>
+    <message>
+        <source>Refinement angular window</source>
+        <translation>Winkelfenster der Verfeinerung</translation>
+    </message>
+    <message>
+        <source>Correlative search +- in yaw ('correlative_ceres').</source>
+        <translation>Korrelationssuche +- im Gierwinkel ('correlative_ceres').</translation>
+    </message>
+    <message>
+        <source>Not the paper: each phase-correlation pose refined against a local map of the last 100 scans (afpcp's correlative search within 0.1 m / 15 deg, then Ceres with translation weight 1 and rotation weight 0.5), 512 px images at 0.02 m (crop 50), and a rejected frame (an empty scan past a row's end) repeating the translation without the rotation. Chosen on two rows (vineyard 16 m at 1.2 m, apple 16 m at 0.4 m); docs/benchmarks/phasecorr.md reports the other six and the 60 m row.</source>
+        <translation>Nicht das Paper: jede Pose der Phasenkorrelation wird gegen eine lokale Karte der letzten 100 Scans verfeinert (Korrelationssuche von afpcp innerhalb 0,1 m / 15 Grad, dann Ceres mit Verschiebungsgewicht 1 und Drehgewicht 0,5), 512-px-Bilder mit 0,02 m (Beschnitt 50), und ein verworfener Frame (ein leerer Scan hinter dem Reihenende) wiederholt die Verschiebung ohne die Drehung. Gewählt an zwei Reihen (Weinberg 16 m auf 1,2 m, Apfel 16 m auf 0,4 m); docs/benchmarks/phasecorr.md berichtet die anderen sechs und die 60-m-Reihe.</translation>
     </message>
 </context>
 </TS>

@@ -66,6 +66,14 @@
         <source>Lane edit %1 on %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Loop closure added on %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop closure rejected on %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>QCoreApplication</name>
@@ -619,6 +627,21 @@
     </message>
 </context>
 <context>
+    <name>agrimap::workbench::LoopTool</name>
+    <message>
+        <source>scan at %1 s picked: drag it where it belongs, Q / E turn it, M matches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no match: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>matched onto the submap of %1 s, score %2: Enter accepts, Esc drops</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>agrimap::workbench::MainWindow</name>
     <message>
         <source>agrimap workbench</source>
@@ -913,6 +936,34 @@
     </message>
     <message>
         <source>A moved node snaps to the lane centre within this radius [m]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loop closures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correct the pose graph: click a loop-closure line to reject it; click a pose to pick its scan, drag it (Q / E turn it) over where it belongs, Match, then Accept</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Match</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refine the placed scan with the pipeline&apos;s scan matcher (M)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add the match as a loop closure and optimise the graph again (Enter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loop closures: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3757,6 +3808,98 @@
     </message>
     <message>
         <source>With remove_ground: points below this height above base_link (flat ground) go.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Manual closure linear window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Half size in x and y of the search around an operator&apos;s placement of a scan over a submap (a manual loop closure): how far off the placement may be.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Manual closure angular window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Half size in yaw of the search around an operator&apos;s placement.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Motion of a rejected frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A frame below min_response repeats the previous motion (&apos;repeat&apos;), or its translation without its rotation (&apos;straight&apos;: an empty scan past a row&apos;s end would otherwise keep turning by the last noisy rotation).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not in the paper: each pose refined against a local map of the previous scans by afpcp&apos;s Ceres matcher (&apos;ceres&apos;), or its correlative search then Ceres (&apos;correlative_ceres&apos;); &apos;none&apos; = the paper.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous scans drawn into the local map.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement scan spacing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only scans at least this far apart are drawn into the local map (0 = every scan).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement map resolution</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cell size of the local map.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement translation weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ceres weight holding x, y at the phase-correlation pose.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement rotation weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ceres weight holding the yaw at its start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement linear window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correlative search +- in x and y (&apos;correlative_ceres&apos;).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refinement angular window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Correlative search +- in yaw (&apos;correlative_ceres&apos;).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not the paper: each phase-correlation pose refined against a local map of the last 100 scans (afpcp&apos;s correlative search within 0.1 m / 15 deg, then Ceres with translation weight 1 and rotation weight 0.5), 512 px images at 0.02 m (crop 50), and a rejected frame (an empty scan past a row&apos;s end) repeating the translation without the rotation. Chosen on two rows (vineyard 16 m at 1.2 m, apple 16 m at 0.4 m); docs/benchmarks/phasecorr.md reports the other six and the 60 m row.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1,4 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
+<?xml version='1.0' encoding='utf-8'?>
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
@@ -36,7 +36,7 @@
         <translation>打开项目：其输入、流水线和参数。</translation>
     </message>
     <message>
-        <source>Apply the pipeline&apos;s preset NAME before --set.</source>
+        <source>Apply the pipeline's preset NAME before --set.</source>
         <translation>在 --set 之前应用流程的预设 NAME。</translation>
     </message>
     <message>
@@ -65,6 +65,14 @@
     <message>
         <source>Lane edit %1 on %2</source>
         <translation>车道图编辑 %1（%2）</translation>
+    </message>
+    <message>
+        <source>Loop closure added on %1</source>
+        <translation>在 %1 上添加闭环</translation>
+    </message>
+    <message>
+        <source>Loop closure rejected on %1</source>
+        <translation>在 %1 上拒绝闭环</translation>
     </message>
 </context>
 <context>
@@ -251,7 +259,7 @@
         <translation>CSV</translation>
     </message>
     <message>
-        <source>The plugin&apos;s files</source>
+        <source>The plugin's files</source>
         <translation>插件的文件</translation>
     </message>
     <message>
@@ -303,7 +311,7 @@
         <translation>导出到</translation>
     </message>
     <message>
-        <source>Nothing to export: tick a product&apos;s formats first.</source>
+        <source>Nothing to export: tick a product's formats first.</source>
         <translation>没有可导出的内容：请先勾选产品的格式。</translation>
     </message>
     <message>
@@ -403,11 +411,11 @@
         <translation>保留为 B</translation>
     </message>
     <message>
-        <source>Keep the current run&apos;s trajectory and map as run A</source>
+        <source>Keep the current run's trajectory and map as run A</source>
         <translation>将当前运行的轨迹和地图保留为运行 A</translation>
     </message>
     <message>
-        <source>Keep the current run&apos;s trajectory and map as run B</source>
+        <source>Keep the current run's trajectory and map as run B</source>
         <translation>将当前运行的轨迹和地图保留为运行 B</translation>
     </message>
     <message>
@@ -538,11 +546,11 @@
         <translation>子图</translation>
     </message>
     <message>
-        <source>Per-point time; in the map cloud, the time of the point&apos;s scan</source>
+        <source>Per-point time; in the map cloud, the time of the point's scan</source>
         <translation>每点时间；在地图点云中为该点所属扫描的时间</translation>
     </message>
     <message>
-        <source>In the map cloud, the submap of the point&apos;s scan; else the ring</source>
+        <source>In the map cloud, the submap of the point's scan; else the ring</source>
         <translation>在地图点云中为该点所属扫描的子图；否则为线束</translation>
     </message>
     <message>
@@ -570,7 +578,7 @@
         <translation>类别</translation>
     </message>
     <message>
-        <source>The point&apos;s class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording&apos;s label field)</source>
+        <source>The point's class (LAS classification in ASPRS colours: ground brown, vegetation green, ...; a recording's label field)</source>
         <translation>点的类别（LAS 分类，ASPRS 配色：地面棕色、植被绿色……；或录制数据的 label 字段）</translation>
     </message>
     <message>
@@ -582,7 +590,7 @@
         <translation>类别</translation>
     </message>
     <message>
-        <source>The per-point field &apos;%1&apos; of the source (a LAS record field or extra bytes, a plant id or label)</source>
+        <source>The per-point field '%1' of the source (a LAS record field or extra bytes, a plant id or label)</source>
         <translation>来源的逐点字段“%1”（LAS 记录字段或额外字节、植株 ID 或标签）</translation>
     </message>
     <message>
@@ -615,6 +623,21 @@
     <message>
         <source>Log (warnings %1, errors %2)</source>
         <translation>日志（警告 %1，错误 %2）</translation>
+    </message>
+</context>
+<context>
+    <name>agrimap::workbench::LoopTool</name>
+    <message>
+        <source>scan at %1 s picked: drag it where it belongs, Q / E turn it, M matches</source>
+        <translation>已选中 %1 s 处的扫描：拖到它应在的位置，Q / E 旋转，M 匹配</translation>
+    </message>
+    <message>
+        <source>no match: %1</source>
+        <translation>未匹配：%1</translation>
+    </message>
+    <message>
+        <source>matched onto the submap of %1 s, score %2: Enter accepts, Esc drops</source>
+        <translation>已匹配到 %1 s 的子图，得分 %2：Enter 接受，Esc 放弃</translation>
     </message>
 </context>
 <context>
@@ -903,7 +926,7 @@
         <translation>× </translation>
     </message>
     <message>
-        <source>The factor an edge&apos;s length is weighed with (a slow lane)</source>
+        <source>The factor an edge's length is weighed with (a slow lane)</source>
         <translation>边长度的加权系数（慢速车道）</translation>
     </message>
     <message>
@@ -913,6 +936,34 @@
     <message>
         <source>A moved node snaps to the lane centre within this radius [m]</source>
         <translation>移动的节点在此半径 [m] 内吸附到车道中心</translation>
+    </message>
+    <message>
+        <source>Loop closures</source>
+        <translation>闭环</translation>
+    </message>
+    <message>
+        <source>Correct the pose graph: click a loop-closure line to reject it; click a pose to pick its scan, drag it (Q / E turn it) over where it belongs, Match, then Accept</source>
+        <translation>修正位姿图：点击闭环连线将其拒绝；点击一个位姿选中其扫描，拖到应在的位置（Q / E 旋转），匹配，然后接受</translation>
+    </message>
+    <message>
+        <source>Match</source>
+        <translation>匹配</translation>
+    </message>
+    <message>
+        <source>Refine the placed scan with the pipeline's scan matcher (M)</source>
+        <translation>用流程的扫描匹配器细化放置的扫描（M）</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>接受</translation>
+    </message>
+    <message>
+        <source>Add the match as a loop closure and optimise the graph again (Enter)</source>
+        <translation>将匹配添加为闭环并重新优化位姿图（Enter）</translation>
+    </message>
+    <message>
+        <source>loop closures: %1</source>
+        <translation>闭环：%1</translation>
     </message>
 </context>
 <context>
@@ -1122,7 +1173,7 @@
 <context>
     <name>agrimap::workbench::SessionWorker</name>
     <message>
-        <source>parameter &apos;%1&apos;: %2</source>
+        <source>parameter '%1': %2</source>
         <translation>参数“%1”：%2</translation>
     </message>
     <message>
@@ -1156,7 +1207,7 @@
         <translation>等待流程或视图超时</translation>
     </message>
     <message>
-        <source>unknown pipeline &apos;%1&apos;</source>
+        <source>unknown pipeline '%1'</source>
         <translation>未知流程“%1”</translation>
     </message>
     <message>
@@ -1176,7 +1227,7 @@
         <translation>无法写入 %1</translation>
     </message>
     <message>
-        <source>--preset: pipeline &apos;%1&apos; has no preset &apos;%2&apos;</source>
+        <source>--preset: pipeline '%1' has no preset '%2'</source>
         <translation>--preset：流程“%1”没有预设“%2”</translation>
     </message>
 </context>
@@ -1439,7 +1490,7 @@
         <translation>AF-PCP SLAM（16 线 LiDAR 的高度带投影，基于里程计的去畸变）及其 Cartographer 2D 对照组。</translation>
     </message>
     <message>
-        <source>The afpcp greenhouse paper&apos;s SLAM: height-band ROI, odometry deskew and adaptive vertical projection of a multi-ring cloud, then Cartographer-style local and global SLAM.</source>
+        <source>The afpcp greenhouse paper's SLAM: height-band ROI, odometry deskew and adaptive vertical projection of a multi-ring cloud, then Cartographer-style local and global SLAM.</source>
         <translation>afpcp 温室论文中的 SLAM：高度带 ROI、基于里程计的去畸变以及多线点云的自适应垂直投影，随后进行 Cartographer 式的局部和全局 SLAM。</translation>
     </message>
     <message>
@@ -1527,8 +1578,8 @@
         <translation>线束</translation>
     </message>
     <message>
-        <source>&apos;all&apos; rings (AF-PCP) or only the ring nearest 0 deg elevation, what a 2D laser at sensor height sees (control group).</source>
-        <translation>&apos;all&apos; 全部线束（AF-PCP），或仅取最接近 0 deg 仰角的线束，即传感器高度处 2D 激光所见（对照组）。</translation>
+        <source>'all' rings (AF-PCP) or only the ring nearest 0 deg elevation, what a 2D laser at sensor height sees (control group).</source>
+        <translation>'all' 全部线束（AF-PCP），或仅取最接近 0 deg 仰角的线束，即传感器高度处 2D 激光所见（对照组）。</translation>
     </message>
     <message>
         <source>Move every point into the base frame at the sweep start with linearly interpolated wheel odometry (formulas 5-6b).</source>
@@ -1627,8 +1678,8 @@
         <translation>匹配评分</translation>
     </message>
     <message>
-        <source>What the scan matchers score a point by: the cell&apos;s &apos;probability&apos; (Cartographer), or a &apos;likelihood&apos; field of the distance to the nearest occupied cell (Olson), for logs that keep only a scan every 0.5-1 m.</source>
-        <translation>扫描匹配器对点的评分依据：栅格的 &apos;probability&apos;（Cartographer），或基于到最近占据栅格距离的 &apos;likelihood&apos; 场（Olson），适用于每 0.5-1 m 才保留一帧扫描的日志。</translation>
+        <source>What the scan matchers score a point by: the cell's 'probability' (Cartographer), or a 'likelihood' field of the distance to the nearest occupied cell (Olson), for logs that keep only a scan every 0.5-1 m.</source>
+        <translation>扫描匹配器对点的评分依据：栅格的 'probability'（Cartographer），或基于到最近占据栅格距离的 'likelihood' 场（Olson），适用于每 0.5-1 m 才保留一帧扫描的日志。</translation>
     </message>
     <message>
         <source>Likelihood sigma</source>
@@ -1651,7 +1702,7 @@
         <translation>光束冲突比例</translation>
     </message>
     <message>
-        <source>With branch and bound: when more than this share of a matched scan&apos;s beams would pass through walls of the submap, search for other poses and keep the one with the best score times free share; 1 turns it off.</source>
+        <source>With branch and bound: when more than this share of a matched scan's beams would pass through walls of the submap, search for other poses and keep the one with the best score times free share; 1 turns it off.</source>
         <translation>启用分支定界时：若匹配扫描中穿过子图墙体的光束比例超过此值，则搜索其他位姿，并保留评分与空闲比例之积最高者；1 表示关闭。</translation>
     </message>
     <message>
@@ -1859,7 +1910,7 @@
         <translation>地图命中概率</translation>
     </message>
     <message>
-        <source>Occupancy a hit gives an unknown cell of the final map (one hit makes it occupied under Nav2&apos;s 0.65).</source>
+        <source>Occupancy a hit gives an unknown cell of the final map (one hit makes it occupied under Nav2's 0.65).</source>
         <translation>一次命中赋予最终地图中未知栅格的占据概率（按 Nav2 的 0.65 阈值，一次命中即为占据）。</translation>
     </message>
     <message>
@@ -1867,7 +1918,7 @@
         <translation>地图未命中概率</translation>
     </message>
     <message>
-        <source>Occupancy a miss gives an unknown cell of the final map (four misses make it free under Nav2&apos;s 0.196).</source>
+        <source>Occupancy a miss gives an unknown cell of the final map (four misses make it free under Nav2's 0.196).</source>
         <translation>一次未命中赋予最终地图中未知栅格的占据概率（按 Nav2 的 0.196 阈值，四次未命中即为空闲）。</translation>
     </message>
     <message>
@@ -1875,7 +1926,7 @@
         <translation>Cartographer 2D（对照组）</translation>
     </message>
     <message>
-        <source>The paper&apos;s control group: the same SLAM on the single horizontal ring of the cloud, no height band, no deskew.</source>
+        <source>The paper's control group: the same SLAM on the single horizontal ring of the cloud, no height band, no deskew.</source>
         <translation>论文的对照组：对点云中单一水平线束运行相同的 SLAM，无高度带，无去畸变。</translation>
     </message>
     <message>
@@ -1891,11 +1942,11 @@
         <translation>平面激光扫描。</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log&apos;s useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg.</source>
+        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg.</source>
         <translation>仅含扫描的 2D 激光日志，光束间隔 1 deg，每 0.7-1 m 及 20-90 deg 保留一帧扫描（CARMEN 基准日志，如 Intel）：无里程计，在似然场上用分支定界搜索 1.5 m / 45 deg 的实时窗口（sigma 0.15 m，约为 9 m 处 1 deg 光束的间距），启用光束冲突检查，每子图 20 帧扫描，回环检测分五轮（4 m / 30 deg，15 m，Huber 尺度 3）。将 range_max 设为日志的有效距离（Intel 为 30 m）；关键帧转角超过 45 deg 时设 csm_angular_window=90。</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field&apos;s sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log&apos;s useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there).</source>
+        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there).</source>
         <translation>仅含扫描的 2D 激光日志，光束间隔 0.5 deg，每 0.7-1 m 保留一帧扫描（CARMEN 基准日志，如 MIT CSAIL）：采用 carmen-keyframes 设置，但似然场的 sigma 减半为 0.075 m（9 m 处 0.5 deg 光束的间距），并为转角超过 45 deg 的关键帧使用 90 deg 的实时窗口。将 range_max 设为日志的有效距离（CSAIL 为 30 m，Freiburg 校园为 50 m，后者同时设 csm_angular_window=45）。</translation>
     </message>
     <message>
@@ -1911,7 +1962,7 @@
         <translation>模拟温室</translation>
     </message>
     <message>
-        <source>The afpcp paper&apos;s greenhouse: three suspended-crop rows, a 16-ring LiDAR on a differential-drive robot driving every aisle; writes a ROS 1 bag, the true trajectory and the scene.</source>
+        <source>The afpcp paper's greenhouse: three suspended-crop rows, a 16-ring LiDAR on a differential-drive robot driving every aisle; writes a ROS 1 bag, the true trajectory and the scene.</source>
         <translation>afpcp 论文中的温室：三行吊挂式作物，差速驱动机器人搭载 16 线 LiDAR 驶过每条通道；输出 ROS 1 bag、真实轨迹和场景。</translation>
     </message>
     <message>
@@ -2127,7 +2178,7 @@
         <translation>激光高度</translation>
     </message>
     <message>
-        <source>0.4 m sees trunks, 1.2 m the canopy (the paper&apos;s two mountings).</source>
+        <source>0.4 m sees trunks, 1.2 m the canopy (the paper's two mountings).</source>
         <translation>0.4 m 可见树干，1.2 m 可见冠层（论文中的两种安装高度）。</translation>
     </message>
     <message>
@@ -2171,7 +2222,7 @@
         <translation>模拟玉米田</translation>
     </message>
     <message>
-        <source>The semantic-LOAM paper&apos;s maize field: rows at 20-95 days of growth on uneven ground, a tilted 32-ring LiDAR at 1.2 m driving the lanes at 0.5 m/s, leaves swaying in the wind; writes a ROS 1 bag whose points carry their true class and plant id, the GNSS-like true trajectory and the scene.</source>
+        <source>The semantic-LOAM paper's maize field: rows at 20-95 days of growth on uneven ground, a tilted 32-ring LiDAR at 1.2 m driving the lanes at 0.5 m/s, leaves swaying in the wind; writes a ROS 1 bag whose points carry their true class and plant id, the GNSS-like true trajectory and the scene.</source>
         <translation>semantic-LOAM 论文中的玉米田：生长 20-95 天的作物行位于起伏地面上，倾斜安装于 1.2 m 的 32 线 LiDAR 以 0.5 m/s 驶过行间通道，叶片随风摆动；输出 ROS 1 bag（点带有真实类别和植株 ID）、类 GNSS 的真实轨迹以及场景。</translation>
     </message>
     <message>
@@ -2291,7 +2342,7 @@
         <translation>模拟无人机果园测绘</translation>
     </message>
     <message>
-        <source>The UAV lane-mapping paper&apos;s berry field or apple orchard as a photogrammetry-like coloured cloud (LAS 1.4 in a projected CRS) with missing plants, grass, overarching branches and trellis poles, plus its references: pole positions, a label raster and the centre lanes.</source>
+        <source>The UAV lane-mapping paper's berry field or apple orchard as a photogrammetry-like coloured cloud (LAS 1.4 in a projected CRS) with missing plants, grass, overarching branches and trellis poles, plus its references: pole positions, a label raster and the centre lanes.</source>
         <translation>无人机行间通道建图论文中的浆果田或苹果园，生成类摄影测量的彩色点云（投影 CRS 下的 LAS 1.4），含缺株、杂草、伸入通道的枝条和棚架立柱，并附参考数据：立柱位置、标签栅格和通道中心线。</translation>
     </message>
     <message>
@@ -2447,7 +2498,7 @@
         <translation>感兴趣区域</translation>
     </message>
     <message>
-        <source>Box (min/max x, y, z) and horizontal range band, in the cloud&apos;s frame: metres from the LAS min corner for a LAS file (feet are converted at open).</source>
+        <source>Box (min/max x, y, z) and horizontal range band, in the cloud's frame: metres from the LAS min corner for a LAS file (feet are converted at open).</source>
         <translation>点云坐标系下的长方体（min/max x、y、z）及水平距离带：对于 LAS 文件，单位为距 LAS 最小角点的米数（英尺在打开时换算）。</translation>
     </message>
     <message>
@@ -2455,7 +2506,7 @@
         <translation>体素尺寸</translation>
     </message>
     <message>
-        <source>Edge of the voxels whose points are merged into their centroid; 0 (the default) disables. A centroid takes the majority class, the mean colour and the other LAS fields of its voxel&apos;s first point.</source>
+        <source>Edge of the voxels whose points are merged into their centroid; 0 (the default) disables. A centroid takes the majority class, the mean colour and the other LAS fields of its voxel's first point.</source>
         <translation>体素边长，体素内的点合并为其质心；0（默认）表示禁用。质心采用多数类别、平均颜色，其余 LAS 字段取自该体素的第一个点。</translation>
     </message>
     <message>
@@ -2487,7 +2538,7 @@
         <translation>Hector SLAM</translation>
     </message>
     <message>
-        <source>Hector mapping&apos;s 2D SLAM without odometry, the baseline of the phase-correlation orchard paper.</source>
+        <source>Hector mapping's 2D SLAM without odometry, the baseline of the phase-correlation orchard paper.</source>
         <translation>Hector mapping 的无里程计 2D SLAM，即果园相位相关论文的基线方法。</translation>
     </message>
     <message>
@@ -2495,7 +2546,7 @@
         <translation>Hector SLAM（基线）</translation>
     </message>
     <message>
-        <source>Hector mapping (Kohlbrecher et al. 2011) on a planar LaserScan stream, no odometry: Gauss-Newton scan-to-map matching on a multi-resolution log-odds grid, no loop closure. The phase-correlation orchard paper&apos;s baseline.</source>
+        <source>Hector mapping (Kohlbrecher et al. 2011) on a planar LaserScan stream, no odometry: Gauss-Newton scan-to-map matching on a multi-resolution log-odds grid, no loop closure. The phase-correlation orchard paper's baseline.</source>
         <translation>在平面 LaserScan 数据流上运行 Hector mapping（Kohlbrecher et al. 2011），无里程计：在多分辨率对数几率栅格上进行 Gauss-Newton 扫描到地图匹配，无回环检测。即果园相位相关论文的基线方法。</translation>
     </message>
     <message>
@@ -2575,11 +2626,11 @@
         <translation>地图更新角度</translation>
     </message>
     <message>
-        <source>The map is updated when the robot turned more since the last update (hector_mapping&apos;s default 0.9; its mapping_default.launch sets 0.06).</source>
+        <source>The map is updated when the robot turned more since the last update (hector_mapping's default 0.9; its mapping_default.launch sets 0.06).</source>
         <translation>当机器人自上次更新以来转动角度超过此值时更新地图（hector_mapping 默认 0.9；其 mapping_default.launch 设为 0.06）。</translation>
     </message>
     <message>
-        <source>A SICK TiM310 (270 deg, 1 deg beams, 15 Hz, 0.05-4 m) between crop rows, as in the phase-correlation orchard paper: the sensor&apos;s own range band instead of hector_mapping&apos;s 0.4-30 m. Hector&apos;s 0.4 m minimum does not cut the row hits (the rows stand about 1.5 m either side of the lane centre; only leaves reaching within 0.4 m of the laser are lost); its 30 m maximum lets the TiM&apos;s own 4 m limit decide. The paper names no Hector settings, so its runs most likely used hector_mapping&apos;s defaults, which this pipeline&apos;s defaults are; this preset only keeps the close returns a 0.05 m sensor gives.</source>
+        <source>A SICK TiM310 (270 deg, 1 deg beams, 15 Hz, 0.05-4 m) between crop rows, as in the phase-correlation orchard paper: the sensor's own range band instead of hector_mapping's 0.4-30 m. Hector's 0.4 m minimum does not cut the row hits (the rows stand about 1.5 m either side of the lane centre; only leaves reaching within 0.4 m of the laser are lost); its 30 m maximum lets the TiM's own 4 m limit decide. The paper names no Hector settings, so its runs most likely used hector_mapping's defaults, which this pipeline's defaults are; this preset only keeps the close returns a 0.05 m sensor gives.</source>
         <translation>作物行之间的 SICK TiM310（270 deg，1 deg 光束，15 Hz，0.05-4 m），与果园相位相关论文一致：使用传感器自身的距离范围，而非 hector_mapping 的 0.4-30 m。Hector 的 0.4 m 下限不会截掉作物行的命中点（作物行位于通道中心两侧约 1.5 m 处；只有伸入激光 0.4 m 以内的叶片会丢失）；其 30 m 上限则让 TiM 自身的 4 m 限值起作用。论文未给出 Hector 设置，因此其实验很可能使用了 hector_mapping 的默认值，而本流程的默认值正是这些值；此预设仅保留 0.05 m 传感器所给出的近距离回波。</translation>
     </message>
     <message>
@@ -2595,7 +2646,7 @@
         <translation>GICP 里程计</translation>
     </message>
     <message>
-        <source>Frame-to-frame Generalized ICP (Segal et al. 2009) with a constant-velocity prior: the maize paper&apos;s GICP baseline.</source>
+        <source>Frame-to-frame Generalized ICP (Segal et al. 2009) with a constant-velocity prior: the maize paper's GICP baseline.</source>
         <translation>带匀速先验的帧间 Generalized ICP（Segal et al. 2009）：玉米论文的 GICP 基线。</translation>
     </message>
     <message>
@@ -2651,8 +2702,8 @@
         <translation>GICP 求解器</translation>
     </message>
     <message>
-        <source>&apos;pcl&apos;: PCL&apos;s GeneralizedIterativeClosestPoint, the reference; &apos;own&apos;: the same cost with covariances kept per sweep, TBB-parallel and Gauss-Newton on SE(3), faster.</source>
-        <translation>&apos;pcl&apos;：PCL 的 GeneralizedIterativeClosestPoint，作为参考实现；&apos;own&apos;：相同代价函数，按扫描帧缓存协方差，TBB 并行，在 SE(3) 上做 Gauss-Newton，更快。</translation>
+        <source>'pcl': PCL's GeneralizedIterativeClosestPoint, the reference; 'own': the same cost with covariances kept per sweep, TBB-parallel and Gauss-Newton on SE(3), faster.</source>
+        <translation>'pcl'：PCL 的 GeneralizedIterativeClosestPoint，作为参考实现；'own'：相同代价函数，按扫描帧缓存协方差，TBB 并行，在 SE(3) 上做 Gauss-Newton，更快。</translation>
     </message>
     <message>
         <source>Max correspondence distance</source>
@@ -2699,7 +2750,7 @@
         <translation>LOAM</translation>
     </message>
     <message>
-        <source>A-LOAM-style LiDAR odometry and mapping (Zhang &amp; Singh 2014): curvature edge and planar features per ring, scan-to-scan odometry, scan-to-map refinement: the maize paper&apos;s LOAM baseline.</source>
+        <source>A-LOAM-style LiDAR odometry and mapping (Zhang &amp; Singh 2014): curvature edge and planar features per ring, scan-to-scan odometry, scan-to-map refinement: the maize paper's LOAM baseline.</source>
         <translation>A-LOAM 式 LiDAR 里程计与建图（Zhang &amp; Singh 2014）：按线束基于曲率提取边缘和平面特征，扫描到扫描里程计，扫描到地图精化：玉米论文的 LOAM 基线。</translation>
     </message>
     <message>
@@ -2827,7 +2878,7 @@
         <translation>局部地图边缘体素</translation>
     </message>
     <message>
-        <source>Voxel of the local map&apos;s edge points (A-LOAM: 0.4; 0.2 for thin stalks).</source>
+        <source>Voxel of the local map's edge points (A-LOAM: 0.4; 0.2 for thin stalks).</source>
         <translation>局部地图边缘点的体素尺寸（A-LOAM：0.4；细茎秆用 0.2）。</translation>
     </message>
     <message>
@@ -2835,7 +2886,7 @@
         <translation>局部地图平面体素</translation>
     </message>
     <message>
-        <source>Voxel of the local map&apos;s planar points (A-LOAM: 0.8).</source>
+        <source>Voxel of the local map's planar points (A-LOAM: 0.8).</source>
         <translation>局部地图平面点的体素尺寸（A-LOAM：0.8）。</translation>
     </message>
     <message>
@@ -2847,11 +2898,11 @@
         <translation>分段地面滤波，以茎秆直线为路标，点到线里程计与建图。</translation>
     </message>
     <message>
-        <source>The maize paper&apos;s LiDAR odometry and mapping: piecewise ground filter, stalk seeds by DBSCAN, region growing and a RANSAC line per stalk, point-to-line odometry and mapping every 4 sweeps against a map of stalk lines.</source>
+        <source>The maize paper's LiDAR odometry and mapping: piecewise ground filter, stalk seeds by DBSCAN, region growing and a RANSAC line per stalk, point-to-line odometry and mapping every 4 sweeps against a map of stalk lines.</source>
         <translation>玉米论文的 LiDAR 里程计与建图：分段地面滤波，用 DBSCAN 获取茎秆种子，区域生长并为每根茎秆拟合 RANSAC 直线，点到线里程计，并每 4 帧对照茎秆直线地图建图。</translation>
     </message>
     <message>
-        <source>The LiDAR sweeps (x y z; agrisim&apos;s label and plant_id are used for the Table 3 and 5 figures only).</source>
+        <source>The LiDAR sweeps (x y z; agrisim's label and plant_id are used for the Table 3 and 5 figures only).</source>
         <translation>LiDAR 扫描帧（x y z；agrisim 的 label 和 plant_id 仅用于表 3 和表 5 的统计图）。</translation>
     </message>
     <message>
@@ -2883,8 +2934,8 @@
         <translation>地面滤波</translation>
     </message>
     <message>
-        <source>&apos;piecewise&apos; (the paper) or one plane over the ROI by Table 3&apos;s baselines: plain RANSAC, IQR gate + RANSAC, IQR gate + least squares.</source>
-        <translation>&apos;piecewise&apos;（论文方法），或按表 3 的基线方法在 ROI 上拟合单一平面：纯 RANSAC、IQR 门限 + RANSAC、IQR 门限 + 最小二乘。</translation>
+        <source>'piecewise' (the paper) or one plane over the ROI by Table 3's baselines: plain RANSAC, IQR gate + RANSAC, IQR gate + least squares.</source>
+        <translation>'piecewise'（论文方法），或按表 3 的基线方法在 ROI 上拟合单一平面：纯 RANSAC、IQR 门限 + RANSAC、IQR 门限 + 最小二乘。</translation>
     </message>
     <message>
         <source>ROI ahead</source>
@@ -2907,7 +2958,7 @@
         <translation>LiDAR 距机器人下方地面的高度，即公式 1-2 中的 h（论文：1.2）。</translation>
     </message>
     <message>
-        <source>Mount pitch alpha_L, down &lt; 0 (paper: 0 to -15; agrisim&apos;s default -10).</source>
+        <source>Mount pitch alpha_L, down &lt; 0 (paper: 0 to -15; agrisim's default -10).</source>
         <translation>安装俯仰角 alpha_L，向下 &lt; 0（论文：0 至 -15；agrisim 默认 -10）。</translation>
     </message>
     <message>
@@ -2947,7 +2998,7 @@
         <translation>平面 RANSAC 阈值</translation>
     </message>
     <message>
-        <source>Inlier distance of the plane RANSAC; not in the paper: 2 sigma of the LiDAR&apos;s 2 cm range noise.</source>
+        <source>Inlier distance of the plane RANSAC; not in the paper: 2 sigma of the LiDAR's 2 cm range noise.</source>
         <translation>平面 RANSAC 的内点距离；论文中未给出：取 LiDAR 2 cm 测距噪声的 2 sigma。</translation>
     </message>
     <message>
@@ -2995,7 +3046,7 @@
         <translation>种子切片厚度</translation>
     </message>
     <message>
-        <source>Thickness of the seed slice (paper: 0.05). 0.15 here: the paper&apos;s RS-LiDAR-32 packs its rings near the horizon, agrisim&apos;s spreads 32 rings evenly 1.29 deg apart, so 5 cm holds 0-1 ring of a stalk 3 m away (7 cm between rings) and no cluster.</source>
+        <source>Thickness of the seed slice (paper: 0.05). 0.15 here: the paper's RS-LiDAR-32 packs its rings near the horizon, agrisim's spreads 32 rings evenly 1.29 deg apart, so 5 cm holds 0-1 ring of a stalk 3 m away (7 cm between rings) and no cluster.</source>
         <translation>种子切片的厚度（论文：0.05）。此处取 0.15：论文中的 RS-LiDAR-32 线束集中在水平方向附近，而 agrisim 的 32 条线束以 1.29 deg 均匀分布，因此 5 cm 内对 3 m 外的茎秆只含 0-1 条线束（线束间距 7 cm），无法形成聚类。</translation>
     </message>
     <message>
@@ -3019,7 +3070,7 @@
         <translation>种子宽度上限</translation>
     </message>
     <message>
-        <source>A seed cluster wider than this is leaves or several plants; not in the paper: twice a stalk&apos;s diameter plus the 2 cm noise on both sides.</source>
+        <source>A seed cluster wider than this is leaves or several plants; not in the paper: twice a stalk's diameter plus the 2 cm noise on both sides.</source>
         <translation>宽于此值的种子聚类为叶片或多株植物；论文中未给出：取茎秆直径的两倍加两侧各 2 cm 噪声。</translation>
     </message>
     <message>
@@ -3039,7 +3090,7 @@
         <translation>行容差</translation>
     </message>
     <message>
-        <source>Largest distance of a stalk from its planting line; not in the paper: four times agrisim&apos;s 3 cm plant jitter.</source>
+        <source>Largest distance of a stalk from its planting line; not in the paper: four times agrisim's 3 cm plant jitter.</source>
         <translation>茎秆距其种植线的最大距离；论文中未给出：取 agrisim 3 cm 植株抖动的四倍。</translation>
     </message>
     <message>
@@ -3047,7 +3098,7 @@
         <translation>区域生长</translation>
     </message>
     <message>
-        <source>The paper&apos;s box method (fast) or Jin et al.&apos;s median direction (more accurate).</source>
+        <source>The paper's box method (fast) or Jin et al.'s median direction (more accurate).</source>
         <translation>论文的盒子法（快速）或 Jin et al. 的中值方向法（更精确）。</translation>
     </message>
     <message>
@@ -3055,7 +3106,7 @@
         <translation>生长盒尺寸</translation>
     </message>
     <message>
-        <source>Footprint of the box method&apos;s slice (paper: 0.10 x 0.10).</source>
+        <source>Footprint of the box method's slice (paper: 0.10 x 0.10).</source>
         <translation>盒子法切片的底面尺寸（论文：0.10 x 0.10）。</translation>
     </message>
     <message>
@@ -3063,7 +3114,7 @@
         <translation>生长盒高度</translation>
     </message>
     <message>
-        <source>Thickness of the box method&apos;s slice (paper: 0.05).</source>
+        <source>Thickness of the box method's slice (paper: 0.05).</source>
         <translation>盒子法切片的厚度（论文：0.05）。</translation>
     </message>
     <message>
@@ -3087,7 +3138,7 @@
         <translation>生长间隙</translation>
     </message>
     <message>
-        <source>Empty growing steps crossed before growing stops; not in the paper, whose 5 cm steps assume rings closer than 5 cm: agrisim&apos;s are 7 cm apart at 3 m.</source>
+        <source>Empty growing steps crossed before growing stops; not in the paper, whose 5 cm steps assume rings closer than 5 cm: agrisim's are 7 cm apart at 3 m.</source>
         <translation>生长停止前可跨越的空生长步数；论文中未给出，其 5 cm 步长假设线束间距小于 5 cm，而 agrisim 的线束在 3 m 处相距 7 cm。</translation>
     </message>
     <message>
@@ -3111,7 +3162,7 @@
         <translation>垂直茎秆直线</translation>
     </message>
     <message>
-        <source>The RANSAC line selects the stalk&apos;s points; the landmark is then the vertical line through their mean. Not in the paper: from 2-3 rings 7 cm apart with 2 cm noise the fitted direction is off by up to 15 deg, and a tilted reference line drags the pose&apos;s pitch and roll; maize stalks stand within a few degrees of vertical.</source>
+        <source>The RANSAC line selects the stalk's points; the landmark is then the vertical line through their mean. Not in the paper: from 2-3 rings 7 cm apart with 2 cm noise the fitted direction is off by up to 15 deg, and a tilted reference line drags the pose's pitch and roll; maize stalks stand within a few degrees of vertical.</source>
         <translation>RANSAC 直线用于选出茎秆的点；路标则取经过这些点均值的垂直线。论文中未给出：由相距 7 cm、噪声 2 cm 的 2-3 条线束拟合的方向最多可偏差 15 deg，倾斜的参考直线会牵动位姿的俯仰角和横滚角；而玉米茎秆与垂直方向的偏差仅在几度以内。</translation>
     </message>
     <message>
@@ -3135,7 +3186,7 @@
         <translation>投票比例</translation>
     </message>
     <message>
-        <source>Share of a stalk&apos;s points that must vote for one line to associate them.</source>
+        <source>Share of a stalk's points that must vote for one line to associate them.</source>
         <translation>将茎秆与某直线关联所需的、为该直线投票的茎秆点比例。</translation>
     </message>
     <message>
@@ -3235,7 +3286,7 @@
         <translation>基于栅格化扫描的 FFT 相位相关、面向果园和葡萄园作物行的无里程计 2D 激光 SLAM。</translation>
     </message>
     <message>
-        <source>Lepej &amp; Rakun&apos;s orchard and vineyard SLAM: consecutive laser scans rasterised and registered by FFT phase correlation, no odometry.</source>
+        <source>Lepej &amp; Rakun's orchard and vineyard SLAM: consecutive laser scans rasterised and registered by FFT phase correlation, no odometry.</source>
         <translation>Lepej &amp; Rakun 的果园与葡萄园 SLAM：将连续激光扫描栅格化，并用 FFT 相位相关进行配准，无里程计。</translation>
     </message>
     <message>
@@ -3279,7 +3330,7 @@
         <translation>行滤波比例</translation>
     </message>
     <message>
-        <source>Share of each side&apos;s readings kept around the median (1st to 5th sextile: 0.667).</source>
+        <source>Share of each side's readings kept around the median (1st to 5th sextile: 0.667).</source>
         <translation>每侧围绕中值保留的读数比例（第 1 至第 5 六分位：0.667）。</translation>
     </message>
     <message>
@@ -3311,8 +3362,8 @@
         <translation>旋转来源</translation>
     </message>
     <message>
-        <source>&apos;angle_range&apos;: one correlation of the angle x range images (the paper); &apos;sides&apos;: their left and right halves each, averaged, so that a forward step (which turns the two sides&apos; readings in opposite directions) is not taken for a rotation.</source>
-        <translation>&apos;angle_range&apos;：对角度 x 距离图像做一次相关（论文方法）；&apos;sides&apos;：对其左右两半分别相关后取平均，以免将前进一步（会使两侧读数反向转动）误判为旋转。</translation>
+        <source>'angle_range': one correlation of the angle x range images (the paper); 'sides': their left and right halves each, averaged, so that a forward step (which turns the two sides' readings in opposite directions) is not taken for a rotation.</source>
+        <translation>'angle_range'：对角度 x 距离图像做一次相关（论文方法）；'sides'：对其左右两半分别相关后取平均，以免将前进一步（会使两侧读数反向转动）误判为旋转。</translation>
     </message>
     <message>
         <source>Dilation</source>
@@ -3363,7 +3414,7 @@
         <translation>最大平移</translation>
     </message>
     <message>
-        <source>The peak is searched within this of the previous frame&apos;s pose; below half the plant spacing a row moved by one plant cannot be mistaken for no motion.</source>
+        <source>The peak is searched within this of the previous frame's pose; below half the plant spacing a row moved by one plant cannot be mistaken for no motion.</source>
         <translation>在距上一帧位姿此范围内搜索峰值；小于株距一半时，移动了一株的作物行不会被误判为静止。</translation>
     </message>
     <message>
@@ -3395,8 +3446,8 @@
         <translation>积分方式</translation>
     </message>
     <message>
-        <source>&apos;paper&apos; sums the shifts as measured (Eqs. 10-12); &apos;world_frame&apos; rotates each by the heading first.</source>
-        <translation>&apos;paper&apos; 按测量值直接累加位移（式 10-12）；&apos;world_frame&apos; 先将每个位移按航向角旋转。</translation>
+        <source>'paper' sums the shifts as measured (Eqs. 10-12); 'world_frame' rotates each by the heading first.</source>
+        <translation>'paper' 按测量值直接累加位移（式 10-12）；'world_frame' 先将每个位移按航向角旋转。</translation>
     </message>
     <message>
         <source>Cell size of the occupancy grid.</source>
@@ -3411,7 +3462,7 @@
         <translation>一次未命中赋予未知栅格的占据概率。</translation>
     </message>
     <message>
-        <source>Lepej &amp; Rakun 2016 as published: 1024 px translation images at 0.01 m (the paper&apos;s 0.07 m cannot hold a 4 m scan) with a 100 px crop, every scan registered against the previous one, the translation image not derotated, the shifts summed unrotated (Eqs. 10-12). Use it to reproduce Table 1; the defaults (derotated, world-frame integration) are ours.</source>
+        <source>Lepej &amp; Rakun 2016 as published: 1024 px translation images at 0.01 m (the paper's 0.07 m cannot hold a 4 m scan) with a 100 px crop, every scan registered against the previous one, the translation image not derotated, the shifts summed unrotated (Eqs. 10-12). Use it to reproduce Table 1; the defaults (derotated, world-frame integration) are ours.</source>
         <translation>按已发表的 Lepej &amp; Rakun 2016：0.01 m 分辨率的 1024 px 平移图像（论文的 0.07 m 无法容纳 4 m 扫描），裁剪 100 px，每帧扫描对照上一帧配准，平移图像不消除旋转，位移不经旋转直接累加（式 10-12）。用于复现表 1；默认值（消除旋转、世界坐标系积分）为我们的设置。</translation>
     </message>
     <message>
@@ -3427,7 +3478,7 @@
         <translation>由果园无人机摄影测量点云为地面机器人生成行间通道：CSF 地面、栅格地图、结构地图、Voronoi 通道图、Dijkstra 行间通道（uav-orchard-lane-mapping）。</translation>
     </message>
     <message>
-        <source>The orchard&apos;s cloud.</source>
+        <source>The orchard's cloud.</source>
         <translation>果园点云。</translation>
     </message>
     <message>
@@ -3455,7 +3506,7 @@
         <translation>布料分辨率</translation>
     </message>
     <message>
-        <source>Spacing of CSF&apos;s cloth particles; coarser bridges larger objects.</source>
+        <source>Spacing of CSF's cloth particles; coarser bridges larger objects.</source>
         <translation>CSF 布料粒子的间距；越粗可跨越越大的物体。</translation>
     </message>
     <message>
@@ -3463,7 +3514,7 @@
         <translation>刚度</translation>
     </message>
     <message>
-        <source>CSF&apos;s constraint passes: 1 steep slopes, 2 relief, 3 flat terrain.</source>
+        <source>CSF's constraint passes: 1 steep slopes, 2 relief, 3 flat terrain.</source>
         <translation>CSF 的约束迭代次数：1 陡坡，2 起伏地形，3 平坦地形。</translation>
     </message>
     <message>
@@ -3471,7 +3522,7 @@
         <translation>时间步长</translation>
     </message>
     <message>
-        <source>CSF&apos;s simulation time step (0.65 in the CSF paper).</source>
+        <source>CSF's simulation time step (0.65 in the CSF paper).</source>
         <translation>CSF 的模拟时间步长（CSF 论文中为 0.65）。</translation>
     </message>
     <message>
@@ -3495,7 +3546,7 @@
         <translation>坡度平滑</translation>
     </message>
     <message>
-        <source>CSF&apos;s post-processing: put hanging particles beside settled ones onto steep terrain.</source>
+        <source>CSF's post-processing: put hanging particles beside settled ones onto steep terrain.</source>
         <translation>CSF 后处理：将与已稳定粒子相邻的悬空粒子贴合到陡峭地形上。</translation>
     </message>
     <message>
@@ -3507,7 +3558,7 @@
         <translation>栅格尺寸</translation>
     </message>
     <message>
-        <source>Cell edge of the grid map (0.1 m: the label rasters&apos; cell, ~7 points per cell at 700 points/m2).</source>
+        <source>Cell edge of the grid map (0.1 m: the label rasters' cell, ~7 points per cell at 700 points/m2).</source>
         <translation>栅格地图的单元边长（0.1 m：与标签栅格单元相同，700 点/m2 时每单元约 7 个点）。</translation>
     </message>
     <message>
@@ -3587,7 +3638,7 @@
         <translation>闭运算尺寸</translation>
     </message>
     <message>
-        <source>Square element of the closing after Otsu&apos;s threshold.</source>
+        <source>Square element of the closing after Otsu's threshold.</source>
         <translation>Otsu 阈值分割后闭运算所用的方形结构元素。</translation>
     </message>
     <message>
@@ -3627,7 +3678,7 @@
         <translation>每块点数</translation>
     </message>
     <message>
-        <source>A cloud of more points is ground-filtered in overlapping tiles of about this many points (CSF&apos;s memory is one tile&apos;s); 0: never tiled.</source>
+        <source>A cloud of more points is ground-filtered in overlapping tiles of about this many points (CSF's memory is one tile's); 0: never tiled.</source>
         <translation>点数更多的点云按每块约此点数的重叠分块进行地面滤波（CSF 只需一块的内存）；0：从不分块。</translation>
     </message>
     <message>
@@ -3643,7 +3694,7 @@
         <translation>满占比</translation>
     </message>
     <message>
-        <source>Share of a cell&apos;s points above the height threshold at which it is fully occupied (the ratios are normalised by it); 1: the plain ratio.</source>
+        <source>Share of a cell's points above the height threshold at which it is fully occupied (the ratios are normalised by it); 1: the plain ratio.</source>
         <translation>栅格中高于高度阈值的点所占比例达到此值时该栅格视为完全占据（比例按此归一化）；1：原始比例。</translation>
     </message>
     <message>
@@ -3651,7 +3702,7 @@
         <translation>有树干的苹果园（纺锤形树高至约 3.5 m，行距约 4.5 m）：高度截断在树冠之上（4 m），低于 0.5 m 的草视为地面，一半被树冠点覆盖的栅格视为占据，树冠宽 0.8-1.5 m，空闲行间 3.0-3.7 m。</translation>
     </message>
     <message>
-        <source>Berry field: the paper&apos;s crop rows 0.2-0.7 m and lanes 1.0-1.5 m; lane grass below 0.35 m is ground, a cell half covered by canopy points is occupied.</source>
+        <source>Berry field: the paper's crop rows 0.2-0.7 m and lanes 1.0-1.5 m; lane grass below 0.35 m is ground, a cell half covered by canopy points is occupied.</source>
         <translation>浆果田：论文的作物行 0.2-0.7 m、行间 1.0-1.5 m；行间低于 0.35 m 的草视为地面，一半被植株点覆盖的栅格视为占据。</translation>
     </message>
     <message>
@@ -3667,7 +3718,7 @@
         <translation>删除类别</translation>
     </message>
     <message>
-        <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud&apos;s own classes (LAS classification, a recording&apos;s label field). Empty (the default) keeps every point.</source>
+        <source>Classes whose points are removed, as comma-separated codes and ranges: 7,18 drops LAS noise, 3-5 the vegetation classes. The cloud's own classes (LAS classification, a recording's label field). Empty (the default) keeps every point.</source>
         <translation>要删除其点的类别，以逗号分隔的代码和范围表示：7,18 删除 LAS 噪声，3-5 删除植被类别。使用点云自身的类别（LAS 分类、记录的 label 字段）。为空（默认）时保留所有点。</translation>
     </message>
     <message>
@@ -3699,7 +3750,7 @@
         <translation>重新匹配可疑节点</translation>
     </message>
     <message>
-        <source>After the loop rounds, match each doubtful node again against its neighbours&apos; scans at their optimised poses (without its own) and keep a confident result.</source>
+        <source>After the loop rounds, match each doubtful node again against its neighbours' scans at their optimised poses (without its own) and keep a confident result.</source>
         <translation>闭环轮次之后，将每个可疑节点在其邻居优化后的位姿处与邻居扫描（不含自身）重新匹配，并保留可信的结果。</translation>
     </message>
     <message>
@@ -3715,7 +3766,7 @@
         <translation>基于似然场的闭环</translation>
     </message>
     <message>
-        <source>Score loop closures on each finished submap&apos;s likelihood field (likelihood_sigma) instead of its probabilities; loop_min_score is then a mean likelihood. For large halls seen by sparse beams, whose young submaps never reach a mean probability of 0.55.</source>
+        <source>Score loop closures on each finished submap's likelihood field (likelihood_sigma) instead of its probabilities; loop_min_score is then a mean likelihood. For large halls seen by sparse beams, whose young submaps never reach a mean probability of 0.55.</source>
         <translation>在每个已完成子图的似然场（likelihood_sigma）上而非其概率上为闭环打分；此时 loop_min_score 为平均似然。适用于光束稀疏的大厅，其新子图的平均概率达不到 0.55。</translation>
     </message>
     <message>
@@ -3757,6 +3808,98 @@
     <message>
         <source>With remove_ground: points below this height above base_link (flat ground) go.</source>
         <translation>启用 remove_ground 时：删除低于 base_link 之上此高度的点（平坦地面）。</translation>
+    </message>
+    <message>
+        <source>Manual closure linear window</source>
+        <translation>手动闭环线性窗口</translation>
+    </message>
+    <message>
+        <source>Half size in x and y of the search around an operator's placement of a scan over a submap (a manual loop closure): how far off the placement may be.</source>
+        <translation>操作员将扫描放在子图上（手动闭环）后，在 x 和 y 方向上搜索范围的一半：放置可以偏离多远。</translation>
+    </message>
+    <message>
+        <source>Manual closure angular window</source>
+        <translation>手动闭环角度窗口</translation>
+    </message>
+    <message>
+        <source>Half size in yaw of the search around an operator's placement.</source>
+        <translation>围绕操作员放置位置在偏航角上搜索范围的一半。</translation>
+    </message>
+    <message>
+        <source>Motion of a rejected frame</source>
+        <translation>被拒绝帧的运动</translation>
+    </message>
+    <message>
+        <source>A frame below min_response repeats the previous motion ('repeat'), or its translation without its rotation ('straight': an empty scan past a row's end would otherwise keep turning by the last noisy rotation).</source>
+        <translation>低于 min_response 的帧重复上一帧的运动（'repeat'），或只重复其平移而不重复旋转（'straight'：否则行末之后的空扫描会按最后一次带噪声的旋转继续转动）。</translation>
+    </message>
+    <message>
+        <source>Refinement</source>
+        <translation>细化</translation>
+    </message>
+    <message>
+        <source>Not in the paper: each pose refined against a local map of the previous scans by afpcp's Ceres matcher ('ceres'), or its correlative search then Ceres ('correlative_ceres'); 'none' = the paper.</source>
+        <translation>论文中没有：每个位姿用 afpcp 的 Ceres 匹配器（'ceres'），或先用其相关搜索再用 Ceres（'correlative_ceres'），对照之前扫描的局部地图进行细化；'none' = 论文方法。</translation>
+    </message>
+    <message>
+        <source>Refinement window</source>
+        <translation>细化窗口</translation>
+    </message>
+    <message>
+        <source>Previous scans drawn into the local map.</source>
+        <translation>绘入局部地图的之前扫描数。</translation>
+    </message>
+    <message>
+        <source>Refinement scan spacing</source>
+        <translation>细化扫描间距</translation>
+    </message>
+    <message>
+        <source>Only scans at least this far apart are drawn into the local map (0 = every scan).</source>
+        <translation>只有相距至少这么远的扫描才绘入局部地图（0 = 每个扫描）。</translation>
+    </message>
+    <message>
+        <source>Refinement map resolution</source>
+        <translation>细化地图分辨率</translation>
+    </message>
+    <message>
+        <source>Cell size of the local map.</source>
+        <translation>局部地图的栅格大小。</translation>
+    </message>
+    <message>
+        <source>Refinement translation weight</source>
+        <translation>细化平移权重</translation>
+    </message>
+    <message>
+        <source>Ceres weight holding x, y at the phase-correlation pose.</source>
+        <translation>将 x、y 保持在相位相关位姿处的 Ceres 权重。</translation>
+    </message>
+    <message>
+        <source>Refinement rotation weight</source>
+        <translation>细化旋转权重</translation>
+    </message>
+    <message>
+        <source>Ceres weight holding the yaw at its start.</source>
+        <translation>将偏航角保持在初始值的 Ceres 权重。</translation>
+    </message>
+    <message>
+        <source>Refinement linear window</source>
+        <translation>细化线性窗口</translation>
+    </message>
+    <message>
+        <source>Correlative search +- in x and y ('correlative_ceres').</source>
+        <translation>在 x 和 y 方向上的相关搜索 +-（'correlative_ceres'）。</translation>
+    </message>
+    <message>
+        <source>Refinement angular window</source>
+        <translation>细化角度窗口</translation>
+    </message>
+    <message>
+        <source>Correlative search +- in yaw ('correlative_ceres').</source>
+        <translation>在偏航角上的相关搜索 +-（'correlative_ceres'）。</translation>
+    </message>
+    <message>
+        <source>Not the paper: each phase-correlation pose refined against a local map of the last 100 scans (afpcp's correlative search within 0.1 m / 15 deg, then Ceres with translation weight 1 and rotation weight 0.5), 512 px images at 0.02 m (crop 50), and a rejected frame (an empty scan past a row's end) repeating the translation without the rotation. Chosen on two rows (vineyard 16 m at 1.2 m, apple 16 m at 0.4 m); docs/benchmarks/phasecorr.md reports the other six and the 60 m row.</source>
+        <translation>非论文方法：每个相位相关位姿都对照最近 100 次扫描的局部地图进行细化（afpcp 的相关搜索，范围 0.1 m / 15 度，然后 Ceres，平移权重 1，旋转权重 0.5），图像 512 px、0.02 m（裁剪 50），被拒绝的帧（行末之后的空扫描）只重复平移而不重复旋转。在两行上选定（葡萄园 16 m、1.2 m 高，苹果 16 m、0.4 m 高）；docs/benchmarks/phasecorr.md 报告其余六行和 60 m 行。</translation>
     </message>
 </context>
 </TS>

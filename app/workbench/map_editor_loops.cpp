@@ -56,7 +56,7 @@ void MapEditor::choose_loop_product() {
   loop_product_ = pick;
   loop_tool_->set_graph(graph);
   if (loop_status_) {
-    loop_status_->setText(graph ? tr("%1 loop closures").arg(graph->links.size()) : QString());
+    loop_status_->setText(graph ? tr("loop closures: %1").arg(graph->links.size()) : QString());
   }
 }
 

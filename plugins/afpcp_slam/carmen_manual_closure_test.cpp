@@ -3,7 +3,7 @@
 // the robot came back adds a few closures; the matcher refines each from a rough placement.
 // Here the operator is simulated by a documented rule (below), the closures are written into a
 // project file as add_constraint edits, and `agrimap-cli run PROJECT` replays them headless:
-// the APE must drop. A second test rejects an automatic closure on the default run.
+// the APE must drop. A second test rejects an automatic closure of CSAIL's default run.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -93,10 +93,10 @@ TEST(CarmenManualClosure, AFewOperatorClosuresReplayedHeadlessUndoTheDrift) {
 
 TEST(CarmenManualClosure, ARejectedAutomaticClosureLeavesTheGraphButStaysInTheView) {
   AGRIMAP_REQUIRE_SHARED_DATA();
-  // The first automatic closure of the default run rejected, in the same session.
+  // The first automatic closure of CSAIL's default run rejected, in the same session.
   double base_closures = 0;
   const auto runs = testing::run_carmen_session(
-      "intel", "carmen-keyframes", {}, [&](const testing::CarmenRun& base) {
+      "csail", "carmen-keyframes-0.5deg", {}, [&](const testing::CarmenRun& base) {
         const PoseGraph2D& g = *base.graph;
         EXPECT_FALSE(g.links.empty());
         base_closures = base.metrics.at("global_slam.loop_closures");
@@ -115,8 +115,8 @@ TEST(CarmenManualClosure, ARejectedAutomaticClosureLeavesTheGraphButStaysInTheVi
   for (const auto& k : run.graph->links) rejected += k.rejected ? 1 : 0;
   EXPECT_EQ(rejected, 1);
   EXPECT_EQ(run.metrics.at("global_slam.loop_closures"), base_closures - 1);
-  // One closure of many: the map barely moves (measured RMSE 0.073 -> 0.073 m).
-  EXPECT_LT(run.ape.translation.rmse, 0.1);
+  // One closure of many: the map barely moves (CSAIL's RMSE is 0.112 m with all of them).
+  EXPECT_LT(run.ape.translation.rmse, 0.13);
 }
 
 }  // namespace
