@@ -10,7 +10,8 @@ agrimap_add_plugin(lidar_odometry
                   loam_features.cpp loam_registration.cpp loam_odometry.cpp pipelines.cpp
   LIBS Ceres::ceres TBB::tbb ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
        ${PCL_REGISTRATION_LIBRARIES}
-  TESTS gicp_test.cpp loam_test.cpp param_rerun_test.cpp bad_input_test.cpp maize_e2e_test.cpp
+  TESTS gicp_test.cpp loam_test.cpp param_rerun_test.cpp bad_input_test.cpp ground_cut_test.cpp
+        maize_e2e_test.cpp
         maize_probe_test.cpp)
 foreach(t lidar_odometry_maize_e2e_test lidar_odometry_maize_probe_test)
   if(TARGET ${t})

@@ -15,7 +15,7 @@ struct Ring {
 };
 
 // Finite points within the range band, per ring, sorted by azimuth.
-std::map<int, Ring> rings_of(const Cloud& cloud, const FeatureOptions& o, std::size_t* used) {
+std::map<int, Ring> rings_of(const Cloud& cloud, const FeatureOptions& o, LoamFeatures* f) {
   std::map<int, std::vector<std::pair<float, Eigen::Vector3f>>> by_ring;
   const Eigen::Isometry3d T_base_lidar = base_to_sensor(o.sensor);
   for (const auto& q : cloud) {
@@ -23,9 +23,13 @@ std::map<int, Ring> rings_of(const Cloud& cloud, const FeatureOptions& o, std::s
     const Eigen::Vector3f v(q.x, q.y, q.z);
     const double r = v.norm();
     if (r < o.range_min || r > o.range_max) continue;
-    if (o.remove_ground && (T_base_lidar * v.cast<double>()).z() < o.ground_height) continue;
+    ++f->in_range;
+    if (o.remove_ground && (T_base_lidar * v.cast<double>()).z() < o.ground_height) {
+      ++f->ground_removed;
+      continue;
+    }
     by_ring[q.ring].emplace_back(std::atan2(q.y, q.x), v);
-    ++*used;
+    ++f->points;
   }
   std::map<int, Ring> out;
   for (auto& [ring, pts] : by_ring) {
@@ -121,7 +125,7 @@ LoamFeatures extract_features(const PointCloudFrame& frame, const FeatureOptions
     return f;
   }
   XyzCloud lf;
-  for (const auto& [id, ring] : rings_of(*frame.cloud, o, &f.points)) {
+  for (const auto& [id, ring] : rings_of(*frame.cloud, o, &f)) {
     label_ring(ring, o, *sharp, *less_sharp, *flat, lf);
   }
   *less_flat = voxel_downsample(lf, o.less_flat_voxel);

@@ -30,8 +30,10 @@ struct FeatureOptions {
 // The sweep's features, LiDAR frame.
 struct LoamFeatures {
   XyzCloudPtr sharp, less_sharp, flat, less_flat;
-  std::size_t points = 0;  // usable input points
-  std::string warning;     // why there are none (no ring field, empty sweep), else empty
+  std::size_t points = 0;          // usable input points
+  std::size_t in_range = 0;        // finite points in the range band, before the ground cut
+  std::size_t ground_removed = 0;  // of those, dropped by the ground cut
+  std::string warning;             // why there are none (no ring field, empty sweep), else empty
   bool usable() const { return sharp && flat && !sharp->empty() && !flat->empty(); }
 };
 

@@ -24,7 +24,12 @@ XyzCloudPtr feature_cloud(const LoamFeatures& f) {
 Status run_downsample(const FilterOptions& o, StepIO& io, Context& ctx) {
   const auto& in = io.require<PointCloudFrame>("cloud");
   XyzCloud kept = in.cloud ? finite_in_range(*in.cloud, o.range_min, o.range_max) : XyzCloud{};
-  if (o.remove_ground) kept = above_ground(kept, o.sensor, o.ground_height);
+  if (o.remove_ground) {
+    const std::size_t before = kept.size();
+    kept = above_ground(kept, o.sensor, o.ground_height);
+    ctx.metric("ground_removed", static_cast<double>(before - kept.size()));
+    ctx.info(ground_cut_message(before - kept.size(), before, o.ground_height));
+  }
   if (in.cloud && kept.size() < in.cloud->size()) {
     ctx.metric("points_removed", static_cast<double>(in.cloud->size() - kept.size()));
   }
@@ -47,8 +52,12 @@ Status run_gicp(const GicpOptions& o, StepIO& io, Context& ctx) {
 }
 
 // The features' warning is reported once, by the odometry that falls back to its prior.
-Status run_features(const FeatureOptions& o, StepIO& io, Context&) {
+Status run_features(const FeatureOptions& o, StepIO& io, Context& ctx) {
   LoamFeatures f = extract_features(io.require<PointCloudFrame>("cloud"), o);
+  if (o.remove_ground && f.in_range > 0) {
+    ctx.metric("ground_removed", static_cast<double>(f.ground_removed));
+    ctx.info(ground_cut_message(f.ground_removed, f.in_range, o.ground_height));
+  }
   io.output("features", std::move(f));
   return {};
 }

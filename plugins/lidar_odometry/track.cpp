@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <unordered_map>
 
 namespace agrimap::lidar_odometry {
@@ -121,6 +122,13 @@ XyzCloud above_ground(const XyzCloud& in, const SensorOptions& sensor, double he
     if ((T_base_lidar * p.getVector3fMap().cast<double>()).z() >= height) out.push_back(p);
   }
   return out;
+}
+
+std::string ground_cut_message(std::size_t removed, std::size_t of, double height) {
+  std::ostringstream m;
+  m << "ground cut: removed " << removed << " of " << of << " points (lower than " << height
+    << " m above base_link; of the finite points in the range band)";
+  return m.str();
 }
 
 }  // namespace agrimap::lidar_odometry

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "model/cloud.h"
@@ -67,5 +68,8 @@ XyzCloud finite_in_range(const Cloud& in, double range_min, double range_max);
 // `sensor`: a flat-ground cut that removes the ground rings, which a tilted LiDAR draws at the
 // same place in every sweep (they pull GICP towards zero motion, see the README).
 XyzCloud above_ground(const XyzCloud& in, const SensorOptions& sensor, double height);
+// The Log line of the ground cut: "ground cut: removed N of M points (...)", M the finite
+// points in the range band it was given.
+std::string ground_cut_message(std::size_t removed, std::size_t of, double height);
 
 }  // namespace agrimap::lidar_odometry

@@ -20,6 +20,17 @@ void declare_ground(pipeline::ParamTable<Config>& t) {
       .unit("m")
       .help("Far end of the pass-through ROI ahead of the LiDAR (paper: 10).")
       .bind(&C::ground, &G::x_max);
+  t.param("roi_behind", "ROI behind")
+      .range(0.0, 50.0)
+      .unit("m")
+      .help(
+          "Near end of the ROI behind the LiDAR (paper: 0, the ROI starts at the LiDAR). 10 "
+          "here, the whole ring: past the row end the paper's ROI holds no stalk, odometry "
+          "kept the wheel prior through the turn and the heading error it took stayed (48 "
+          "days, seed 2, with max_row_angle and max_turn: end-point error 5.82 -> 1.62 % "
+          "over 34 m, docs/benchmarks/maize.md). The RS-LiDAR-32 sees 360 deg; behind, the "
+          "tilted beams meet the seed slice from 3.5 m on.")
+      .bind(&C::ground, &G::x_behind);
   t.param("roi_half_width", "ROI half width")
       .range(0.5, 50.0)
       .unit("m")
@@ -138,6 +149,15 @@ void declare_stalks(pipeline::ParamTable<Config>& t) {
           "Largest distance of a stalk from its planting line; not in the paper: four times "
           "agrisim's 3 cm plant jitter.")
       .bind(&C::stalks, &S::row_tolerance);
+  t.param("max_row_angle", "Row direction search")
+      .range(0.0, 90.0)
+      .degrees()
+      .help(
+          "The planting-line check searches the rows' direction within this angle of the "
+          "LiDAR's x axis (paper: 0, rows straight ahead). 90 here: in a headland turn the "
+          "rows run at any angle through the LiDAR frame, and the check along x alone "
+          "rejects most stalks in view (a field turned by 37 deg: under 60 of 100 kept).")
+      .bind(&C::stalks, &S::max_row_angle);
   t.param("growth", "Region growing")
       .choices({"box", "median_direction"})  // GrowMethod's order
       .help("The paper's box method (fast) or Jin et al.'s median direction (more accurate).")
@@ -243,6 +263,18 @@ void declare_odometry(pipeline::ParamTable<Config>& t) {
           "about as much as 10 stalk points 3 cm off their lines.")
       .bind(&C::odometry, &O::registration, &RegistrationOptions::tilt_weight)
       .bind(&C::mapping, &M::registration, &RegistrationOptions::tilt_weight);
+  t.param("max_turn", "Turn limit")
+      .range(0.0, 180.0)
+      .degrees()
+      .help(
+          "A sweep turning more than this (by the motion prior) keeps the prior in odometry "
+          "and mapping; 0 never; not in the paper. 3 here: in agrisim's 0.3 m headland turn "
+          "the robot turns 9.5 deg per 0.1 s sweep, which skews a stalk 5 m away by up to "
+          "0.8 m (no deskew); registering those sweeps left -5.7 deg of heading error after "
+          "the turn (48 days, seed 1), the wheels' yaw over the 2 s of the turn -0.4 deg. "
+          "Along a lane the robot turns < 0.5 deg per sweep.")
+      .bind(&C::odometry, &O::registration, &RegistrationOptions::max_turn)
+      .bind(&C::mapping, &M::registration, &RegistrationOptions::max_turn);
   t.param("min_matches", "Matched stalks")
       .range(1, 100)
       .help(

@@ -1,6 +1,7 @@
 #include "ground_filter.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -63,7 +64,7 @@ double GroundResult::height(const Eigen::Vector3d& p) const {
 }
 
 std::vector<double> slice_edges(const GroundOptions& o) {
-  const double far = std::hypot(o.x_max, o.y_half);
+  const double far = std::hypot(std::max(o.x_max, o.x_behind), o.y_half);
   // Angle of the lowest beam below the horizon; R_0 where it meets flat ground (formula 1).
   const double below = -(o.lowest_beam + o.tilt);
   std::vector<double> edges;
@@ -162,7 +163,7 @@ Cloud level_roi(const Cloud& sensor, const GroundOptions& o, std::vector<int>* k
       continue;
     }
     const Eigen::Vector3f q = R * Eigen::Vector3f(p.x, p.y, p.z);
-    if (q.x() < o.x_min || q.x() > o.x_max || std::abs(q.y()) > o.y_half) continue;
+    if (q.x() < -o.x_behind || q.x() > o.x_max || std::abs(q.y()) > o.y_half) continue;
     out.push_back(at_position(p, q));
     if (kept) kept->push_back(static_cast<int>(i));
   }

@@ -18,15 +18,15 @@ enum class GroundMode { kPiecewise, kRansac, kIqrRansac, kIqrLeastSquares };
 
 struct GroundOptions {
   GroundMode mode = GroundMode::kPiecewise;
-  double x_min = 0.0, x_max = 10.0;  // [m] ROI ahead (paper: 0..10)
-  double y_half = 5.0;               // [m] ROI half width across (paper: +-5)
-  double sensor_height = 1.2;        // [m] h, LiDAR above the ground
-  double lowest_beam = -0.436332;    // [rad] alpha_b, lowest ring's elevation (-25 deg)
-  double beam_step = 0.0225189;      // [rad] delta alpha, vertical resolution (40/31 deg)
-  double tilt = -0.174533;           // [rad] alpha_L, mount pitch, down < 0 (-10 deg)
-  int rings_per_slice = 3;           // eta
-  double iqr_coefficient = 0.5;      // gate k: [Q1 - k IQR, Q3 + k IQR]
-  double ransac_threshold = 0.04;    // [m] inlier distance of the plane RANSAC
+  double x_behind = 10.0, x_max = 10.0;  // [m] ROI from -x_behind to x_max (paper: 0..10)
+  double y_half = 5.0;                   // [m] ROI half width across (paper: +-5)
+  double sensor_height = 1.2;            // [m] h, LiDAR above the ground
+  double lowest_beam = -0.436332;        // [rad] alpha_b, lowest ring's elevation (-25 deg)
+  double beam_step = 0.0225189;          // [rad] delta alpha, vertical resolution (40/31 deg)
+  double tilt = -0.174533;               // [rad] alpha_L, mount pitch, down < 0 (-10 deg)
+  int rings_per_slice = 3;               // eta
+  double iqr_coefficient = 0.5;          // gate k: [Q1 - k IQR, Q3 + k IQR]
+  double ransac_threshold = 0.04;        // [m] inlier distance of the plane RANSAC
   int ransac_iterations = 60;
   double max_normal_angle = 0.261799;  // [rad] validation (15 deg)
   double max_offset = 0.05;            // [m] validation height step between slices

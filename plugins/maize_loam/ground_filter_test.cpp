@@ -97,13 +97,21 @@ TEST(LevelRoi, DropsNonFiniteAndOutsidePointsAndRemovesTheTilt) {
   c.push_back(p);
   p.x = -1.0f;  // behind
   c.push_back(p);
+  p.x = -11.0f;  // behind, beyond roi_behind
+  c.push_back(p);
+  GroundOptions paper;  // the paper's ROI: 0-10 m ahead
+  paper.x_behind = 0.0;
   std::vector<int> kept;
   std::size_t bad = 0;
-  const Cloud out = level_roi(c, GroundOptions{}, &kept, &bad);
+  const Cloud out = level_roi(c, paper, &kept, &bad);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(kept, std::vector<int>{0});
   EXPECT_EQ(bad, 1u);
   EXPECT_NEAR(out[0].z, -2.0 * std::sin(10.0 * M_PI / 180.0), 1e-5);
+  // The default ROI is the whole ring (roi_behind 10 m): the point 1 m behind stays.
+  kept.clear();
+  EXPECT_EQ(level_roi(c, GroundOptions{}, &kept, &bad).size(), 2u);
+  EXPECT_EQ(kept, (std::vector<int>{0, 2}));
 }
 
 }  // namespace

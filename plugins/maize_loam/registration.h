@@ -37,6 +37,7 @@ struct RegistrationOptions {
   double ground_weight = 20.0;  // ground point-to-plane residual weight (stalk points: 1)
   double tilt_weight = 50.0;    // [1/rad] roll and pitch change from the prior
   int ground_samples = 200;     // ground points used per sweep (evenly picked)
+  double max_turn = 0.0523599;  // [rad] turning more per sweep (3 deg) keeps the prior; 0 never
   int min_matches = 3;          // fewer matched stalks: the prior is kept
   double max_correction = 0.1;  // [m] a solution farther from the prior is refused
   double max_rotation = 0.035;  // [rad] likewise in rotation (2 deg)

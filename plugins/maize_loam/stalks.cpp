@@ -90,24 +90,81 @@ struct Grower {
 
 }  // namespace
 
-double fit_planting_lines(const std::vector<Eigen::Vector3f>& centres, double spacing,
-                          double tolerance, std::vector<bool>* on_row) {
-  double best_offset = 0.0;
+namespace {
+
+// Centres within `tolerance` of the planting lines at direction `angle` [rad] from x, for the
+// best offset across them (by voting over every centre, then the inliers' mean); `spread`
+// receives the inliers' summed distance from their lines.
+std::size_t vote_rows(const std::vector<Eigen::Vector3f>& centres, double angle, double spacing,
+                      double tolerance, double* offset, double* spread) {
+  const double nx = -std::sin(angle), ny = std::cos(angle);
+  std::vector<double> u;
+  u.reserve(centres.size());
+  for (const auto& c : centres) u.push_back(nx * c.x() + ny * c.y());
   std::size_t best = 0;
-  for (const auto& c : centres) {
-    const double offset = wrap(c.y(), spacing);
+  for (const double a : u) {
+    const double off = wrap(a, spacing);
     std::size_t n = 0;
-    for (const auto& d : centres) n += std::abs(wrap(d.y() - offset, spacing)) < tolerance;
+    for (const double b : u) n += std::abs(wrap(b - off, spacing)) < tolerance;
     if (n > best) {
       best = n;
-      best_offset = offset;
+      *offset = off;
     }
   }
+  double sum = 0.0;
+  for (const double b : u) {
+    const double r = wrap(b - *offset, spacing);
+    if (std::abs(r) < tolerance) sum += r;
+  }
+  if (best > 0) *offset += sum / static_cast<double>(best);
+  *spread = 0.0;
+  for (const double b : u) {
+    const double r = std::abs(wrap(b - *offset, spacing));
+    if (r < tolerance) *spread += r;
+  }
+  return best;
+}
+
+}  // namespace
+
+PlantingLines fit_planting_lines(const std::vector<Eigen::Vector3f>& centres, double spacing,
+                                 double tolerance, double max_angle, std::vector<bool>* on_row) {
+  PlantingLines best;
+  std::size_t most = 0;
+  double least = 0.0;  // spread of the best
+  // Coarse angles from 0 outwards, then a fine search around the best: a 1 deg error moves a centre
+  // 10 m away 0.17 m across, more than the tolerance.
+  constexpr double kCoarse = 0.0174533, kFine = 0.00174533;  // 1 deg, 0.1 deg
+  // More centres on the rows win; among as many, the tighter fit.
+  auto consider = [&](double angle) {
+    double off = 0.0, spread = 0.0;
+    const std::size_t n = vote_rows(centres, angle, spacing, tolerance, &off, &spread);
+    if (n > most || (n == most && n > 0 && spread < least - 1e-9)) {
+      most = n;
+      least = spread;
+      best = {angle, off};
+    }
+  };
+  consider(0.0);
+  const int coarse = static_cast<int>(std::floor(max_angle / kCoarse + 1e-9));
+  for (int k = 1; k <= coarse; ++k) {
+    consider(k * kCoarse);
+    consider(-k * kCoarse);
+  }
+  if (max_angle > 0) {
+    const double centre = best.angle;
+    for (int k = -9; k <= 9; ++k) {
+      const double a = centre + k * kFine;
+      if (k != 0 && std::abs(a) <= max_angle) consider(a);
+    }
+  }
+  const double nx = -std::sin(best.angle), ny = std::cos(best.angle);
   on_row->assign(centres.size(), false);
   for (std::size_t i = 0; i < centres.size(); ++i) {
-    (*on_row)[i] = std::abs(wrap(centres[i].y() - best_offset, spacing)) < tolerance;
+    const double u = nx * centres[i].x() + ny * centres[i].y();
+    (*on_row)[i] = std::abs(wrap(u - best.offset, spacing)) < tolerance;
   }
-  return best_offset;
+  return best;
 }
 
 StalkResult find_stalks(const Cloud& level, const GroundResult& ground, const StalkOptions& o) {
@@ -146,7 +203,7 @@ StalkResult find_stalks(const Cloud& level, const GroundResult& ground, const St
   for (std::size_t c = 0; c < centres.size(); ++c) centres[c] /= static_cast<float>(count[c]);
   std::vector<bool> on_row(centres.size(), true);
   if (o.check_rows && centres.size() >= 3) {
-    fit_planting_lines(centres, o.row_spacing, o.row_tolerance, &on_row);
+    fit_planting_lines(centres, o.row_spacing, o.row_tolerance, o.max_row_angle, &on_row);
   }
   KdTree tree(pts);
   Grower g{tree, o, {}};

@@ -16,14 +16,15 @@ namespace agrimap::maize {
 enum class GrowMethod { kBox, kMedianDirection };
 
 struct StalkOptions {
-  double seed_height = 0.27;     // [m] slice centre above the local ground plane
-  double seed_thickness = 0.15;  // [m] (paper: 0.05, see the parameter's help)
-  double eps = 0.1;              // [m] DBSCAN R_eps
-  int min_points = 3;            // DBSCAN R_MinPts (paper: 5, see the parameter's help)
-  double max_seed_width = 0.12;  // [m] a wider cluster is a leaf or several plants
-  bool check_rows = true;        // keep clusters on the planting lines
-  double row_spacing = 0.6;      // [m] between planting lines (known from sowing)
-  double row_tolerance = 0.12;   // [m] |offset| from the nearest planting line
+  double seed_height = 0.27;         // [m] slice centre above the local ground plane
+  double seed_thickness = 0.15;      // [m] (paper: 0.05, see the parameter's help)
+  double eps = 0.1;                  // [m] DBSCAN R_eps
+  int min_points = 3;                // DBSCAN R_MinPts (paper: 5, see the parameter's help)
+  double max_seed_width = 0.12;      // [m] a wider cluster is a leaf or several plants
+  bool check_rows = true;            // keep clusters on the planting lines
+  double row_spacing = 0.6;          // [m] between planting lines (known from sowing)
+  double row_tolerance = 0.12;       // [m] |offset| from the nearest planting line
+  double max_row_angle = 1.5707963;  // [rad] rows searched within +-this of x (paper: 0)
   GrowMethod grow = GrowMethod::kBox;
   double box_size = 0.10;        // [m] box method: footprint of the slice under the seed
   double box_height = 0.05;      // [m] box method: its thickness
@@ -56,9 +57,17 @@ struct StalkResult {
 // `level`: the ROI cloud; `ground`: its filter result (non-ground points are searched).
 StalkResult find_stalks(const Cloud& level, const GroundResult& ground, const StalkOptions& o);
 
-// The planting lines' offset [m] (y = offset + k * spacing) that most cluster centres lie near,
-// by voting over every centre; centres within tolerance of it keep `on_row` = true.
-double fit_planting_lines(const std::vector<Eigen::Vector3f>& centres, double spacing,
-                          double tolerance, std::vector<bool>* on_row);
+// Planting lines in the level frame: direction `angle` [rad] from x, and the lines at
+// -sin(angle) x + cos(angle) y = offset + k spacing.
+struct PlantingLines {
+  double angle = 0.0;
+  double offset = 0.0;  // [m]
+};
+
+// The planting lines that most cluster centres lie near, by voting over every centre and over
+// directions within +-max_angle [rad] of x (0: the rows run along x, the paper's case);
+// centres within tolerance of them keep `on_row` = true.
+PlantingLines fit_planting_lines(const std::vector<Eigen::Vector3f>& centres, double spacing,
+                                 double tolerance, double max_angle, std::vector<bool>* on_row);
 
 }  // namespace agrimap::maize

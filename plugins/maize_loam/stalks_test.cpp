@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "dbscan.h"
@@ -99,9 +101,44 @@ TEST(PlantingLines, OffRowClustersAreRejected) {
   const std::vector<Eigen::Vector3f> c{
       {1, 0.3f, 0}, {2, 0.31f, 0}, {3, -0.29f, 0}, {4, 0.0f, 0}, {5, 0.9f, 0}};
   std::vector<bool> on;
-  const double off = fit_planting_lines(c, 0.6, 0.1, &on);
-  EXPECT_LT(std::abs(std::remainder(off - 0.3, 0.6)), 0.02);  // 0.3 m + k 0.6 m
+  const PlantingLines lines = fit_planting_lines(c, 0.6, 0.1, 0.0, &on);
+  EXPECT_LT(std::abs(std::remainder(lines.offset - 0.3, 0.6)), 0.02);  // 0.3 m + k 0.6 m
+  EXPECT_EQ(lines.angle, 0.0);
   EXPECT_EQ(on, (std::vector<bool>{true, true, true, false, true}));
+}
+
+// 5 rows x 20 plants (2 cm jitter across) turned by `angle` in the level frame, and one
+// cluster between the rows at 0.3 and 0.9 m, last.
+std::vector<Eigen::Vector3f> turned_field(double angle) {
+  std::vector<Eigen::Vector3f> c;
+  auto put = [&](double along, double across) {
+    c.emplace_back(static_cast<float>(along * std::cos(angle) - across * std::sin(angle)),
+                   static_cast<float>(along * std::sin(angle) + across * std::cos(angle)), 0.0f);
+  };
+  for (int row = -2; row <= 2; ++row) {
+    for (int k = 0; k < 20; ++k) put(0.5 + 0.25 * k, 0.3 + 0.6 * row + 0.02 * ((k % 3) - 1));
+  }
+  put(2.0, 0.6);
+  return c;
+}
+
+// In a headland turn the rows run at an angle through the level frame: searching the
+// direction keeps every plant on its row and still rejects the cluster between two rows.
+TEST(PlantingLines, FindsTheRowDirectionInATurn) {
+  for (const double deg : {0.0, 37.0, -80.0}) {
+    const double a = deg * M_PI / 180.0;
+    const auto c = turned_field(a);
+    std::vector<bool> on;
+    const PlantingLines lines = fit_planting_lines(c, 0.6, 0.1, M_PI / 2, &on);
+    EXPECT_NEAR(lines.angle, a, 0.005) << deg << " deg";
+    EXPECT_EQ(std::count(on.begin(), on.end(), true), 100) << deg << " deg";
+    EXPECT_FALSE(on.back()) << deg << " deg";
+  }
+  // Along x only (the paper's check) most of a turned field is rejected.
+  const auto c = turned_field(37.0 * M_PI / 180.0);
+  std::vector<bool> on;
+  fit_planting_lines(c, 0.6, 0.1, 0.0, &on);
+  EXPECT_LT(std::count(on.begin(), on.end(), true), 60);
 }
 
 }  // namespace

@@ -37,6 +37,18 @@ std::shared_ptr<const Cloud> voxel_moved(const Cloud& cloud, const Eigen::Isomet
   return out;
 }
 
+// True when `delta` turns more than `max_turn` [rad] (> 0) about z: the sweep is skewed by the
+// turn and the motion prior is kept, with a warning in `r`.
+bool turning(const Eigen::Isometry3d& delta, double max_turn, RegistrationResult* r) {
+  if (max_turn <= 0) return false;
+  const double yaw = std::abs(std::atan2(delta.linear()(1, 0), delta.linear()(0, 0)));
+  if (yaw <= max_turn) return false;
+  r->used_prior = true;
+  r->warnings.push_back("turning " + std::to_string(yaw * 180.0 / M_PI) +
+                        " deg per sweep (over the limit): the motion prior is kept");
+  return true;
+}
+
 }  // namespace
 
 OdometryUpdate odometry_step(const OdometryState* prev, const Sweep& sweep,
@@ -54,10 +66,14 @@ OdometryUpdate odometry_step(const OdometryState* prev, const Sweep& sweep,
     const Eigen::Isometry3d delta = sweep.odom_delta ? *sweep.odom_delta : prev->last_delta;
     const Eigen::Isometry3d prior = prev->T_world_level * delta;
     const std::vector<Line> ref = lines_of(prev->recent);
-    match = associate(sweep.features, prior, ref, o.association);
-    up.registration =
-        register_stalks(sweep.features, match, ref, sweep.ground_points,
-                        RefGround{prev->ground.get(), prev->T_world_level}, prior, o.registration);
+    if (turning(delta, o.registration.max_turn, &up.registration)) {
+      up.registration.T_ref_cur = prior;
+    } else {
+      match = associate(sweep.features, prior, ref, o.association);
+      up.registration = register_stalks(sweep.features, match, ref, sweep.ground_points,
+                                        RefGround{prev->ground.get(), prev->T_world_level}, prior,
+                                        o.registration);
+    }
     if (up.registration.used_prior) match.assign(match.size(), -1);
     st->T_world_level = up.registration.T_ref_cur;
     st->last_delta = prev->T_world_level.inverse() * st->T_world_level;
@@ -132,7 +148,9 @@ MappingUpdate mapping_step(const MapState* prev, const Sweep& sweep,
       }
     }
     std::vector<int> match(sweep.features.size(), -1);
-    if (prev && !near.empty()) {
+    const bool turn = prev && turning(prev->T_odom_last.inverse() * T_odom_level,
+                                      o.registration.max_turn, &up.registration);
+    if (prev && !near.empty() && !turn) {
       match = associate(sweep.features, up.T_world_level, near, o.association);
       up.registration = register_stalks(sweep.features, match, near, sweep.ground_points,
                                         RefGround{st->key_ground.get(), st->T_world_key},
@@ -174,6 +192,7 @@ MappingUpdate mapping_step(const MapState* prev, const Sweep& sweep,
     st->chunks.push_back(voxel_moved(cloud, up.T_world_level, o.voxel));
   }
   st->poses.emplace_back(stamp, up.T_world_level);
+  st->T_odom_last = T_odom_level;
   up.state = st;
   return up;
 }

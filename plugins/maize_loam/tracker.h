@@ -84,6 +84,7 @@ struct MapState {
   std::vector<std::shared_ptr<const Cloud>> chunks;         // map cloud pieces, world frame
   std::shared_ptr<const GroundResult> key_ground;           // of the last mapped sweep
   Eigen::Isometry3d T_world_key = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_odom_last = Eigen::Isometry3d::Identity();  // the previous sweep's
 };
 
 struct MappingUpdate {

@@ -28,8 +28,8 @@ sim() {  # name [--set ...]
   echo "$dir"
 }
 
-echo "| days | setting | path [m] | end [m] | end [%] | APE mean [m] | APE rot [deg] | frames/s | matched/sweep | success [%] |"
-echo "|---|---|---|---|---|---|---|---|---|---|"
+echo "| days | setting | path [m] | end [m] | end [%] | end xy [%] | end aligned [%] | APE mean [m] | APE rot [deg] | frames/s | matched/sweep | success [%] |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 base="$(sim base)"
 row "defaults" "$base"
 row "wheel odometry only (min_matches=100)" "$base" --set min_matches=100

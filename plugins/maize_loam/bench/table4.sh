@@ -39,7 +39,8 @@ if [[ $table3 == 1 ]]; then
   for days in 20 48 60; do
     sim="$(simulate "$days" 1)"  # 10 sweeps
     for mode in piecewise ransac iqr_ransac iqr_lsq; do
-      dir="$(run maize_loam "$sim" "t3_${days}_$mode" --set ground_mode="$mode")"
+      # The paper's ROI (0-10 m ahead): Table 3 is its ground filter, not the turn settings.
+      dir="$(run maize_loam "$sim" "t3_${days}_$mode" --set ground_mode="$mode" --set roi_behind=0)"
       python3 - "$dir/report.json" "$days" "$mode" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))["metrics"]
@@ -55,8 +56,8 @@ pipelines="maize_loam"
 for p in gicp_odometry loam; do
   if "$cli" plugins 2>/dev/null | grep -q "pipeline $p "; then pipelines+=" $p"; fi
 done
-echo "| days | pipeline | path [m] | end [m] | end [%] | APE mean [m] | APE rot [deg] | frames/s | matched/sweep | success [%] |"
-echo "|---|---|---|---|---|---|---|---|---|---|"
+echo "| days | pipeline | path [m] | end [m] | end [%] | end xy [%] | end aligned [%] | APE mean [m] | APE rot [deg] | frames/s | matched/sweep | success [%] |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for dd in ${DURATIONS:-48:69 60:30 95:106}; do
   days="${dd%%:*}"
   secs="${dd##*:}"
