@@ -3902,5 +3902,13 @@
         <source>Not the paper: each phase-correlation pose refined against a local map of the last 100 scans (afpcp's correlative search within 0.1 m / 15 deg, then Ceres with translation weight 1 and rotation weight 0.5), 512 px images at 0.02 m (crop 50), and a rejected frame (an empty scan past a row's end) repeating the translation without the rotation. Chosen on two rows (vineyard 16 m at 1.2 m, apple 16 m at 0.4 m); docs/benchmarks/phasecorr.md reports the other six and the 60 m row.</source>
         <translation>Nicht das Paper: jede Pose der Phasenkorrelation wird gegen eine lokale Karte der letzten 100 Scans verfeinert (Korrelationssuche von afpcp innerhalb 0,1 m / 15 Grad, dann Ceres mit Verschiebungsgewicht 1 und Drehgewicht 0,5), 512-px-Bilder mit 0,02 m (Beschnitt 50), und ein verworfener Frame (ein leerer Scan hinter dem Reihenende) wiederholt die Verschiebung ohne die Drehung. Gewählt an zwei Reihen (Weinberg 16 m auf 1,2 m, Apfel 16 m auf 0,4 m); docs/benchmarks/phasecorr.md berichtet die anderen sechs und die 60-m-Reihe.</translation>
     </message>
+    <message>
+        <source>Follow the runner-up of a doubtful match</source>
+        <translation>Zweitbeste Pose eines unsicheren Abgleichs verfolgen</translation>
+    </message>
+    <message>
+        <source>After a doubtful match, also run local SLAM on from its runner-up pose (the best pose outside 0.3 m / 10 deg of it) for this many frames, and take the runner-up when its matches of those frames score higher on average by more than doubt_min_margin. 0: off.</source>
+        <translation>Nach einem unsicheren Abgleich lokales SLAM so viele Frames lang auch von seiner zweitbesten Pose aus (der besten Pose außerhalb von 0,3 m / 10° um ihn) weiterführen und die zweitbeste übernehmen, wenn ihre Abgleiche dieser Frames im Mittel um mehr als doubt_min_margin besser bewertet sind. 0: aus.</translation>
+    </message>
 </context>
 </TS>

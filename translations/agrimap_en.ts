@@ -3902,5 +3902,13 @@
         <source>Not the paper: each phase-correlation pose refined against a local map of the last 100 scans (afpcp&apos;s correlative search within 0.1 m / 15 deg, then Ceres with translation weight 1 and rotation weight 0.5), 512 px images at 0.02 m (crop 50), and a rejected frame (an empty scan past a row&apos;s end) repeating the translation without the rotation. Chosen on two rows (vineyard 16 m at 1.2 m, apple 16 m at 0.4 m); docs/benchmarks/phasecorr.md reports the other six and the 60 m row.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Follow the runner-up of a doubtful match</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>After a doubtful match, also run local SLAM on from its runner-up pose (the best pose outside 0.3 m / 10 deg of it) for this many frames, and take the runner-up when its matches of those frames score higher on average by more than doubt_min_margin. 0: off.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

@@ -3901,5 +3901,13 @@
         <source>Not the paper: each phase-correlation pose refined against a local map of the last 100 scans (afpcp's correlative search within 0.1 m / 15 deg, then Ceres with translation weight 1 and rotation weight 0.5), 512 px images at 0.02 m (crop 50), and a rejected frame (an empty scan past a row's end) repeating the translation without the rotation. Chosen on two rows (vineyard 16 m at 1.2 m, apple 16 m at 0.4 m); docs/benchmarks/phasecorr.md reports the other six and the 60 m row.</source>
         <translation>非论文方法：每个相位相关位姿都对照最近 100 次扫描的局部地图进行细化（afpcp 的相关搜索，范围 0.1 m / 15 度，然后 Ceres，平移权重 1，旋转权重 0.5），图像 512 px、0.02 m（裁剪 50），被拒绝的帧（行末之后的空扫描）只重复平移而不重复旋转。在两行上选定（葡萄园 16 m、1.2 m 高，苹果 16 m、0.4 m 高）；docs/benchmarks/phasecorr.md 报告其余六行和 60 m 行。</translation>
     </message>
+    <message>
+        <source>Follow the runner-up of a doubtful match</source>
+        <translation>跟踪可疑匹配的次优位姿</translation>
+    </message>
+    <message>
+        <source>After a doubtful match, also run local SLAM on from its runner-up pose (the best pose outside 0.3 m / 10 deg of it) for this many frames, and take the runner-up when its matches of those frames score higher on average by more than doubt_min_margin. 0: off.</source>
+        <translation>可疑匹配之后，也从其次优位姿（距其 0.3 m / 10° 以外的最佳位姿）继续运行局部 SLAM 这么多帧；若这些帧的匹配平均得分比原匹配高出 doubt_min_margin 以上，则采用次优位姿。0：关闭。</translation>
+    </message>
 </context>
 </TS>

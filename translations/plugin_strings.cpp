@@ -125,6 +125,8 @@ static const char* const kPluginStrings[] = {
     QT_TRANSLATE_NOOP("plugins", "A node is doubtful when more than this share of its beams cross submap walls."),
     QT_TRANSLATE_NOOP("plugins", "Hold after a doubtful match"),
     QT_TRANSLATE_NOOP("plugins", "Without odometry: after a doubtful match, predict the next scan at its pose instead of repeating its motion (constant velocity spins a wrong turn on)."),
+    QT_TRANSLATE_NOOP("plugins", "Follow the runner-up of a doubtful match"),
+    QT_TRANSLATE_NOOP("plugins", "After a doubtful match, also run local SLAM on from its runner-up pose (the best pose outside 0.3 m / 10 deg of it) for this many frames, and take the runner-up when its matches of those frames score higher on average by more than doubt_min_margin. 0: off."),
     QT_TRANSLATE_NOOP("plugins", "Re-match doubtful nodes"),
     QT_TRANSLATE_NOOP("plugins", "After the loop rounds, match each doubtful node again against its neighbours' scans at their optimised poses (without its own) and keep a confident result."),
     QT_TRANSLATE_NOOP("plugins", "Re-match neighbours"),

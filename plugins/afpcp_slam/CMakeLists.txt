@@ -4,7 +4,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 agrimap_add_plugin(afpcp_slam
   SOURCES plugin.cpp
   LIBRARY_SOURCES config.cpp cloud_stages.cpp deskew.cpp probability_grid.cpp
-                  correlative_matcher.cpp ceres_matcher.cpp local_slam.cpp
+                  correlative_matcher.cpp ceres_matcher.cpp local_slam.cpp local_slam_branch.cpp
                   fast_correlative_matcher.cpp pose_graph.cpp pipelines.cpp score_field.cpp
                   degeneracy.cpp free_space.cpp match_quality.cpp
                   quality_report.cpp rematch.cpp manual_closure.cpp
@@ -12,7 +12,8 @@ agrimap_add_plugin(afpcp_slam
   PRESETS presets/carmen-keyframes.json presets/carmen-keyframes-0.5deg.json
   TESTS cloud_stages_test.cpp deskew_test.cpp fast_correlative_matcher_test.cpp matcher_test.cpp score_field_test.cpp pipelines_test.cpp pose_graph_test.cpp
         param_rerun_test.cpp
-        degeneracy_test.cpp free_space_test.cpp match_quality_test.cpp carmen_scan_only_test.cpp
+        degeneracy_test.cpp free_space_test.cpp match_quality_test.cpp local_slam_branch_test.cpp
+        carmen_scan_only_test.cpp
         carmen_planted_failure_test.cpp carmen_manual_closure_test.cpp
         greenhouse_e2e_test.cpp)
 if(TARGET afpcp_slam_carmen_manual_closure_test)

@@ -13,12 +13,15 @@ namespace {
 
 constexpr int kPlanted = 150;
 
-bool names_stretch_from(const std::vector<std::string>& warnings, int node) {
-  const std::string head = "doubtful trajectory: nodes " + std::to_string(node) + "-";
-  for (const auto& w : warnings) {
-    if (w.rfind(head, 0) == 0) return true;
+bool has_line(const std::vector<std::string>& lines, const std::string& head) {
+  for (const auto& l : lines) {
+    if (l.rfind(head, 0) == 0) return true;
   }
   return false;
+}
+
+bool names_stretch_from(const std::vector<std::string>& warnings, int node) {
+  return has_line(warnings, "doubtful trajectory: nodes " + std::to_string(node) + "-");
 }
 
 TEST(CarmenPlantedFailure, IsFlaggedAndReMatchingRecoversTheMap) {
@@ -40,6 +43,25 @@ TEST(CarmenPlantedFailure, IsFlaggedAndReMatchingRecoversTheMap) {
   // 0.477 m off (local SLAM found its way back at the next scan; the node stayed where it was
   // put). Measured with re-matching (13 doubtful nodes moved): RMSE 0.097 m, max 0.231 m, the
   // planted node 0.104 m off.
+  EXPECT_LT(run.ape.translation.rmse, 0.13);
+  EXPECT_LT(run.ape.translation.max, 0.35);
+  EXPECT_LT(run.ape.translation_errors.at(kPlanted), 0.2);
+}
+
+// The other mechanism: local SLAM follows the planted match's runner-up pose as a second
+// hypothesis (branch_frames) and takes it, so the node itself is put right, not only mended
+// after the fact. Re-matching is off here.
+TEST(CarmenPlantedFailure, TheRunnerUpHypothesisIsTakenAndTheNodePutRight) {
+  AGRIMAP_REQUIRE_SHARED_DATA();
+  const auto run = testing::run_carmen(
+      "csail", "carmen-keyframes-0.5deg",
+      {{"plant_failure_scan", std::int64_t{kPlanted}}, {"branch_frames", std::int64_t{10}}});
+  ASSERT_TRUE(run.ok);
+  EXPECT_GE(run.metrics.at("global_slam.runner_ups_taken"), 1.0);
+  EXPECT_TRUE(has_line(run.warnings, "the runner-up pose of frame " + std::to_string(kPlanted)));
+  // Measured (gain over the first match 0.372 in the scores of the 10 frames after it): RMSE
+  // 0.100 m, max 0.217 m, the planted node 0.152 m off; the first match kept at every other
+  // doubtful frame of the log.
   EXPECT_LT(run.ape.translation.rmse, 0.13);
   EXPECT_LT(run.ape.translation.max, 0.35);
   EXPECT_LT(run.ape.translation_errors.at(kPlanted), 0.2);

@@ -313,6 +313,14 @@ void declare_match_quality(pipeline::ParamTable<Config>& t) {
           "Without odometry: after a doubtful match, predict the next scan at its pose instead "
           "of repeating its motion (constant velocity spins a wrong turn on).")
       .bind(&C::local, &L::doubtful_hold);
+  t.param("branch_frames", "Follow the runner-up of a doubtful match")
+      .range(0, 100)
+      .help(
+          "After a doubtful match, also run local SLAM on from its runner-up pose (the best pose "
+          "outside 0.3 m / 10 deg of it) for this many frames, and take the runner-up when its "
+          "matches of those frames score higher on average by more than doubt_min_margin. 0: "
+          "off.")
+      .bind(&C::local, &L::branch_frames);
   t.param("rematch_doubtful", "Re-match doubtful nodes")
       .help(
           "After the loop rounds, match each doubtful node again against its neighbours' scans "

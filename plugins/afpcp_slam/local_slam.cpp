@@ -79,6 +79,52 @@ double conflict_share_at(const ProbabilityGrid& grid, const RangeData& rd, const
   return beam_conflict_share(grid, rd.returns, pose, kConflictMargin * grid.resolution());
 }
 
+// The motion filter and the insertion of the scan into the active submaps at up.pose.
+LocalSlamUpdate insert_scan(const std::shared_ptr<LocalSlamState>& next, LocalSlamUpdate up,
+                            const std::shared_ptr<const RangeData>& rd,
+                            const std::shared_ptr<const std::vector<Eigen::Vector2d>>& pts,
+                            const LaserScan& scan, const LocalSlamOptions& o) {
+  // Motion filter.
+  const double dt = scan.stamp - next->last_insert_stamp;
+  const double dyaw = std::abs(angle_difference(up.pose.yaw, next->last_insert_pose.yaw));
+  up.inserted = next->nodes.empty() || dt >= o.motion_filter_time ||
+                distance(up.pose, next->last_insert_pose) >= o.motion_filter_distance ||
+                dyaw >= o.motion_filter_angle;
+  if (up.inserted && !rd->returns.empty()) {
+    if (next->active.empty() ||
+        next->submaps[static_cast<std::size_t>(next->active.back())]->insertions >=
+            o.scans_per_submap) {
+      auto fresh = std::make_shared<Submap>();
+      fresh->local_pose = up.pose;
+      fresh->grid = ProbabilityGrid(o.resolution);
+      next->submaps.push_back(fresh);
+      next->active.push_back(static_cast<int>(next->submaps.size()) - 1);
+    }
+    Node node{scan.stamp, up.pose, rd, pts, {}, up.quality};
+    std::vector<int> still_active;
+    for (int i : next->active) {
+      auto copy = std::make_shared<Submap>(*next->submaps[static_cast<std::size_t>(i)]);
+      copy->grid.insert(*rd, up.pose, o.hit_probability, o.miss_probability);
+      ++copy->insertions;
+      copy->finished = copy->insertions >= 2 * o.scans_per_submap;
+      if (!copy->finished) still_active.push_back(i);
+      next->submaps[static_cast<std::size_t>(i)] = copy;
+      node.submaps.push_back(i);
+    }
+    next->active = still_active;
+    next->nodes.push_back(std::move(node));
+    next->last_insert_stamp = scan.stamp;
+    next->last_insert_pose = up.pose;
+  } else {
+    up.inserted = false;
+  }
+  next->frames.push_back({scan.stamp, up.pose, static_cast<int>(next->nodes.size()) - 1});
+  up.returns_local.reserve(rd->returns.size());
+  for (const auto& p : rd->returns) up.returns_local.push_back(transform(up.pose, p));
+  up.state = next;
+  return up;
+}
+
 }  // namespace
 
 std::size_t product_bytes(const std::shared_ptr<const LocalSlamState>& state) {
@@ -86,6 +132,7 @@ std::size_t product_bytes(const std::shared_ptr<const LocalSlamState>& state) {
   std::size_t b = sizeof(LocalSlamState) + state->frames.size() * sizeof(FramePose) +
                   state->nodes.size() * sizeof(Node);
   for (int i : state->active) b += state->submaps[static_cast<std::size_t>(i)]->grid.bytes();
+  if (state->branch) b += product_bytes(state->branch->state);
   return b;
 }
 
@@ -121,9 +168,10 @@ RangeData range_data_from_scan(const LaserScan& scan, const LocalSlamOptions& o)
   return rd;
 }
 
-LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
-                         const LaserScan& scan, const OdometryTrack& odometry,
-                         const LocalSlamOptions& o) {
+LocalSlamUpdate add_single_scan(const std::shared_ptr<const LocalSlamState>& previous,
+                                const LaserScan& scan, const OdometryTrack& odometry,
+                                const LocalSlamOptions& o,
+                                std::optional<LocalSlamUpdate>* runner_up) {
   auto next =
       previous ? std::make_shared<LocalSlamState>(*previous) : std::make_shared<LocalSlamState>();
   LocalSlamUpdate up;
@@ -216,45 +264,19 @@ LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
     next->last_doubtful = is_doubtful(up.quality, o.doubt);
   }
 
-  // Motion filter.
-  const double dt = scan.stamp - next->last_insert_stamp;
-  const double dyaw = std::abs(angle_difference(up.pose.yaw, next->last_insert_pose.yaw));
-  up.inserted = next->nodes.empty() || dt >= o.motion_filter_time ||
-                distance(up.pose, next->last_insert_pose) >= o.motion_filter_distance ||
-                dyaw >= o.motion_filter_angle;
-  if (up.inserted && !rd->returns.empty()) {
-    if (next->active.empty() ||
-        next->submaps[static_cast<std::size_t>(next->active.back())]->insertions >=
-            o.scans_per_submap) {
-      auto fresh = std::make_shared<Submap>();
-      fresh->local_pose = up.pose;
-      fresh->grid = ProbabilityGrid(o.resolution);
-      next->submaps.push_back(fresh);
-      next->active.push_back(static_cast<int>(next->submaps.size()) - 1);
-    }
-    Node node{scan.stamp, up.pose, rd, pts, {}, up.quality};
-    std::vector<int> still_active;
-    for (int i : next->active) {
-      auto copy = std::make_shared<Submap>(*next->submaps[static_cast<std::size_t>(i)]);
-      copy->grid.insert(*rd, up.pose, o.hit_probability, o.miss_probability);
-      ++copy->insertions;
-      copy->finished = copy->insertions >= 2 * o.scans_per_submap;
-      if (!copy->finished) still_active.push_back(i);
-      next->submaps[static_cast<std::size_t>(i)] = copy;
-      node.submaps.push_back(i);
-    }
-    next->active = still_active;
-    next->nodes.push_back(std::move(node));
-    next->last_insert_stamp = scan.stamp;
-    next->last_insert_pose = up.pose;
-  } else {
-    up.inserted = false;
+  if (runner_up && up.matched && next->last_doubtful && up.quality.has_runner_up) {
+    LocalSlamUpdate other = up;
+    other.pose = other.match.pose = up.quality.runner_up_pose;
+    other.match.score = up.quality.runner_up;
+    other.quality.score = up.quality.runner_up;
+    other.quality.runner_up = up.quality.score;
+    other.quality.margin = -up.quality.margin;
+    other.quality.runner_up_pose = up.pose;
+    other.planted = false;
+    *runner_up =
+        insert_scan(std::make_shared<LocalSlamState>(*next), std::move(other), rd, pts, scan, o);
   }
-  next->frames.push_back({scan.stamp, up.pose, static_cast<int>(next->nodes.size()) - 1});
-  up.returns_local.reserve(rd->returns.size());
-  for (const auto& p : rd->returns) up.returns_local.push_back(transform(up.pose, p));
-  up.state = next;
-  return up;
+  return insert_scan(next, std::move(up), rd, pts, scan, o);
 }
 
 }  // namespace agrimap::afpcp

@@ -44,17 +44,33 @@ struct FramePose {
   int node = -1;       // index into nodes, -1 before the first
 };
 
+struct LocalSlamState;
+
+// Issue 21: a second hypothesis followed after a doubtful match (local_slam_branch.cpp): local
+// SLAM as it would go on had that frame been matched at its runner-up pose, and both
+// hypotheses' match scores since then.
+struct LocalSlamBranch {
+  std::shared_ptr<const LocalSlamState> state;  // the runner-up's local SLAM
+  int frame = -1;                               // the doubtful frame
+  int left = 0;                                 // frames still to compare
+  int compared = 0;                             // frames compared so far
+  double kept_score = 0.0, other_score = 0.0;   // sums of the match scores since the frame
+};
+
 // Everything local SLAM knows after a frame.
 struct LocalSlamState {
   std::vector<std::shared_ptr<const Submap>> submaps;  // all, in creation order
   std::vector<int> active;                             // at most two, oldest first
   std::vector<Node> nodes;
   std::vector<FramePose> frames;
-  std::optional<Pose2> last_odometry;  // T_odom_base at the previous frame
-  double last_insert_stamp = 0.0;      // [s]
-  Pose2 last_insert_pose;              // T_local_base of the last node
-  double last_score = 0.0;             // of the last match
-  bool last_doubtful = false;          // the last match was doubtful (options.doubt)
+  std::optional<Pose2> last_odometry;             // T_odom_base at the previous frame
+  double last_insert_stamp = 0.0;                 // [s]
+  Pose2 last_insert_pose;                         // T_local_base of the last node
+  double last_score = 0.0;                        // of the last match
+  bool last_doubtful = false;                     // the last match was doubtful (options.doubt)
+  std::shared_ptr<const LocalSlamBranch> branch;  // the runner-up followed, if any
+  int branches_followed = 0;                      // runner-ups followed so far
+  int branches_taken = 0;                         // of them, the ones that replaced the first
 };
 
 // The step's memory estimate: the active grids plus the scan list (finished submaps are
@@ -103,8 +119,15 @@ struct LocalSlamOptions {
   // prediction (constant velocity would spin a wrong turn on: fhw node 58, 68 deg off, then
   // 120-175 deg per step); the next scan is predicted at the doubtful pose instead.
   bool doubtful_hold = false;
+  // Issue 21: after a doubtful match, also follow local SLAM from the match's runner-up pose
+  // for this many frames and take the runner-up when it matched those frames better (mean
+  // match score higher by more than doubt.min_margin); 0: off.
+  int branch_frames = 0;
   DoubtOptions doubt;  // the same keys as global SLAM's
 };
+
+// What happened to the second hypothesis in this frame.
+enum class BranchEvent { kNone, kStarted, kKeptFirst, kTookRunnerUp };
 
 // What add_scan did.
 struct LocalSlamUpdate {
@@ -118,6 +141,8 @@ struct LocalSlamUpdate {
   bool conflict_replaced = false;  // the beam-conflict check kept another pose
   MatchQuality quality;            // of the pose kept (branch and bound only)
   bool planted = false;            // options.plant moved this match
+  BranchEvent branch = BranchEvent::kNone;
+  LocalSlamBranch decided;  // kKeptFirst / kTookRunnerUp: the comparison (state left empty)
   std::vector<Eigen::Vector2d> returns_local;  // this scan's returns in the local frame [m]
 };
 
@@ -129,9 +154,18 @@ RangeData range_data_from_scan(const LaserScan& scan, const LocalSlamOptions& op
 std::vector<Eigen::Vector2d> voxel_filter(const std::vector<Eigen::Vector2d>& points, double size);
 
 // One frame of local SLAM; `previous` may be null (first frame). `odometry` T_odom_base
-// samples around the scan (may be empty).
+// samples around the scan (may be empty). With options.branch_frames, a doubtful match also
+// starts (or a running one advances) the runner-up hypothesis (local_slam_branch.cpp).
 LocalSlamUpdate add_scan(const std::shared_ptr<const LocalSlamState>& previous,
                          const LaserScan& scan, const OdometryTrack& odometry,
                          const LocalSlamOptions& options);
+
+// The same without the second hypothesis (what add_scan runs for each hypothesis). When
+// `runner_up` is given and the match is doubtful with a runner-up pose, it receives the update
+// local SLAM makes when the scan is put at that pose instead (the same prediction and scan).
+LocalSlamUpdate add_single_scan(const std::shared_ptr<const LocalSlamState>& previous,
+                                const LaserScan& scan, const OdometryTrack& odometry,
+                                const LocalSlamOptions& options,
+                                std::optional<LocalSlamUpdate>* runner_up = nullptr);
 
 }  // namespace agrimap::afpcp

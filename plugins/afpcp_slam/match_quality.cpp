@@ -17,6 +17,8 @@ MatchQuality measure_match_quality(const PrecomputedGrids& grids, const ScoreFie
   const Exclusion around{{pose}};
   const MatchResult other = match_branch_and_bound(grids, points, predicted, window, &around);
   q.runner_up = other.converged ? field_score(scores, points, other.pose) : 0.0;
+  q.has_runner_up = other.converged;
+  if (other.converged) q.runner_up_pose = other.pose;
   q.margin = q.score - q.runner_up;
   return q;
 }

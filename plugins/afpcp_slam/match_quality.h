@@ -22,6 +22,8 @@ struct MatchQuality {
   double runner_up = 0.0;       // the best pose's score outside 0.3 m / 10 deg of it
   double margin = 0.0;          // score - runner_up; negative: a pose elsewhere scores higher
   double conflict_share = 0.0;  // of the scan's beams crossing the submap's walls at the pose
+  bool has_runner_up = false;   // the second search found a pose
+  Pose2 runner_up_pose;         // T_grid_base of that pose (branch-and-bound lattice)
 };
 
 // Measures `pose` (T_grid_base) of `points` on `scores` against the best pose the exact

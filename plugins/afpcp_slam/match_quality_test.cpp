@@ -11,19 +11,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Scan-only local SLAM as the CARMEN presets run it (branch and bound on the likelihood field).
-LocalSlamOptions scan_only() {
-  LocalSlamOptions o;
-  o.use_odometry = false;
-  o.correlative_branch_and_bound = true;
-  o.match_score = MatchScore::kLikelihood;
-  o.likelihood_sigma = 0.15;
-  o.correlative.linear_window = 1.5;
-  o.correlative.angular_window = 45.0 * kDeg;
-  o.range_max = 30.0;
-  return o;
-}
-
 // The second of two keyframes of the room, 0.8 m and 5 deg from the first.
 LocalSlamUpdate second(const LocalSlamOptions& o) {
   const OdometryTrack none;
@@ -33,7 +20,7 @@ LocalSlamUpdate second(const LocalSlamOptions& o) {
 }
 
 TEST(MatchQuality, ARightMatchLeadsTheNextBestPoseAndIsNotDoubtful) {
-  const LocalSlamUpdate up = second(scan_only());
+  const LocalSlamUpdate up = second(testing::scan_only_options());
   ASSERT_TRUE(up.quality.measured);
   EXPECT_NEAR(up.pose.x, 0.8, 0.05);
   EXPECT_GT(up.quality.score, 0.7);
@@ -47,9 +34,9 @@ TEST(MatchQuality, ARightMatchLeadsTheNextBestPoseAndIsNotDoubtful) {
 // The planted failure moves the match 0.5 m forward and 10 deg: the pose it keeps scores
 // below the right one (a negative margin) and sends beams through the walls: doubtful.
 TEST(MatchQuality, APlantedWrongMatchIsDoubtful) {
-  LocalSlamOptions o = scan_only();
+  LocalSlamOptions o = testing::scan_only_options();
   o.plant.scan = 1;
-  const LocalSlamUpdate right = second(scan_only());
+  const LocalSlamUpdate right = second(testing::scan_only_options());
   const LocalSlamUpdate up = second(o);
   ASSERT_TRUE(up.planted);
   const Pose2 d = compose(inverse(right.pose), up.pose);

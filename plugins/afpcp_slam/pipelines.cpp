@@ -90,6 +90,32 @@ Status run_projection(const ProjectionOptions& o, StepIO& io, Context&) {
   return {};
 }
 
+// The second hypothesis of a doubtful match (branch_frames): when it starts and which one won.
+void log_branch(const LocalSlamUpdate& up, Context& ctx) {
+  char b[240];
+  if (up.branch == BranchEvent::kStarted) {
+    std::snprintf(b, sizeof b,
+                  "doubtful match (margin %.3f, %.0f %% of the beams through walls): its "
+                  "runner-up pose is followed as well",
+                  up.quality.margin, 100.0 * up.quality.conflict_share);
+    ctx.info(b);
+  } else if (up.branch == BranchEvent::kTookRunnerUp || up.branch == BranchEvent::kKeptFirst) {
+    const LocalSlamBranch& d = up.decided;
+    const bool took = up.branch == BranchEvent::kTookRunnerUp;
+    std::snprintf(b, sizeof b,
+                  "the runner-up pose of frame %d scored %.3f against %.3f over the %d frames "
+                  "after it: %s",
+                  d.frame, d.other_score, d.kept_score, d.compared,
+                  took ? "local SLAM goes on from it (the frames since are replaced)"
+                       : "the first match is kept");
+    if (took) {
+      ctx.warn(b);
+    } else {
+      ctx.info(b);
+    }
+  }
+}
+
 Status run_local_slam(const LocalSlamOptions& o, StepIO& io, Context& ctx) {
   const auto& scan = io.require<LaserScan>("scan");
   const auto* prev = io.state<LocalSlamStatePtr>("local_state");
@@ -106,6 +132,7 @@ Status run_local_slam(const LocalSlamOptions& o, StepIO& io, Context& ctx) {
     ctx.warn("planted failure: this frame's match moved by " + std::to_string(o.plant.distance) +
              " m and " + std::to_string(o.plant.angle / kDegree) + " deg (plant_failure_scan)");
   }
+  log_branch(up, ctx);
   if (up.matched && up.match.score < 0.2) {
     ctx.warn("weak scan match (score " + std::to_string(up.match.score) + ")");
   }
@@ -165,6 +192,10 @@ Status run_global_slam(const GlobalSlamOptions& o, StepIO& io, Context& ctx) {
   ctx.metric("nodes", static_cast<double>(state->nodes.size()));
   ctx.metric("submaps", static_cast<double>(state->submaps.size()));
   ctx.metric("loop_closures", g.loop_closures);
+  if (state->branches_followed > 0) {
+    ctx.metric("runner_ups_followed", state->branches_followed);
+    ctx.metric("runner_ups_taken", state->branches_taken);
+  }
   if (o.rematch_doubtful) {
     ctx.info(std::to_string(g.rematched) + " doubtful nodes matched again and moved");
     ctx.metric("rematched_nodes", g.rematched);

@@ -64,6 +64,19 @@ inline LaserScan scan_of_room(const Pose2& pose, double stamp, int beams = 720) 
   return scan_of(room(), pose, stamp, beams);
 }
 
+// Scan-only local SLAM as the CARMEN presets run it (branch and bound on the likelihood field).
+inline LocalSlamOptions scan_only_options() {
+  LocalSlamOptions o;
+  o.use_odometry = false;
+  o.correlative_branch_and_bound = true;
+  o.match_score = MatchScore::kLikelihood;
+  o.likelihood_sigma = 0.15;
+  o.correlative.linear_window = 1.5;
+  o.correlative.angular_window = 45.0 * M_PI / 180.0;
+  o.range_max = 30.0;
+  return o;
+}
+
 // Scan-only local SLAM on two keyframes of the room, at the identity and at `second`: the pose
 // local SLAM gives the second one.
 inline Pose2 second_keyframe(const Pose2& second, LocalSlamOptions o) {
