@@ -56,7 +56,8 @@ TEST(CarmenManualClosure, AFewOperatorClosuresReplayedHeadlessUndoTheDrift) {
   const pipeline::ParamValues no_loops = {{"loop_closure", false}};
   const auto before = testing::run_carmen("intel", "carmen-keyframes", no_loops);
   ASSERT_TRUE(before.ok);
-  EXPECT_GT(before.ape.translation.rmse, 0.3);  // measured 0.369 m
+  // Measured 0.369 m with the presets before runner-up hypotheses (branch_frames) were in them.
+  EXPECT_GT(before.ape.translation.rmse, 0.3);
   const auto edits = operator_closures(before);
   ASSERT_EQ(edits.size(), 6u);
 

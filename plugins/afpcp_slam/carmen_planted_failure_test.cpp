@@ -28,7 +28,9 @@ TEST(CarmenPlantedFailure, IsFlaggedAndReMatchingRecoversTheMap) {
   AGRIMAP_REQUIRE_SHARED_DATA();
   const auto run = testing::run_carmen(
       "csail", "carmen-keyframes-0.5deg",
-      {{"plant_failure_scan", std::int64_t{kPlanted}}, {"rematch_doubtful", true}});
+      {{"plant_failure_scan", std::int64_t{kPlanted}},
+       {"rematch_doubtful", true},
+       {"branch_frames", std::int64_t{0}}});  // re-matching alone: the presets follow runner-ups
   ASSERT_TRUE(run.ok);
   ASSERT_GT(run.state->nodes.size(), static_cast<std::size_t>(kPlanted));
   // Flagged: measured margin -0.585 (a pose outside 0.3 m / 10 deg scores that much more) and

@@ -15,16 +15,19 @@ double scan_only_ape(const std::string& name, const std::string& preset) {
   return run.ok ? run.ape.translation.rmse : 1e9;
 }
 
-// Measured 0.112 m; without the beam-conflict check scan 325 is matched 1.7 m off, through a
-// wall, and the run ends 3.45 m off.
+// Measured 0.116 m with the presets chosen leave-one-out (0.112 m before them); without the
+// beam-conflict check scan 325 is matched 1.7 m off, through a wall, and the run ends 3.45 m
+// off.
 TEST(CarmenScanOnly, CsailMatchesTheCorrectedPosesWithinAFewDecimetres) {
   AGRIMAP_REQUIRE_SHARED_DATA();
   EXPECT_LT(scan_only_ape("csail", "carmen-keyframes-0.5deg"), 0.25);
 }
 
-// Measured 0.073 m; with the likelihood field's earlier sigma, 0.05 m, the sparse hits on
-// corridor walls seen at glancing angles leave gaps that score nothing, scans are pulled
-// back along corridors, and the run ends 1.2 m off.
+// Measured 0.090 m with the presets chosen leave-one-out (0.073 m before them: loops scored on
+// the likelihood field help four other logs and cost Intel this much); with the likelihood
+// field's earlier sigma, 0.05 m, the sparse hits on corridor walls seen at glancing angles
+// leave gaps that score nothing, scans are pulled back along corridors, and the run ends
+// 1.2 m off.
 TEST(CarmenScanOnly, IntelMatchesTheCorrectedPosesWithinTenCentimetres) {
   AGRIMAP_REQUIRE_SHARED_DATA();
   EXPECT_LT(scan_only_ape("intel", "carmen-keyframes"), 0.1);
