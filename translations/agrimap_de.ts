@@ -1943,14 +1943,6 @@
         <translation>Die planaren Laserscans.</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg.</source>
-        <translation>Reine Scan-Logs eines 2D-Lasers mit 1-deg-Strahlen, die alle 0.7-1 m und 20-90 deg einen Scan behalten (die CARMEN-Benchmark-Logs, z. B. Intel): keine Odometrie, ein Echtzeitfenster von 1.5 m / 45 deg, per Branch and Bound auf dem Likelihood-Feld durchsucht (Sigma 0.15 m, etwa der Abstand von 1-deg-Strahlen in 9 m Entfernung), mit Strahlkonflikt-Prüfung, 20 Scans je Teilkarte, Schleifenschluss in fünf Runden (4 m / 30 deg, 15 m, Huber-Skala 3). range_max auf die nutzbare Reichweite des Logs setzen (30 m für Intel) und csm_angular_window=90, wo sich Schlüsselbilder um mehr als 45 deg drehen.</translation>
-    </message>
-    <message>
-        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there).</source>
-        <translation>Reine Scan-Logs eines 2D-Lasers mit 0.5-deg-Strahlen, die alle 0.7-1 m einen Scan behalten (CARMEN-Benchmark-Logs wie MIT CSAIL): die carmen-keyframes-Einstellungen mit auf 0.075 m halbiertem Sigma des Likelihood-Felds (der Abstand von 0.5-deg-Strahlen in 9 m Entfernung) und einem Echtzeitfenster von 90 deg für Schlüsselbilder, die sich um mehr als 45 deg drehen. range_max auf die nutzbare Reichweite des Logs setzen (30 m für CSAIL, 50 m für den Freiburger Campus, dort mit csm_angular_window=45).</translation>
-    </message>
-    <message>
         <source>agrisim scene simulator</source>
         <translation>agrisim Szenensimulator</translation>
     </message>
@@ -3909,6 +3901,38 @@
     <message>
         <source>After a doubtful match, also run local SLAM on from its runner-up pose (the best pose outside 0.3 m / 10 deg of it) for this many frames, and take the runner-up when its matches of those frames score higher on average by more than doubt_min_margin. 0: off.</source>
         <translation>Nach einem unsicheren Abgleich lokales SLAM so viele Frames lang auch von seiner zweitbesten Pose aus (der besten Pose außerhalb von 0,3 m / 10° um ihn) weiterführen und die zweitbeste übernehmen, wenn ihre Abgleiche dieser Frames im Mittel um mehr als doubt_min_margin besser bewertet sind. 0: aus.</translation>
+    </message>
+    <message>
+        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg. Loop closures are scored on the submaps' likelihood fields (min score 0.7), and after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better; both chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
+        <translation>Reine Scan-Logs eines 2D-Lasers mit 1-deg-Strahlen, die alle 0.7-1 m und 20-90 deg einen Scan behalten (die CARMEN-Benchmark-Logs, z. B. Intel): keine Odometrie, ein Echtzeitfenster von 1.5 m / 45 deg, per Branch and Bound auf dem Likelihood-Feld durchsucht (Sigma 0.15 m, etwa der Abstand von 1-deg-Strahlen in 9 m Entfernung), mit Strahlkonflikt-Prüfung, 20 Scans je Teilkarte, Schleifenschluss in fünf Runden (4 m / 30 deg, 15 m, Huber-Skala 3). range_max auf die nutzbare Reichweite des Logs setzen (30 m für Intel) und csm_angular_window=90, wo sich Schlüsselbilder um mehr als 45 deg drehen. Loop-Closures werden auf den Likelihood-Feldern der Submaps bewertet (Mindestwert 0,7), und nach einem unsicheren Abgleich wird seine zweitbeste Pose 10 Frames lang mitverfolgt und übernommen, wenn sie diese besser abgleicht; beides leave-one-out an sechs CARMEN-Logs gewählt (docs/benchmarks/afpcp.md, 2D-Robustheit).</translation>
+    </message>
+    <message>
+        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there). Loop closures are scored on the submaps' likelihood fields (min score 0.7), and after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better; both chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
+        <translation>Reine Scan-Logs eines 2D-Lasers mit 0.5-deg-Strahlen, die alle 0.7-1 m einen Scan behalten (CARMEN-Benchmark-Logs wie MIT CSAIL): die carmen-keyframes-Einstellungen mit auf 0.075 m halbiertem Sigma des Likelihood-Felds (der Abstand von 0.5-deg-Strahlen in 9 m Entfernung) und einem Echtzeitfenster von 90 deg für Schlüsselbilder, die sich um mehr als 45 deg drehen. range_max auf die nutzbare Reichweite des Logs setzen (30 m für CSAIL, 50 m für den Freiburger Campus, dort mit csm_angular_window=45). Loop-Closures werden auf den Likelihood-Feldern der Submaps bewertet (Mindestwert 0,7), und nach einem unsicheren Abgleich wird seine zweitbeste Pose 10 Frames lang mitverfolgt und übernommen, wenn sie diese besser abgleicht; beides leave-one-out an sechs CARMEN-Logs gewählt (docs/benchmarks/afpcp.md, 2D-Robustheit).</translation>
+    </message>
+    <message>
+        <source>ROI behind</source>
+        <translation>ROI hinten</translation>
+    </message>
+    <message>
+        <source>Near end of the ROI behind the LiDAR (paper: 0, the ROI starts at the LiDAR). 10 here, the whole ring: past the row end the paper's ROI holds no stalk, odometry kept the wheel prior through the turn and the heading error it took stayed (48 days, seed 2, with max_row_angle and max_turn: end-point error 5.82 -&gt; 1.62 % over 34 m, docs/benchmarks/maize.md). The RS-LiDAR-32 sees 360 deg; behind, the tilted beams meet the seed slice from 3.5 m on.</source>
+        <translation>Nahes Ende der ROI hinter dem LiDAR (Paper: 0, die ROI beginnt am LiDAR). Hier 10, der ganze Ring: hinter dem Reihenende enthält die ROI des Papers keinen Stängel, die Odometrie behielt durch die Wende den Radodometrie-Prior, und der dabei aufgenommene Kursfehler blieb (48 Tage, Seed 2, mit max_row_angle und max_turn: Endpunktfehler 5,82 -&gt; 1,62 % über 34 m, docs/benchmarks/maize.md). Der RS-LiDAR-32 sieht 360°; hinten treffen die geneigten Strahlen die Saatschicht ab 3,5 m.</translation>
+    </message>
+    <message>
+        <source>Row direction search</source>
+        <translation>Suche der Reihenrichtung</translation>
+    </message>
+    <message>
+        <source>The planting-line check searches the rows' direction within this angle of the LiDAR's x axis (paper: 0, rows straight ahead). 90 here: in a headland turn the rows run at any angle through the LiDAR frame, and the check along x alone rejects most stalks in view (a field turned by 37 deg: under 60 of 100 kept).</source>
+        <translation>Die Prüfung der Pflanzlinien sucht die Richtung der Reihen innerhalb dieses Winkels zur x-Achse des LiDAR (Paper: 0, Reihen geradeaus). Hier 90: in einer Vorgewendewende verlaufen die Reihen unter beliebigem Winkel durch den LiDAR-Rahmen, und die Prüfung nur entlang x verwirft die meisten sichtbaren Stängel (ein um 37° gedrehtes Feld: unter 60 von 100 behalten).</translation>
+    </message>
+    <message>
+        <source>Turn limit</source>
+        <translation>Drehgrenze</translation>
+    </message>
+    <message>
+        <source>A sweep turning more than this (by the motion prior) keeps the prior in odometry and mapping; 0 never; not in the paper. 3 here: in agrisim's 0.3 m headland turn the robot turns 9.5 deg per 0.1 s sweep, which skews a stalk 5 m away by up to 0.8 m (no deskew); registering those sweeps left -5.7 deg of heading error after the turn (48 days, seed 1), the wheels' yaw over the 2 s of the turn -0.4 deg. Along a lane the robot turns &lt; 0.5 deg per sweep.</source>
+        <translation>Ein Sweep, der sich (nach dem Bewegungs-Prior) stärker dreht, behält in Odometrie und Kartierung den Prior; 0: nie; nicht im Paper. Hier 3: in der 0,3-m-Vorgewendewende von agrisim dreht sich der Roboter um 9,5° pro Sweep von 0,1 s, was einen 5 m entfernten Stängel um bis zu 0,8 m verzerrt (keine Entzerrung); die Registrierung dieser Sweeps hinterließ nach der Wende -5,7° Kursfehler (48 Tage, Seed 1), der Gierwinkel der Räder über die 2 s der Wende -0,4°. Entlang einer Fahrgasse dreht sich der Roboter um &lt; 0,5° pro Sweep.</translation>
     </message>
 </context>
 </TS>

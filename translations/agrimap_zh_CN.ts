@@ -1942,14 +1942,6 @@
         <translation>平面激光扫描。</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg.</source>
-        <translation>仅含扫描的 2D 激光日志，光束间隔 1 deg，每 0.7-1 m 及 20-90 deg 保留一帧扫描（CARMEN 基准日志，如 Intel）：无里程计，在似然场上用分支定界搜索 1.5 m / 45 deg 的实时窗口（sigma 0.15 m，约为 9 m 处 1 deg 光束的间距），启用光束冲突检查，每子图 20 帧扫描，回环检测分五轮（4 m / 30 deg，15 m，Huber 尺度 3）。将 range_max 设为日志的有效距离（Intel 为 30 m）；关键帧转角超过 45 deg 时设 csm_angular_window=90。</translation>
-    </message>
-    <message>
-        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there).</source>
-        <translation>仅含扫描的 2D 激光日志，光束间隔 0.5 deg，每 0.7-1 m 保留一帧扫描（CARMEN 基准日志，如 MIT CSAIL）：采用 carmen-keyframes 设置，但似然场的 sigma 减半为 0.075 m（9 m 处 0.5 deg 光束的间距），并为转角超过 45 deg 的关键帧使用 90 deg 的实时窗口。将 range_max 设为日志的有效距离（CSAIL 为 30 m，Freiburg 校园为 50 m，后者同时设 csm_angular_window=45）。</translation>
-    </message>
-    <message>
         <source>agrisim scene simulator</source>
         <translation>agrisim 场景模拟器</translation>
     </message>
@@ -3908,6 +3900,38 @@
     <message>
         <source>After a doubtful match, also run local SLAM on from its runner-up pose (the best pose outside 0.3 m / 10 deg of it) for this many frames, and take the runner-up when its matches of those frames score higher on average by more than doubt_min_margin. 0: off.</source>
         <translation>可疑匹配之后，也从其次优位姿（距其 0.3 m / 10° 以外的最佳位姿）继续运行局部 SLAM 这么多帧；若这些帧的匹配平均得分比原匹配高出 doubt_min_margin 以上，则采用次优位姿。0：关闭。</translation>
+    </message>
+    <message>
+        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg. Loop closures are scored on the submaps' likelihood fields (min score 0.7), and after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better; both chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
+        <translation>仅含扫描的 2D 激光日志，光束间隔 1 deg，每 0.7-1 m 及 20-90 deg 保留一帧扫描（CARMEN 基准日志，如 Intel）：无里程计，在似然场上用分支定界搜索 1.5 m / 45 deg 的实时窗口（sigma 0.15 m，约为 9 m 处 1 deg 光束的间距），启用光束冲突检查，每子图 20 帧扫描，回环检测分五轮（4 m / 30 deg，15 m，Huber 尺度 3）。将 range_max 设为日志的有效距离（Intel 为 30 m）；关键帧转角超过 45 deg 时设 csm_angular_window=90。闭环在子图的似然场上评分（最低分 0.7）；可疑匹配之后，其次优位姿会被同时跟踪 10 帧，若它对这些帧匹配得更好则采用它；两者均在六个 CARMEN 日志上以留一法选定（docs/benchmarks/afpcp.md，二维鲁棒性）。</translation>
+    </message>
+    <message>
+        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there). Loop closures are scored on the submaps' likelihood fields (min score 0.7), and after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better; both chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
+        <translation>仅含扫描的 2D 激光日志，光束间隔 0.5 deg，每 0.7-1 m 保留一帧扫描（CARMEN 基准日志，如 MIT CSAIL）：采用 carmen-keyframes 设置，但似然场的 sigma 减半为 0.075 m（9 m 处 0.5 deg 光束的间距），并为转角超过 45 deg 的关键帧使用 90 deg 的实时窗口。将 range_max 设为日志的有效距离（CSAIL 为 30 m，Freiburg 校园为 50 m，后者同时设 csm_angular_window=45）。闭环在子图的似然场上评分（最低分 0.7）；可疑匹配之后，其次优位姿会被同时跟踪 10 帧，若它对这些帧匹配得更好则采用它；两者均在六个 CARMEN 日志上以留一法选定（docs/benchmarks/afpcp.md，二维鲁棒性）。</translation>
+    </message>
+    <message>
+        <source>ROI behind</source>
+        <translation>后方 ROI</translation>
+    </message>
+    <message>
+        <source>Near end of the ROI behind the LiDAR (paper: 0, the ROI starts at the LiDAR). 10 here, the whole ring: past the row end the paper's ROI holds no stalk, odometry kept the wheel prior through the turn and the heading error it took stayed (48 days, seed 2, with max_row_angle and max_turn: end-point error 5.82 -&gt; 1.62 % over 34 m, docs/benchmarks/maize.md). The RS-LiDAR-32 sees 360 deg; behind, the tilted beams meet the seed slice from 3.5 m on.</source>
+        <translation>LiDAR 后方 ROI 的近端（论文：0，ROI 从 LiDAR 处开始）。此处为 10，即整圈：越过行尾后论文的 ROI 中没有茎秆，里程计在转弯中一直沿用轮式先验，所产生的航向误差保留了下来（48 天，种子 2，配合 max_row_angle 与 max_turn：34 m 上的终点误差 5.82 -&gt; 1.62 %，见 docs/benchmarks/maize.md）。RS-LiDAR-32 可视 360°；在后方，倾斜的光束从 3.5 m 起与种子切片相交。</translation>
+    </message>
+    <message>
+        <source>Row direction search</source>
+        <translation>行方向搜索</translation>
+    </message>
+    <message>
+        <source>The planting-line check searches the rows' direction within this angle of the LiDAR's x axis (paper: 0, rows straight ahead). 90 here: in a headland turn the rows run at any angle through the LiDAR frame, and the check along x alone rejects most stalks in view (a field turned by 37 deg: under 60 of 100 kept).</source>
+        <translation>种植线检查在与 LiDAR x 轴成此角度的范围内搜索行的方向（论文：0，行在正前方）。此处为 90：在地头转弯时，行以任意角度穿过 LiDAR 坐标系，仅沿 x 的检查会剔除视野中的大多数茎秆（田块旋转 37°：100 株中保留不到 60 株）。</translation>
+    </message>
+    <message>
+        <source>Turn limit</source>
+        <translation>转向上限</translation>
+    </message>
+    <message>
+        <source>A sweep turning more than this (by the motion prior) keeps the prior in odometry and mapping; 0 never; not in the paper. 3 here: in agrisim's 0.3 m headland turn the robot turns 9.5 deg per 0.1 s sweep, which skews a stalk 5 m away by up to 0.8 m (no deskew); registering those sweeps left -5.7 deg of heading error after the turn (48 days, seed 1), the wheels' yaw over the 2 s of the turn -0.4 deg. Along a lane the robot turns &lt; 0.5 deg per sweep.</source>
+        <translation>按运动先验转动超过此角度的扫描在里程计和建图中沿用先验；0 表示从不；论文中没有。此处为 3：在 agrisim 的 0.3 m 地头转弯中，机器人每个 0.1 s 扫描转动 9.5°，使 5 m 外的茎秆最多偏移 0.8 m（未去畸变）；配准这些扫描会在转弯后留下 -5.7° 的航向误差（48 天，种子 1），而车轮在转弯 2 s 内的偏航误差为 -0.4°。沿作业行行驶时机器人每个扫描转动不到 0.5°。</translation>
     </message>
 </context>
 </TS>

@@ -3,8 +3,9 @@
 // scans after it are matched against submaps that now hold it). So after a doubtful match with
 // a runner-up pose, local SLAM is also run on from that pose for options.branch_frames frames;
 // the runner-up is taken when its matches of those frames score higher on average by more
-// than the doubt margin (doubt_min_margin), else the first match is kept. Both share every finished submap (the states are immutable values), so a branch
-// costs one more scan match per frame while it is open.
+// than the doubt margin (doubt_min_margin), else the first match is kept. Both share every
+// finished submap (the states are immutable values), so a branch costs one more scan match per
+// frame while it is open.
 #include <memory>
 
 #include "local_slam.h"
