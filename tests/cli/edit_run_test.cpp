@@ -138,6 +138,8 @@ TEST(EditRun, ProjectEditsReachTheExportedMap) {
 }
 
 TEST(EditRun, BadEditsStopTheRunNamingTheKey) {
+  // The input is checked before the edits: without the bag the error would name it instead.
+  if (!fs::exists(kBag)) GTEST_SKIP() << "shared data absent: " << kBag;
   const fs::path dir = scratch("bad");
   const fs::path path = dir / "bad.agrimap.json";
   std::ofstream(path) << R"({"agrimap_project": 1, "inputs": [{"path": ")" << kBag
