@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "model/cloud.h"
+#include "model/occupancy_grid.h"
 #include "pipeline/session.h"
 #include "pipelines.h"
 #include "test_field.h"
@@ -65,7 +66,11 @@ TEST(BadInput, WarnsAndKeepsThePrior) {
   EXPECT_TRUE(warned(ctx, "1 non-finite points dropped"));
   EXPECT_TRUE(warned(ctx, "no ring/time fields"));
   EXPECT_TRUE(warned(ctx, "empty sweep: odometry keeps the motion prior"));
-  EXPECT_TRUE(warned(ctx, "0 stalks matched (fewer than 3): the motion prior is kept"));
+  // The two empty sweeps are one stretch, warned about once at the end of the run.
+  EXPECT_TRUE(warned(ctx,
+                     "sweeps 3-4 (0.3-0.4 s): 2 of 2 kept the motion prior (constant velocity): 2 "
+                     "with too few stalks matched; the trajectory there is dead reckoning"));
+  EXPECT_EQ(ctx.metrics().at("map.prior_sweeps"), 2.0);
   const auto* t = session.products().at("trajectory").get<Trajectory>();
   ASSERT_NE(t, nullptr);
   ASSERT_EQ(t->size(), 5u);
@@ -76,6 +81,32 @@ TEST(BadInput, WarnsAndKeepsThePrior) {
     EXPECT_NEAR(step.y(), 0.0, 0.01) << k;
     EXPECT_NEAR(step.z(), 0.0, 0.01) << k;
   }
+}
+
+// Mapping every 100 sweeps merges the stalks of sweep 0 only, so no stalk reaches min_hits
+// (2): the Log says why the stalk products are empty, and the stalk grid still covers the path
+// (it was an empty grid that no writer could export).
+TEST(BadInput, NoConfirmedStalkIsSaidAndTheStalkGridStillCoversThePath) {
+  std::vector<MemoryFrameSource::Frame> frames;
+  for (int k = 0; k < 5; ++k) {
+    const auto s = sweep(k, true, false, true);
+    frames.push_back({s.stamp, {{"cloud", Product::make(s, 0)}}});
+  }
+  pipeline::Session session(make_maize_loam_pipeline(),
+                            std::make_shared<MemoryFrameSource>(frames));
+  ASSERT_TRUE(session.set_params({{"map_every", std::int64_t{100}}}).empty());
+  const auto out = session.run();
+  ASSERT_EQ(out.state, pipeline::RunState::kDone) << out.error;
+  EXPECT_TRUE(warned(session.context(),
+                     "no map stalk was merged from min_hits (2) sweeps: the stalks of 1 of 5 "
+                     "sweeps were merged (every map_every-th); the stalk map, stalk grid and "
+                     "plant map hold no stalk"));
+  const auto* grid = session.products().at("stalk_grid").get<OccupancyGrid>();
+  ASSERT_NE(grid, nullptr);
+  // The path (0.2 m along x) and 1 m around it, at 0.05 m cells, and no stalk cell.
+  EXPECT_NEAR(grid->geometry.width * grid->geometry.resolution, 2.2, 0.1);
+  EXPECT_NEAR(grid->geometry.height * grid->geometry.resolution, 2.0, 0.1);
+  for (auto v : grid->data) ASSERT_EQ(v, 0);
 }
 
 }  // namespace

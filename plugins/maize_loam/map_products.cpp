@@ -112,7 +112,15 @@ OccupancyGrid stalk_grid(const MapState& map, int min_hits, double resolution, d
     x1 = std::max(x1, feet.back().x());
     y1 = std::max(y1, feet.back().y());
   }
-  if (feet.empty()) return OccupancyGrid{};
+  // No confirmed stalk: a grid over the path, every cell free of stalks (the map step warns).
+  for (std::size_t k = 0; feet.empty() && k < map.poses.size(); ++k) {
+    const Eigen::Vector3d p = map.poses[k].second.translation();
+    x0 = std::min(x0, p.x());
+    y0 = std::min(y0, p.y());
+    x1 = std::max(x1, p.x());
+    y1 = std::max(y1, p.y());
+  }
+  if (x0 > x1) return OccupancyGrid{};
   GridGeometry g;
   g.resolution = resolution;
   g.origin = Pose2{x0 - 1.0, y0 - 1.0, 0.0};

@@ -155,8 +155,13 @@ Status run_odometry(const OdometryOptions& o, StepIO& io, Context& ctx) {
     }
   }
   OdometryUpdate up = odometry_step(prev, s, T_bl, o);
-  for (const auto& w : up.registration.warnings) ctx.warn(w);
   auto st = std::make_shared<OdometryState>(*up.state);
+  const auto& reg = up.registration;
+  for (const auto& w : reg.warnings) ctx.debug(w);
+  const std::string ended = advance(&st->prior_stretch, st->frame, io.stamp(),
+                                    reg.used_prior ? reg.prior_reason : PriorReason::kNone,
+                                    s.odom_delta ? "wheel odometry" : "constant velocity");
+  if (!ended.empty()) ctx.warn(ended);
   st->last_wheel = wheel;
   io.output("odometry_pose", Pose3{io.stamp(), up.state->T_world_level * T_bl.inverse()});
   io.output("lines", line_samples(up.tracked, io.stamp(), "level"));
@@ -198,8 +203,22 @@ Status run_map(const ExportOptions& o, StepIO& io, Context& ctx) {
                static_cast<double>(odo->correct) / static_cast<double>(odo->matchable));
   }
   ctx.metric("landmarks", static_cast<double>(map->landmarks.size()));
+  ctx.metric("prior_sweeps", odo->prior_stretch.run_sweeps);
+  ctx.metric("prior_stretches", odo->prior_stretch.run_stretches);
+  if (const std::string open = open_stretch_summary(odo->prior_stretch); !open.empty()) {
+    ctx.warn(open);
+  }
   ctx.info(std::to_string(map->poses.size()) + " sweeps, " + std::to_string(map->landmarks.size()) +
            " map stalks, path " + std::to_string(t.path_length()) + " m");
+  int confirmed = 0;
+  for (const auto& l : map->landmarks) confirmed += l.hits >= o.min_hits;
+  if (confirmed == 0) {
+    ctx.warn("no map stalk was merged from min_hits (" + std::to_string(o.min_hits) +
+             ") sweeps: the stalks of " + std::to_string(map->map_sweeps) + " of " +
+             std::to_string(map->poses.size()) +
+             " sweeps were merged (every map_every-th); the stalk map, stalk grid and plant map "
+             "hold no stalk");
+  }
   io.output("trajectory", std::move(t));
   io.output("map_cloud", map_cloud(*map, io.stamp()));
   io.output("stalk_map", landmark_samples(*map, o.min_hits, io.stamp()));

@@ -99,6 +99,7 @@ RegistrationResult register_stalks(const std::vector<StalkFeature>& cur,
   for (int m : match) res.matches += m >= 0;
   if (res.matches < o.min_matches) {
     res.used_prior = true;
+    res.prior_reason = PriorReason::kFewMatches;
     res.warnings.push_back(std::to_string(res.matches) + " stalks matched (fewer than " +
                            std::to_string(o.min_matches) + "): the motion prior is kept");
     return res;
@@ -168,6 +169,7 @@ RegistrationResult register_stalks(const std::vector<StalkFeature>& cur,
   const double rot = Eigen::AngleAxisd(delta.rotation()).angle();
   if (delta.translation().norm() > o.max_correction || rot > o.max_rotation) {
     res.used_prior = true;
+    res.prior_reason = PriorReason::kJump;
     res.warnings.push_back("the stalk match moved the pose " +
                            std::to_string(delta.translation().norm()) + " m / " +
                            std::to_string(rot * 180.0 / M_PI) +

@@ -10,6 +10,7 @@
 
 #include "geometry_fit.h"
 #include "ground_filter.h"
+#include "prior_stretch.h"
 
 namespace agrimap::maize {
 
@@ -47,6 +48,7 @@ struct RegistrationResult {
   Eigen::Isometry3d T_ref_cur = Eigen::Isometry3d::Identity();
   bool converged = false;
   bool used_prior = false;  // too few matches or a refused jump: T_ref_cur is the prior
+  PriorReason prior_reason = PriorReason::kNone;  // why, when used_prior
   int iterations = 0;
   int matches = 0;
   double cost = 0.0;

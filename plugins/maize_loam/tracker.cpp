@@ -44,6 +44,7 @@ bool turning(const Eigen::Isometry3d& delta, double max_turn, RegistrationResult
   const double yaw = std::abs(std::atan2(delta.linear()(1, 0), delta.linear()(0, 0)));
   if (yaw <= max_turn) return false;
   r->used_prior = true;
+  r->prior_reason = PriorReason::kTurning;
   r->warnings.push_back("turning " + std::to_string(yaw * 180.0 / M_PI) +
                         " deg per sweep (over the limit): the motion prior is kept");
   return true;
@@ -138,6 +139,7 @@ MappingUpdate mapping_step(const MapState* prev, const Sweep& sweep,
   up.T_world_level = st->T_world_odom * T_odom_level;
   const bool map_now = st->frame % std::max(1, o.every) == 0;
   if (map_now) {
+    ++st->map_sweeps;
     std::vector<Line> near;
     std::vector<std::size_t> near_idx;
     const Eigen::Vector3d here = up.T_world_level.translation();

@@ -38,6 +38,7 @@ struct OdometryState {
   long matched = 0, correct = 0, labelled = 0, sweeps = 0, stalks = 0;
   long matchable = 0;  // stalks whose plant was also segmented in the previous sweep
   std::optional<Eigen::Isometry3d> last_wheel;  // T_odom_base of the previous sweep, if any
+  PriorStretch prior_stretch;                   // sweeps that kept the motion prior
 };
 
 // One sweep's features and the wheel-odometry motion since the previous sweep, if known.
@@ -78,6 +79,7 @@ struct Landmark {
 
 struct MapState {
   int frame = 0;
+  int map_sweeps = 0;  // sweeps whose stalks were merged into the map
   Eigen::Isometry3d T_world_odom = Eigen::Isometry3d::Identity();  // correction of odometry
   std::vector<Landmark> landmarks;
   std::vector<std::pair<double, Eigen::Isometry3d>> poses;  // stamp, T_world_level
