@@ -9,7 +9,8 @@ pkg_check_modules(ROS2DEPS REQUIRED IMPORTED_TARGET sqlite3 libzstd)
 find_package(yaml-cpp REQUIRED)  # Nav2 map YAML reading; headers stay in grid_map_io.cpp
 
 # What every format shares stays at the top; each format has its own folder.
-add_library(agrimap_io SHARED dataset.cpp export.cpp file_key.cpp read_ahead.cpp provenance.cpp
+add_library(agrimap_io SHARED dataset.cpp export.cpp file_key.cpp memory_budget.cpp read_ahead.cpp
+  provenance.cpp
   trajectory_export.cpp
   cloud/cloud_dataset.cpp cloud/cloud_io.cpp cloud/ply_writer.cpp
   ros1/ros1_convert.cpp ros1/rosbag_dataset.cpp ros1/rosbag_writer.cpp
@@ -37,6 +38,7 @@ if(TARGET io_ros1_convert_test)
   target_include_directories(io_ros1_convert_test SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS})
 endif()
 agrimap_add_test(io_read_ahead_test SOURCES read_ahead_test.cpp LIBS agrimap_io)
+agrimap_add_test(io_memory_budget_test SOURCES memory_budget_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_rosbag_write_test SOURCES ros1/rosbag_write_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_las_test SOURCES las/las_test.cpp LIBS agrimap_io)
 agrimap_add_test(io_laser_log_test SOURCES laser_logs/laser_log_test.cpp LIBS agrimap_io ZLIB::ZLIB)

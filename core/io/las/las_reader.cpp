@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/memory_budget.h"
+
 namespace agrimap::io {
 namespace {
 
@@ -256,6 +258,15 @@ Expected<LasHeader> read_las_header(const std::string& path) {
   return hd;
 }
 
+std::uint64_t las_memory_needed(const LasHeader& hd) {
+  // The records as stored, the cloud, labels, classes and returns, colours (as stored and
+  // 8-bit), GPS time and the extra-byte values: what read_las allocates per point.
+  const std::uint64_t per_point = hd.record_length + sizeof(Cloud::PointType) + 4 +
+                                  (hd.has_rgb() ? 9 : 0) + (hd.has_gps_time() ? 8 : 0) +
+                                  8 * hd.extra_fields.size();
+  return hd.point_count * per_point;
+}
+
 std::size_t las_format_size(int format) {
   return format >= 0 && format <= 10 ? kFormatSize[format] : 0;
 }
@@ -297,6 +308,10 @@ Expected<LasData> read_las(const std::string& path, const LasHeader& hd) {
                  " points of " + std::to_string(hd.record_length) + " bytes after byte " +
                  std::to_string(hd.point_offset) + ", the file has " + std::to_string(file_size) +
                  " bytes"};
+  }
+  if (auto s = check_memory(path, hd.point_count, las_memory_needed(hd), available_memory());
+      !s.ok()) {
+    return Error{s.error()};
   }
   LasData out;
   out.header = hd;

@@ -69,6 +69,10 @@ Expected<LasData> read_las(const std::string& path);
 // reading the header, VLRs and CRS again; out.header is a copy of `header`.
 Expected<LasData> read_las(const std::string& path, const LasHeader& header);
 
+// [bytes] read_las allocates for the file's points; read_las refuses a file whose points need
+// more than the memory available (io/memory_budget.h), before it allocates.
+std::uint64_t las_memory_needed(const LasHeader& header);
+
 // [bytes] of a point record of format 0-10 without extra bytes; 0 for other formats.
 std::size_t las_format_size(int format);
 
