@@ -68,6 +68,14 @@ Expected<run::RunSpec> spec_from_flags(const RunOptions& opt,
     if (!opened.ok()) return Error{opened.error()};
     spec = std::move(*opened);
     if (!opt.input.empty()) {  // another recording of the project (a sweep's cell): no hash
+      const std::string own = spec.input();
+      std::error_code ec;
+      if (!spec.edits.empty() && !fs::equivalent(own, opt.input, ec)) {
+        // Edits name the stamps and cells of the recording they were made on.
+        std::cerr << "agrimap-cli: warning: the project's " << spec.edits.size()
+                  << " edits were made on " << own << ": not applied to " << opt.input << "\n";
+        spec.edits.clear();
+      }
       if (spec.inputs.empty()) spec.inputs.push_back({});
       spec.inputs[0] = {opt.input, ""};
     }

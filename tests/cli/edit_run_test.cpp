@@ -1,6 +1,7 @@
 // `agrimap-cli run PROJECT` applies the project's map edits before export: the edited map's
 // bytes equal the unedited run's map with the same edits applied by core/edit, the same
-// project run twice gives identical bytes, and an edit that no longer applies is reported.
+// project run twice gives identical bytes, an edit that no longer applies is reported, and
+// edits are not carried over to another recording.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -135,6 +136,33 @@ TEST(EditRun, ProjectEditsReachTheExportedMap) {
   const OccupancyGrid got = load_map(a);
   EXPECT_EQ(got.value_at({0.0, -1.5}), 100);
   EXPECT_EQ(got.value_at({0.01, -2.5}), 0);
+}
+
+// Edits name the cells and stamps of the recording they were made on: `run PROJECT --input
+// OTHER` (a sweep's cell on another recording) leaves them out and says so, while the
+// project's own recording given again keeps them.
+TEST(EditRun, EditsStayWithTheRecordingTheyWereMadeOn) {
+  if (!fs::exists(kBag)) GTEST_SKIP() << "shared data absent: " << kBag;
+  const fs::path other = scratch("other") / "other.bag";
+  fs::copy_file(kBag, other, fs::copy_options::overwrite_existing);
+  const fs::path edited = write_project(scratch("project2"), edits());
+  const fs::path own = scratch("own"), moved = scratch("moved"), plain = scratch("plain2");
+  Result r = run("run " + edited.string() + " --input " + kBag + " -q --out " + own.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("not applied to"), std::string::npos) << r.err;
+  r = run("run " + edited.string() + " --input " + other.string() + " -q --out " + moved.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("agrimap-cli: warning: the project's 4 edits were made on " + kBag +
+                       ": not applied to " + other.string() + "\n"),
+            std::string::npos)
+      << r.err;
+  r = run("run " + write_project(scratch("plain_project"), {}).string() + " --input " +
+          other.string() + " -q --out " + plain.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string unedited = agrimap::test::read_bytes(plain / "map.pgm");
+  ASSERT_FALSE(unedited.empty());
+  EXPECT_EQ(agrimap::test::read_bytes(moved / "map.pgm"), unedited);
+  EXPECT_NE(agrimap::test::read_bytes(own / "map.pgm"), unedited);
 }
 
 TEST(EditRun, BadEditsStopTheRunNamingTheKey) {
