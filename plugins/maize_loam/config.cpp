@@ -31,6 +31,15 @@ void declare_ground(pipeline::ParamTable<Config>& t) {
           "over 34 m, docs/benchmarks/maize.md). The RS-LiDAR-32 sees 360 deg; behind, the "
           "tilted beams meet the seed slice from 3.5 m on.")
       .bind(&C::ground, &G::x_behind);
+  t.param("deskew", "Deskew")
+      .help(
+          "Move each point to where it would have been seen at the sweep's stamp, by its "
+          "time field and the wheel odometry's last motion (constant velocity; off without "
+          "odometry or time). A turning sweep (9.5 deg per 0.1 s in a headland turn) smears a "
+          "stalk 5 m away by ~0.8 m otherwise. Off: on agrisim maize (seed 2) it made the "
+          "end-point error worse at 48 and 95 days (1.62 -> 2.14 %, 8.20 -> 14.16 %) and did "
+          "not let the turn's sweeps be registered (docs/benchmarks/maize.md).")
+      .bind(&C::ground, &G::deskew);
   t.param("roi_half_width", "ROI half width")
       .range(0.5, 50.0)
       .unit("m")

@@ -32,6 +32,7 @@ struct GroundOptions {
   double max_offset = 0.05;            // [m] validation height step between slices
   double ground_distance = 0.05;       // [m] points below this height over their plane: ground
   std::uint64_t seed = 1;
+  bool deskew = false;  // points moved to the sweep's stamp by the wheel motion (deskew.h)
 };
 
 // n . p + d = 0 with n a unit normal pointing up.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "deskew.h"
 #include "eval/ground_filter.h"
 #include "map_products.h"
 #include "model/cloud.h"
@@ -37,6 +38,12 @@ PointCloudFrame select(const PointCloudFrame& f, const std::vector<std::uint8_t>
   return subset_points(f, idx);
 }
 
+Eigen::Isometry3d base_from_level(double h) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation().z() = h;
+  return T;
+}
+
 Status run_ground(const GroundOptions& o, StepIO& io, Context& ctx) {
   const auto& in = io.require<PointCloudFrame>("cloud");
   const Cloud empty;
@@ -51,6 +58,21 @@ Status run_ground(const GroundOptions& o, StepIO& io, Context& ctx) {
   std::size_t bad = 0;
   Cloud level = level_roi(sensor, o, &kept, &bad);
   if (bad > 0) ctx.warn(std::to_string(bad) + " non-finite points dropped");
+  std::optional<WheelAt> now;  // the wheel pose at this sweep, for the next one's deskew
+  if (const auto* od = io.input<Odometry>("odom")) {
+    Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();
+    T_odom_base.linear() = od->orientation.normalized().toRotationMatrix();
+    T_odom_base.translation() = od->position;
+    now = WheelAt{io.stamp(), T_odom_base * base_from_level(o.sensor_height)};
+    const auto* before = io.state<std::optional<WheelAt>>("wheel_at");
+    if (o.deskew && before && *before && in.has_field("time")) {
+      const Eigen::Isometry3d delta = (*before)->T_odom_level.inverse() * now->T_odom_level;
+      const auto moved = deskew_sweep(&level, delta, now->stamp - (*before)->stamp);
+      if (!moved) ctx.warn("point times are not relative to the sweep's stamp: no deskew");
+      if (moved) ctx.metric("deskew_max_m", *moved);
+    }
+  }
+  io.output("wheel_at", now);
   PointCloudFrame roi = subset_points(in, pcl::Indices(kept.begin(), kept.end()));
   roi.frame_id = "level";
   roi.cloud = std::make_shared<const Cloud>(std::move(level));
@@ -120,12 +142,6 @@ Status run_stalks(const StalkOptions& o, StepIO& io, Context&) {
   io.output("stalk_instances", std::move(stalk_points));
   io.output("features", FeaturesPtr(features));
   return {};
-}
-
-Eigen::Isometry3d base_from_level(double h) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation().z() = h;
-  return T;
 }
 
 Sweep sweep_of(const StepIO& io) {
@@ -242,8 +258,9 @@ std::shared_ptr<const pipeline::PipelineDef> make_maize_loam_pipeline() {
               .may_be_absent()
               .describe("Wheel odometry: the motion prior (else constant velocity)."));
   b.step(StepDef::per_frame("ground", "Piecewise ground filter")
-             .reads({"cloud"})
-             .writes({"roi_cloud", "ground", "ground_cloud", "crop_cloud", "ground_counts"})
+             .reads({"cloud", "odom"})
+             .writes(
+                 {"roi_cloud", "ground", "ground_cloud", "crop_cloud", "ground_counts", "wheel_at"})
              .keeps_state()
              .describe("ROI, range slices from the beam geometry, IQR gate, RANSAC plane per "
                        "slice, near-to-far validation (Sec. 2.3)."),
