@@ -3934,5 +3934,13 @@
         <source>A sweep turning more than this (by the motion prior) keeps the prior in odometry and mapping; 0 never; not in the paper. 3 here: in agrisim's 0.3 m headland turn the robot turns 9.5 deg per 0.1 s sweep, which skews a stalk 5 m away by up to 0.8 m (no deskew); registering those sweeps left -5.7 deg of heading error after the turn (48 days, seed 1), the wheels' yaw over the 2 s of the turn -0.4 deg. Along a lane the robot turns &lt; 0.5 deg per sweep.</source>
         <translation>Ein Sweep, der sich (nach dem Bewegungs-Prior) stärker dreht, behält in Odometrie und Kartierung den Prior; 0: nie; nicht im Paper. Hier 3: in der 0,3-m-Vorgewendewende von agrisim dreht sich der Roboter um 9,5° pro Sweep von 0,1 s, was einen 5 m entfernten Stängel um bis zu 0,8 m verzerrt (keine Entzerrung); die Registrierung dieser Sweeps hinterließ nach der Wende -5,7° Kursfehler (48 Tage, Seed 1), der Gierwinkel der Räder über die 2 s der Wende -0,4°. Entlang einer Fahrgasse dreht sich der Roboter um &lt; 0,5° pro Sweep.</translation>
     </message>
+    <message>
+        <source>Deskew</source>
+        <translation>Entzerrung</translation>
+    </message>
+    <message>
+        <source>Move each point to where it would have been seen at the sweep's stamp, by its time field and the wheel odometry's last motion (constant velocity; off without odometry or time). A turning sweep (9.5 deg per 0.1 s in a headland turn) smears a stalk 5 m away by ~0.8 m otherwise. Off: on agrisim maize (seed 2) it made the end-point error worse at 48 and 95 days (1.62 -&gt; 2.14 %, 8.20 -&gt; 14.16 %) and did not let the turn's sweeps be registered (docs/benchmarks/maize.md).</source>
+        <translation>Verschiebt jeden Punkt dorthin, wo er zum Zeitstempel des Sweeps gesehen worden wäre, anhand seines time-Felds und der letzten Bewegung der Radodometrie (konstante Geschwindigkeit; aus ohne Odometrie oder time). Ein drehender Sweep (9,5° pro 0,1 s in einer Vorgewendewende) verzerrt sonst einen 5 m entfernten Stängel um ca. 0,8 m. Aus: auf agrisim-Mais (Seed 2) verschlechterte es den Endpunktfehler bei 48 und 95 Tagen (1,62 -&gt; 2,14 %, 8,20 -&gt; 14,16 %) und ließ die Sweeps der Wende nicht registrieren (docs/benchmarks/maize.md).</translation>
+    </message>
 </context>
 </TS>

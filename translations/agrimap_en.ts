@@ -3934,5 +3934,13 @@
         <source>A sweep turning more than this (by the motion prior) keeps the prior in odometry and mapping; 0 never; not in the paper. 3 here: in agrisim&apos;s 0.3 m headland turn the robot turns 9.5 deg per 0.1 s sweep, which skews a stalk 5 m away by up to 0.8 m (no deskew); registering those sweeps left -5.7 deg of heading error after the turn (48 days, seed 1), the wheels&apos; yaw over the 2 s of the turn -0.4 deg. Along a lane the robot turns &lt; 0.5 deg per sweep.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Deskew</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move each point to where it would have been seen at the sweep&apos;s stamp, by its time field and the wheel odometry&apos;s last motion (constant velocity; off without odometry or time). A turning sweep (9.5 deg per 0.1 s in a headland turn) smears a stalk 5 m away by ~0.8 m otherwise. Off: on agrisim maize (seed 2) it made the end-point error worse at 48 and 95 days (1.62 -&gt; 2.14 %, 8.20 -&gt; 14.16 %) and did not let the turn&apos;s sweeps be registered (docs/benchmarks/maize.md).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

@@ -3933,5 +3933,13 @@
         <source>A sweep turning more than this (by the motion prior) keeps the prior in odometry and mapping; 0 never; not in the paper. 3 here: in agrisim's 0.3 m headland turn the robot turns 9.5 deg per 0.1 s sweep, which skews a stalk 5 m away by up to 0.8 m (no deskew); registering those sweeps left -5.7 deg of heading error after the turn (48 days, seed 1), the wheels' yaw over the 2 s of the turn -0.4 deg. Along a lane the robot turns &lt; 0.5 deg per sweep.</source>
         <translation>按运动先验转动超过此角度的扫描在里程计和建图中沿用先验；0 表示从不；论文中没有。此处为 3：在 agrisim 的 0.3 m 地头转弯中，机器人每个 0.1 s 扫描转动 9.5°，使 5 m 外的茎秆最多偏移 0.8 m（未去畸变）；配准这些扫描会在转弯后留下 -5.7° 的航向误差（48 天，种子 1），而车轮在转弯 2 s 内的偏航误差为 -0.4°。沿作业行行驶时机器人每个扫描转动不到 0.5°。</translation>
     </message>
+    <message>
+        <source>Deskew</source>
+        <translation>去畸变</translation>
+    </message>
+    <message>
+        <source>Move each point to where it would have been seen at the sweep's stamp, by its time field and the wheel odometry's last motion (constant velocity; off without odometry or time). A turning sweep (9.5 deg per 0.1 s in a headland turn) smears a stalk 5 m away by ~0.8 m otherwise. Off: on agrisim maize (seed 2) it made the end-point error worse at 48 and 95 days (1.62 -&gt; 2.14 %, 8.20 -&gt; 14.16 %) and did not let the turn's sweeps be registered (docs/benchmarks/maize.md).</source>
+        <translation>按每个点的 time 字段和轮式里程计的最近一次运动（匀速假设；无里程计或无 time 时不起作用），把每个点移到它在该扫描时间戳时应被看到的位置。否则，转弯中的扫描（地头转弯时每 0.1 s 转 9.5°）会把 5 m 外的茎秆拖出约 0.8 m。默认关闭：在 agrisim 玉米场景（种子 2）上，它使 48 天和 95 天的终点误差变差（1.62 -&gt; 2.14 %，8.20 -&gt; 14.16 %），也没有使转弯中的扫描得以配准（docs/benchmarks/maize.md）。</translation>
+    </message>
 </context>
 </TS>

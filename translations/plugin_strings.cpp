@@ -405,6 +405,8 @@ static const char* const kPluginStrings[] = {
     QT_TRANSLATE_NOOP("plugins", "Far end of the pass-through ROI ahead of the LiDAR (paper: 10)."),
     QT_TRANSLATE_NOOP("plugins", "ROI behind"),
     QT_TRANSLATE_NOOP("plugins", "Near end of the ROI behind the LiDAR (paper: 0, the ROI starts at the LiDAR). 10 here, the whole ring: past the row end the paper's ROI holds no stalk, odometry kept the wheel prior through the turn and the heading error it took stayed (48 days, seed 2, with max_row_angle and max_turn: end-point error 5.82 -> 1.62 % over 34 m, docs/benchmarks/maize.md). The RS-LiDAR-32 sees 360 deg; behind, the tilted beams meet the seed slice from 3.5 m on."),
+    QT_TRANSLATE_NOOP("plugins", "Deskew"),
+    QT_TRANSLATE_NOOP("plugins", "Move each point to where it would have been seen at the sweep's stamp, by its time field and the wheel odometry's last motion (constant velocity; off without odometry or time). A turning sweep (9.5 deg per 0.1 s in a headland turn) smears a stalk 5 m away by ~0.8 m otherwise. Off: on agrisim maize (seed 2) it made the end-point error worse at 48 and 95 days (1.62 -> 2.14 %, 8.20 -> 14.16 %) and did not let the turn's sweeps be registered (docs/benchmarks/maize.md)."),
     QT_TRANSLATE_NOOP("plugins", "ROI half width"),
     QT_TRANSLATE_NOOP("plugins", "Half width of the ROI across (paper: 5)."),
     QT_TRANSLATE_NOOP("plugins", "LiDAR above the ground under the robot, h of formulas 1-2 (paper: 1.2)."),
