@@ -44,9 +44,13 @@ namespace {
 cv::Mat phase_surface(const cv::Mat& reference, const cv::Mat& current, bool hanning) {
   cv::Mat a = reference, b = current;
   if (hanning) {
+    // Into new matrices: `a = reference.mul(w)` would write into the caller's images (a
+    // cv::MatExpr is assigned into the matrix's data), windowing them again at every use.
     const cv::Mat& w = hanning_window(reference.size());
-    a = reference.mul(w);
-    b = current.mul(w);
+    a = cv::Mat();
+    b = cv::Mat();
+    cv::multiply(reference, w, a);
+    cv::multiply(current, w, b);
   }
   cv::Mat fa, fb, cross;
   cv::dft(a, fa, cv::DFT_COMPLEX_OUTPUT);

@@ -131,3 +131,30 @@ TEST(Registration, BoundedSearchIsNotFooledByTheRowPeriod) {
 
 }  // namespace
 }  // namespace agrimap::phasecorr
+
+namespace agrimap::phasecorr {
+namespace {
+
+TEST(Registration, LeavesTheScansImagesAsTheyWere) {
+  // The images are products of the `images` step, shared with the views and later frames:
+  // windowing or cropping them in place would change every later use of the scan.
+  RegistrationOptions o;
+  const LaserScan sa = testing::scan_of_rows({0, 0, 0});
+  const LaserScan sb = testing::scan_of_rows({0.033, 0, 0.01});
+  const ScanImages a = images_of(sa, o.images), b = images_of(sb, o.images);
+  const ScanImages a0{a.points, a.translation.clone(), a.rotation.clone()};
+  const ScanImages b0{b.points, b.translation.clone(), b.rotation.clone()};
+  ASSERT_TRUE(o.correlation.hanning);
+  const Registration first = register_scan(a, b, o.images, o.correlation);
+  for (const auto& [now, then] : {std::pair{&a, &a0}, std::pair{&b, &b0}}) {
+    EXPECT_EQ(cv::norm(now->translation, then->translation, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(now->rotation, then->rotation, cv::NORM_INF), 0.0);
+  }
+  const Registration again = register_scan(a, b, o.images, o.correlation);
+  EXPECT_EQ(again.relative.x, first.relative.x);
+  EXPECT_EQ(again.relative.yaw, first.relative.yaw);
+  EXPECT_EQ(again.rotation.response, first.rotation.response);
+}
+
+}  // namespace
+}  // namespace agrimap::phasecorr
