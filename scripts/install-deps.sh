@@ -12,6 +12,8 @@ PACKAGES=(
   # algorithms
   libvtk9-dev libpcl-dev libeigen3-dev libceres-dev libopencv-dev libgdal-dev gdal-bin
   libboost-graph-dev libboost-program-options-dev libembree-dev libnanoflann-dev
+  # FFTW (single precision): phasecorr_slam's DFTs, ~5x faster than cv::dft at 1024^2
+  libfftw3-dev
   # TBB: lidar_odometry's own GICP runs its covariances and normal equations in parallel
   libtbb-dev
   # ROS 1 bags and messages

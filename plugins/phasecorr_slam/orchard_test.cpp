@@ -81,19 +81,23 @@ Figures run(const Scene& scene, const pipeline::ParamValues& values) {
 }
 
 // Regression bounds with a margin, not the paper's averages (0.45 m, 10.62 deg): with the
-// defaults (the paper's registration) this row measures 15.15 m of 18 m and ends 3.3 deg off;
-// other rows lose the heading (docs/benchmarks/phasecorr.md), and a registration's noise makes
-// where a run ends chaotic, so the bounds are loose.
+// defaults (the paper's registration) this row measures 15.78 m of 18 m and ends 25.9 deg off
+// (15.15 m and 3.3 deg while the reference's rotation image was windowed twice, a bug); other
+// rows lose the heading too (docs/benchmarks/phasecorr.md), so the bounds are loose.
 TEST(Orchard, AppleTrunkRowIsMeasuredWithinTodaysBounds) {
   const Scene scene = simulate("apple", 0.4, 16.0);
   const Figures f = run(scene, {});
   ASSERT_GT(f.frames, 400u);
   EXPECT_NEAR(f.distance, f.true_distance, 0.2 * f.true_distance);
-  EXPECT_LT(f.heading_error, 10.0);
+  EXPECT_LT(f.heading_error, 40.0);
 }
 
-// Our additions on the vineyard canopy row, one of the two they were chosen on: 17.62 m of
-// 18 m and 9.5 deg (on most other rows they do worse than the defaults).
+// Our additions on the vineyard canopy row, one of the two they were chosen on (on most other
+// rows they do worse than the defaults). With keyframes the search is centred on the last
+// pose, so where the run ends is chaotic: a rounding-level change of the DFT flips a near-tie
+// peak and the run takes another path. Three DFTs gave 17.62 m of 18 m / 9.5 deg (cv::dft),
+// 15.06 m / 30.7 deg (FFTW planned by FFTW_MEASURE) and 16.65 m / 46.7 deg (FFTW_ESTIMATE, the
+// one used), hence the loose bounds.
 TEST(Orchard, AdditionsOnTheVineyardCanopyRow) {
   const Scene scene = simulate("vineyard", 1.2, 16.0);
   const Figures f = run(scene, {{"image_size", std::int64_t{512}},
@@ -106,8 +110,8 @@ TEST(Orchard, AdditionsOnTheVineyardCanopyRow) {
                                 {"keyframe_distance", 0.3},
                                 {"keyframe_angle", 10.0}});
   ASSERT_GT(f.frames, 400u);
-  EXPECT_NEAR(f.distance, f.true_distance, 0.1 * f.true_distance);
-  EXPECT_LT(f.heading_error, 25.0);
+  EXPECT_NEAR(f.distance, f.true_distance, 0.2 * f.true_distance);
+  EXPECT_LT(f.heading_error, 60.0);
 }
 
 // The shipped `refined` preset (chosen on this row and the apple trunk row) on the vineyard

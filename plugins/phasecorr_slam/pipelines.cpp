@@ -25,11 +25,24 @@ namespace {
 // What the registration step carries from frame to frame.
 struct RegistrationState {
   ScanImages reference;
+  ScanSpectra spectra;  // the reference's, made when it was the current scan
   Pose2 last_relative;  // T_reference_previous
   Pose2 last_step;      // T_previous_current of the previous frame (repeated when rejected)
   std::size_t rejected = 0;
 };
 using RegistrationStatePtr = std::shared_ptr<const RegistrationState>;
+
+// For the step cache: the spectra (the images are the `images` step's products).
+std::size_t product_bytes(const RegistrationStatePtr& state) {
+  std::size_t bytes = sizeof(RegistrationState);
+  if (!state) return bytes;
+  const ScanSpectra& s = state->spectra;
+  for (const cv::Mat* m : {&s.translation, &s.rotation[0], &s.rotation[1]}) {
+    bytes += m->total() * m->elemSize();
+  }
+  if (s.cropped.data != s.translation.data) bytes += s.cropped.total() * s.cropped.elemSize();
+  return bytes;
+}
 
 constexpr std::size_t kRejectionsLogged = 3;
 
@@ -78,6 +91,7 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
   const auto& current = io.require<ScanImages>("scan_images");
   const auto* prev = io.state<RegistrationStatePtr>("registration_state");
   auto next = std::make_shared<RegistrationState>();
+  ScanSpectra spectra = current_spectra(current, o.images, o.correlation);
   FrameRegistration f;
   if (!prev || !*prev) {
     f.first = f.becomes_reference = true;
@@ -92,7 +106,7 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
     // The search is centred on the previous frame's pose (no velocity: a wrong step would
     // otherwise move the next window by as much again); a rejected frame repeats the step.
     f.registration =
-        register_scan(st.reference, current, o.images, o.correlation, st.last_relative);
+        register_scan(st.spectra, current, spectra, o.images, o.correlation, st.last_relative);
     const Pose2 repeated = o.correlation.reject_motion == RejectMotion::kStraight
                                ? Pose2{st.last_step.x, st.last_step.y, 0.0}
                                : st.last_step;
@@ -131,8 +145,10 @@ Status run_registration(const RegistrationOptions& o, StepIO& io, Context& ctx) 
   }
   if (f.becomes_reference) {
     next->reference = current;
+    next->spectra = with_reference(std::move(spectra), current, o.correlation);
   } else {
     next->reference = (*prev)->reference;
+    next->spectra = (*prev)->spectra;
     next->last_relative = f.relative;
   }
   io.output("registration", f);

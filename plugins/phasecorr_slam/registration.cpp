@@ -1,5 +1,6 @@
 #include "registration.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -8,20 +9,6 @@
 
 namespace agrimap::phasecorr {
 namespace {
-
-const cv::Mat& hanning_window(cv::Size size) {
-  thread_local cv::Mat window;
-  if (window.size() != size) cv::createHanningWindow(window, size, CV_32F);
-  return window;
-}
-
-cv::Mat cropped(const cv::Mat& image, int crop) {
-  if (crop <= 0) return image;
-  cv::Mat out = cv::Mat::zeros(image.size(), image.type());
-  const cv::Rect inner(crop, crop, image.cols - 2 * crop, image.rows - 2 * crop);
-  image(inner).copyTo(out(inner));
-  return out;
-}
 
 cv::Mat max_pooled(const cv::Mat& image, int reduce) {
   if (reduce <= 1) return image;
@@ -40,32 +27,6 @@ std::size_t product_bytes(const ScanImages& s) {
 
 namespace {
 
-// The normalised cross-power spectrum's inverse: real, peak at -shift (periodic).
-cv::Mat phase_surface(const cv::Mat& reference, const cv::Mat& current, bool hanning) {
-  cv::Mat a = reference, b = current;
-  if (hanning) {
-    // Into new matrices: `a = reference.mul(w)` would write into the caller's images (a
-    // cv::MatExpr is assigned into the matrix's data), windowing them again at every use.
-    const cv::Mat& w = hanning_window(reference.size());
-    a = cv::Mat();
-    b = cv::Mat();
-    cv::multiply(reference, w, a);
-    cv::multiply(current, w, b);
-  }
-  cv::Mat fa, fb, cross;
-  cv::dft(a, fa, cv::DFT_COMPLEX_OUTPUT);
-  cv::dft(b, fb, cv::DFT_COMPLEX_OUTPUT);
-  cv::mulSpectrums(fa, fb, cross, 0, true);
-  auto* c = cross.ptr<cv::Vec2f>();
-  for (std::size_t k = 0, n = cross.total(); k < n; ++k) {
-    const float m = std::hypot(c[k][0], c[k][1]);
-    if (m > 1e-12f) c[k] /= m;
-  }
-  cv::Mat surface;
-  cv::idft(cross, surface, cv::DFT_REAL_OUTPUT | cv::DFT_SCALE);
-  return surface;
-}
-
 int wrap(int i, int n) { return ((i % n) + n) % n; }
 // A periodic index as the signed shift it stands for, in [-n/2, n/2).
 double signed_shift(double i, int n) { return i >= n / 2.0 ? i - n : i; }
@@ -74,8 +35,14 @@ double signed_shift(double i, int n) { return i >= n / 2.0 ? i - n : i; }
 
 Correlation correlate(const cv::Mat& reference, const cv::Mat& current, int crop, bool hanning,
                       cv::Point2d predicted, double max_shift) {
+  return correlate_spectra(spectrum_of(reference, 0, hanning), spectrum_of(current, crop, hanning),
+                           reference.size(), predicted, max_shift);
+}
+
+Correlation correlate_spectra(const cv::Mat& reference, const cv::Mat& current, cv::Size size,
+                              cv::Point2d predicted, double max_shift) {
   Correlation c;
-  const cv::Mat s = phase_surface(reference, cropped(current, crop), hanning);
+  const cv::Mat s = phase_surface(reference, current, size);
   const int w = s.cols, h = s.rows;
   // The peak of a shift d lies at index -d: search there around the prediction.
   const int rx = max_shift < 0 ? w / 2 : std::min(w / 2, static_cast<int>(std::ceil(max_shift)));
@@ -123,18 +90,15 @@ std::vector<Eigen::Vector2d> moved(const std::vector<Eigen::Vector2d>& points, c
 // ahead) on its own, averaged by response: driving forward turns the readings on the left
 // one way and those on the right the other, which one correlation of the whole image
 // mistakes for a rotation (the peak of the stronger side wins).
-Correlation correlate_sides(const cv::Mat& reference, const cv::Mat& current,
+Correlation correlate_sides(const std::array<cv::Mat, 2>& reference,
+                            const std::array<cv::Mat, 2>& current, cv::Size size,
                             const CorrelationOptions& o, double predicted_yaw, double row_angle) {
-  const int half = reference.rows / 2;
   Correlation sum;
   double weight = 0.0, shift = 0.0;
-  for (const cv::Range rows : {cv::Range(0, half), cv::Range(half, reference.rows)}) {
-    cv::Mat a = cv::Mat::zeros(reference.size(), reference.type());
-    cv::Mat b = cv::Mat::zeros(current.size(), current.type());
-    reference.rowRange(rows).copyTo(a.rowRange(rows));
-    current.rowRange(rows).copyTo(b.rowRange(rows));
-    const Correlation c = correlate(a, b, 0, o.hanning, {0.0, -predicted_yaw / row_angle},
-                                    o.max_rotation / row_angle);
+  for (int side = 0; side < 2; ++side) {
+    const Correlation c =
+        correlate_spectra(reference[side], current[side], size, {0.0, -predicted_yaw / row_angle},
+                          o.max_rotation / row_angle);
     weight += c.response;
     shift += c.response * c.shift.y;
     sum.response = std::max(sum.response, c.response);
@@ -145,31 +109,37 @@ Correlation correlate_sides(const cv::Mat& reference, const cv::Mat& current,
 
 }  // namespace
 
-Registration register_scan(const ScanImages& reference, const ScanImages& current,
-                           const ImageOptions& images, const CorrelationOptions& o,
-                           const Pose2& predicted) {
+Registration register_scan(const ScanSpectra& reference, const ScanImages& current,
+                           const ScanSpectra& current_spectra, const ImageOptions& images,
+                           const CorrelationOptions& o, const Pose2& predicted) {
   Registration r;
   const double row_angle = rotation_row_angle(images);
   const cv::Point2d expected(-predicted.x / images.cell_size, predicted.y / images.cell_size);
+  const bool sides = images.rotation == RotationMethod::kSides;
   Pose2 found = predicted;
   for (int pass = 0; pass < std::max(1, o.passes); ++pass) {
     // Pass 2 on: the current scan moved back by the translation found, so that its rotation
     // image differs from the reference's by the rotation alone.
-    const cv::Mat rot = pass == 0
-                            ? current.rotation
-                            : rotation_image(moved(current.points, {found.x, found.y, 0}), images);
-    r.rotation = images.rotation == RotationMethod::kSides
-                     ? correlate_sides(reference.rotation, rot, o, predicted.yaw, row_angle)
-                     : correlate(reference.rotation, rot, 0, o.hanning,
-                                 {0.0, -predicted.yaw / row_angle}, o.max_rotation / row_angle);
+    const std::array<cv::Mat, 2> rot =
+        pass == 0
+            ? current_spectra.rotation
+            : rotation_spectra(rotation_image(moved(current.points, {found.x, found.y, 0}), images),
+                               images.rotation, o.hanning);
+    r.rotation =
+        sides ? correlate_sides(reference.rotation, rot, current.rotation.size(), o, predicted.yaw,
+                                row_angle)
+              : correlate_spectra(reference.rotation[0], rot[0], current.rotation.size(),
+                                  {0.0, -predicted.yaw / row_angle}, o.max_rotation / row_angle);
     // A sensor turned by +yaw sees the world at angles smaller by yaw: rows move up.
     found.yaw = -r.rotation.shift.y * row_angle;
-    const cv::Mat trans = o.derotate && std::abs(found.yaw) > 1e-6
-                              ? translation_image(moved(current.points, {0, 0, found.yaw}), images)
-                              : current.translation;
+    const cv::Mat trans =
+        o.derotate && std::abs(found.yaw) > 1e-6
+            ? spectrum_of(translation_image(moved(current.points, {0, 0, found.yaw}), images),
+                          o.crop, o.hanning)
+            : current_spectra.cropped;
     // p_reference = R p_current + t: the (rotated) content moves by -t; +y is up the image.
-    r.translation = correlate(reference.translation, trans, o.crop, o.hanning, expected,
-                              o.max_shift / images.cell_size);
+    r.translation = correlate_spectra(reference.translation, trans, current.translation.size(),
+                                      expected, o.max_shift / images.cell_size);
     found.x = -r.translation.shift.x * images.cell_size;
     found.y = r.translation.shift.y * images.cell_size;
   }
@@ -178,23 +148,22 @@ Registration register_scan(const ScanImages& reference, const ScanImages& curren
   return r;
 }
 
+Registration register_scan(const ScanImages& reference, const ScanImages& current,
+                           const ImageOptions& images, const CorrelationOptions& options,
+                           const Pose2& predicted) {
+  ScanSpectra ref;
+  ref.translation = spectrum_of(reference.translation, 0, options.hanning);
+  ref.rotation = rotation_spectra(reference.rotation, images.rotation, options.hanning);
+  return register_scan(ref, current, current_spectra(current, images, options), images, options,
+                       predicted);
+}
+
 GrayImage correlation_surface(const cv::Mat& reference, const cv::Mat& current, int window,
                               int reduce, const Correlation& found, const std::string& caption) {
   const cv::Mat a = max_pooled(reference, reduce), b = max_pooled(current, reduce);
-  cv::Mat fa, fb, cross;
-  cv::dft(a, fa, cv::DFT_COMPLEX_OUTPUT);
-  cv::dft(b, fb, cv::DFT_COMPLEX_OUTPUT);
-  cv::mulSpectrums(fb, fa, cross, 0, true);
-  std::vector<cv::Mat> parts;
-  cv::split(cross, parts);
-  cv::Mat magnitude;
-  cv::magnitude(parts[0], parts[1], magnitude);
-  magnitude += 1e-9f;
-  parts[0] /= magnitude;
-  parts[1] /= magnitude;
-  cv::merge(parts, cross);
-  cv::Mat surface;
-  cv::idft(cross, surface, cv::DFT_REAL_OUTPUT | cv::DFT_SCALE);
+  // Peak at +shift: the current image's spectrum in the reference's place.
+  const cv::Mat surface =
+      phase_surface(spectrum_of(b, 0, false), spectrum_of(a, 0, false), a.size());
   // Zero shift at the centre of a window x window crop (periodic indices).
   const int w = std::min({window, a.cols, a.rows});
   GrayImage g;

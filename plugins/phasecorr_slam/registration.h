@@ -2,7 +2,8 @@
 // rotation from the angle x range images, then the translation from the Cartesian images of
 // the current scan (rotated by that rotation when `derotate`, an addition of ours: the paper
 // correlates the unrotated images), both by OpenCV's phase correlation (cv::phaseCorrelate:
-// sub-pixel peak by a 5 x 5 weighted centroid, response = the peak's share of the energy).
+// sub-pixel peak by a 5 x 5 weighted centroid, response = the peak's share of the energy) on
+// spectra made once per scan (spectra.h).
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include "config.h"
 #include "model/gray_image.h"
 #include "model/trajectory.h"
+#include "spectra.h"
 
 namespace agrimap::phasecorr {
 
@@ -33,6 +35,9 @@ struct Correlation {
 // within `max_shift` px (per axis) of `predicted` (a negative max_shift: everywhere).
 Correlation correlate(const cv::Mat& reference, const cv::Mat& current, int crop, bool hanning,
                       cv::Point2d predicted = {}, double max_shift = -1);
+// The same of two spectra (spectrum_of(), the current one cropped) of `size` images.
+Correlation correlate_spectra(const cv::Mat& reference, const cv::Mat& current, cv::Size size,
+                              cv::Point2d predicted = {}, double max_shift = -1);
 
 struct Registration {
   Pose2 relative;  // T_reference_current of the sensor [m, rad]
@@ -40,7 +45,14 @@ struct Registration {
   bool accepted = false;  // both responses reached min_response
 };
 
-// The peaks are searched around `predicted`, the expected T_reference_current.
+// The peaks are searched around `predicted`, the expected T_reference_current. The spectra are
+// the reference's (with_reference()) and the current scan's (current_spectra()) under the same
+// options; the current scan's images are transformed again only where a pass or `derotate`
+// redraws them.
+Registration register_scan(const ScanSpectra& reference, const ScanImages& current,
+                           const ScanSpectra& current_spectra, const ImageOptions& images,
+                           const CorrelationOptions& options, const Pose2& predicted = {});
+// The same, transforming both scans' images.
 Registration register_scan(const ScanImages& reference, const ScanImages& current,
                            const ImageOptions& images, const CorrelationOptions& options,
                            const Pose2& predicted = {});

@@ -158,3 +158,25 @@ TEST(Registration, LeavesTheScansImagesAsTheyWere) {
 
 }  // namespace
 }  // namespace agrimap::phasecorr
+
+namespace agrimap::phasecorr {
+namespace {
+
+TEST(ScanImages, GrayImageIsTheBlockMaximum) {
+  cv::Mat image(300, 260, CV_32F);
+  cv::randu(image, -1.0f, 1.0f);
+  const GrayImage g = to_gray_image(image, "noise", 128);  // 3 x 3 blocks, 100 x 86
+  ASSERT_EQ(g.width, 86);
+  ASSERT_EQ(g.height, 100);
+  for (int r = 0; r < g.height; ++r) {
+    for (int c = 0; c < g.width; ++c) {
+      double block = 0.0;  // at least 0, as the image's background
+      cv::minMaxLoc(image(cv::Rect(3 * c, 3 * r, 3, 3)), nullptr, &block);
+      ASSERT_EQ(g.pixels[static_cast<std::size_t>(r) * g.width + c], std::max(0.0f, float(block)))
+          << r << ", " << c;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace agrimap::phasecorr

@@ -55,9 +55,9 @@ GrayImage to_gray_image(const cv::Mat& image, const std::string& caption, int ma
   g.pixels.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0.0f);
   for (int r = 0; r < g.height * factor; ++r) {
     const float* row = image.ptr<float>(r);
-    for (int c = 0; c < g.width * factor; ++c) {
-      float& out = g.pixels[static_cast<std::size_t>(r / factor) * g.width + c / factor];
-      out = std::max(out, row[c]);
+    float* out = g.pixels.data() + static_cast<std::size_t>(r / factor) * g.width;
+    for (int c = 0; c < g.width; ++c, row += factor) {
+      for (int k = 0; k < factor; ++k) out[c] = std::max(out[c], row[k]);
     }
   }
   return g;

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Speed on one core (issue 16): scans per second of `phasecorr` (defaults: the paper's 1024 px),
 # at 512 px, the `refined` preset and `hector` on one simulated row (540 scans), each printed
-# against the 512 px run of the same pass, with the share of the registration (three FFTs a
-# correlation) in the steps' time; then the FFT micro-benchmark (phasecorr_fft_bench).
+# against the 512 px run of the same pass, with the share of the registration (a forward FFT
+# of each image of the current scan, an inverse per correlation) in the steps' time; then the
+# FFT micro-benchmark (phasecorr_fft_bench).
 #
 #   plugins/phasecorr_slam/bench/speed.sh BUILD_DIR OUT_DIR [CORE]
 #
