@@ -1,8 +1,10 @@
 // Real 2D DFTs of the phase correlation by FFTW (single precision, r2c / c2r). FFTW rather than
-// cv::dft: on a 1024^2 image a forward plus an inverse transform costs ~3 ms here against
-// ~18 ms with OpenCV's (bench/fft_bench.cpp, docs/benchmarks/phasecorr.md "Speed on one core").
-// A plan is made once per image size (FFTW_MEASURE, ~0.6 s at 1024^2 on first use) and shared by
-// every thread; FFTW's planner is serialised, its execution is thread-safe.
+// cv::dft: on a 1024^2 image a forward plus an inverse transform costs ~3.5 ms here against
+// ~19 ms with OpenCV's (bench/fft_bench.cpp, docs/benchmarks/phasecorr.md "Speed on one core").
+// A plan is made once per image size and shared by every thread (FFTW's planner is serialised,
+// its execution is thread-safe). FFTW_ESTIMATE, not FFTW_MEASURE: a measured plan is chosen by
+// timing, so two runs can get different plans, whose rounding differs, and a registration's
+// near-tie peaks then make two runs of the same recording end in different places.
 #pragma once
 
 #include <opencv2/core.hpp>
