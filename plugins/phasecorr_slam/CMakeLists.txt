@@ -17,6 +17,9 @@ agrimap_add_plugin(phasecorr_slam
   TESTS scan_filter_test.cpp spectra_test.cpp registration_test.cpp track_test.cpp refine_test.cpp
         pipelines_test.cpp
         param_rerun_test.cpp orchard_test.cpp)
+# The cross-power spectrum's normalisation loop is vectorised only without errno (sqrt) and trap
+# semantics (the division of the other branch); neither changes a result.
+set_source_files_properties(spectra.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 if(TARGET phasecorr_slam_orchard_test)
   target_link_libraries(phasecorr_slam_orchard_test PRIVATE agrimap_agrisim agrimap_eval)
 endif()

@@ -89,17 +89,20 @@ const cv::Mat& phase_surface(const cv::Mat& reference, const cv::Mat& current, c
   CV_Assert(reference.size() == current.size() && reference.type() == CV_32FC2 &&
             current.type() == CV_32FC2);
   cv::Mat& cross = scratch(1, reference.size(), CV_32FC2);
-  const auto* a = reference.ptr<cv::Vec2f>();
-  const auto* b = current.ptr<cv::Vec2f>();
-  auto* c = cross.ptr<cv::Vec2f>();
-  // reference x conj(current) / its magnitude, scaled by 1 / n for the unscaled inverse
+  const float* __restrict a = reference.ptr<float>();
+  const float* __restrict b = current.ptr<float>();
+  float* __restrict c = cross.ptr<float>();
+  // reference x conj(current) / its magnitude, scaled by 1 / n for the unscaled inverse. Written
+  // without branches (and compiled without errno and traps, CMakeLists.txt) to be vectorised.
   const float scale = 1.0f / static_cast<float>(size.area());
-  for (std::size_t k = 0, n = cross.total(); k < n; ++k) {
-    const float re = a[k][0] * b[k][0] + a[k][1] * b[k][1];
-    const float im = a[k][1] * b[k][0] - a[k][0] * b[k][1];
+  for (std::size_t k = 0, n = 2 * cross.total(); k < n; k += 2) {
+    const float re = a[k] * b[k] + a[k + 1] * b[k + 1];
+    const float im = a[k + 1] * b[k] - a[k] * b[k + 1];
     const float m = std::sqrt(re * re + im * im);
-    const float f = m > 1e-12f ? scale / m : scale;
-    c[k] = {re * f, im * f};
+    const float normalised = scale / m;
+    const float f = m > 1e-12f ? normalised : scale;
+    c[k] = re * f;
+    c[k + 1] = im * f;
   }
   cv::Mat& surface = scratch(2, size, CV_32F);
   inverse_dft(cross, surface);
