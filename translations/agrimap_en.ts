@@ -3903,14 +3903,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log&apos;s useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg. Loop closures are scored on the submaps&apos; likelihood fields (min score 0.7), and after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better; both chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field&apos;s sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log&apos;s useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there). Loop closures are scored on the submaps&apos; likelihood fields (min score 0.7), and after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better; both chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>ROI behind</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3940,6 +3932,22 @@
     </message>
     <message>
         <source>Move each point to where it would have been seen at the sweep&apos;s stamp, by its time field and the wheel odometry&apos;s last motion (constant velocity; off without odometry or time). A turning sweep (9.5 deg per 0.1 s in a headland turn) smears a stalk 5 m away by ~0.8 m otherwise. Off: on agrisim maize (seed 2) it made the end-point error worse at 48 and 95 days (1.62 -&gt; 2.14 %, 8.20 -&gt; 14.16 %) and did not let the turn&apos;s sweeps be registered (docs/benchmarks/maize.md).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep a misfit scan out of the submaps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A doubtful match scoring under this share of the median score of the last 20 nodes keeps its scan out of the submaps (its node and pose stay; never two in a row): a scan that fits nowhere would put what it sees into the submap at a wrong angle for the next scans to inherit. 0: off. The CARMEN presets use 0.6 (edmonton 1.67 -&gt; 0.42 m, no shared log worse; docs/benchmarks/afpcp.md).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log&apos;s useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg. Loop closures are scored on the submaps&apos; likelihood fields (min score 0.7), after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better, and a doubtful match scoring under 0.6 of the recent median keeps its scan out of the submaps; all chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field&apos;s sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log&apos;s useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there). Loop closures are scored on the submaps&apos; likelihood fields (min score 0.7), after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better, and a doubtful match scoring under 0.6 of the recent median keeps its scan out of the submaps; all chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

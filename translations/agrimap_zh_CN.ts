@@ -3902,14 +3902,6 @@
         <translation>可疑匹配之后，也从其次优位姿（距其 0.3 m / 10° 以外的最佳位姿）继续运行局部 SLAM 这么多帧；若这些帧的匹配平均得分比原匹配高出 doubt_min_margin 以上，则采用次优位姿。0：关闭。</translation>
     </message>
     <message>
-        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg. Loop closures are scored on the submaps' likelihood fields (min score 0.7), and after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better; both chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
-        <translation>仅含扫描的 2D 激光日志，光束间隔 1 deg，每 0.7-1 m 及 20-90 deg 保留一帧扫描（CARMEN 基准日志，如 Intel）：无里程计，在似然场上用分支定界搜索 1.5 m / 45 deg 的实时窗口（sigma 0.15 m，约为 9 m 处 1 deg 光束的间距），启用光束冲突检查，每子图 20 帧扫描，回环检测分五轮（4 m / 30 deg，15 m，Huber 尺度 3）。将 range_max 设为日志的有效距离（Intel 为 30 m）；关键帧转角超过 45 deg 时设 csm_angular_window=90。闭环在子图的似然场上评分（最低分 0.7）；可疑匹配之后，其次优位姿会被同时跟踪 10 帧，若它对这些帧匹配得更好则采用它；两者均在六个 CARMEN 日志上以留一法选定（docs/benchmarks/afpcp.md，二维鲁棒性）。</translation>
-    </message>
-    <message>
-        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there). Loop closures are scored on the submaps' likelihood fields (min score 0.7), and after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better; both chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
-        <translation>仅含扫描的 2D 激光日志，光束间隔 0.5 deg，每 0.7-1 m 保留一帧扫描（CARMEN 基准日志，如 MIT CSAIL）：采用 carmen-keyframes 设置，但似然场的 sigma 减半为 0.075 m（9 m 处 0.5 deg 光束的间距），并为转角超过 45 deg 的关键帧使用 90 deg 的实时窗口。将 range_max 设为日志的有效距离（CSAIL 为 30 m，Freiburg 校园为 50 m，后者同时设 csm_angular_window=45）。闭环在子图的似然场上评分（最低分 0.7）；可疑匹配之后，其次优位姿会被同时跟踪 10 帧，若它对这些帧匹配得更好则采用它；两者均在六个 CARMEN 日志上以留一法选定（docs/benchmarks/afpcp.md，二维鲁棒性）。</translation>
-    </message>
-    <message>
         <source>ROI behind</source>
         <translation>后方 ROI</translation>
     </message>
@@ -3940,6 +3932,22 @@
     <message>
         <source>Move each point to where it would have been seen at the sweep's stamp, by its time field and the wheel odometry's last motion (constant velocity; off without odometry or time). A turning sweep (9.5 deg per 0.1 s in a headland turn) smears a stalk 5 m away by ~0.8 m otherwise. Off: on agrisim maize (seed 2) it made the end-point error worse at 48 and 95 days (1.62 -&gt; 2.14 %, 8.20 -&gt; 14.16 %) and did not let the turn's sweeps be registered (docs/benchmarks/maize.md).</source>
         <translation>按每个点的 time 字段和轮式里程计的最近一次运动（匀速假设；无里程计或无 time 时不起作用），把每个点移到它在该扫描时间戳时应被看到的位置。否则，转弯中的扫描（地头转弯时每 0.1 s 转 9.5°）会把 5 m 外的茎秆拖出约 0.8 m。默认关闭：在 agrisim 玉米场景（种子 2）上，它使 48 天和 95 天的终点误差变差（1.62 -&gt; 2.14 %，8.20 -&gt; 14.16 %），也没有使转弯中的扫描得以配准（docs/benchmarks/maize.md）。</translation>
+    </message>
+    <message>
+        <source>Keep a misfit scan out of the submaps</source>
+        <translation>不将失配扫描写入子图</translation>
+    </message>
+    <message>
+        <source>A doubtful match scoring under this share of the median score of the last 20 nodes keeps its scan out of the submaps (its node and pose stay; never two in a row): a scan that fits nowhere would put what it sees into the submap at a wrong angle for the next scans to inherit. 0: off. The CARMEN presets use 0.6 (edmonton 1.67 -&gt; 0.42 m, no shared log worse; docs/benchmarks/afpcp.md).</source>
+        <translation>得分低于最近 20 个节点得分中位数此比例的可疑匹配，其扫描不写入子图（节点和位姿保留；不会连续两次）：一个处处不匹配的扫描否则会以错误角度把所见写入子图，后续扫描会继承这一错误。0：关闭。CARMEN 预设使用 0.6（edmonton 1.67 -&gt; 0.42 m，没有共享日志变差；docs/benchmarks/afpcp.md）。</translation>
+    </message>
+    <message>
+        <source>Scan-only 2D laser logs with 1 deg beams that keep a scan every 0.7-1 m and 20-90 deg (the CARMEN benchmark logs, e.g. Intel): no odometry, a 1.5 m / 45 deg real-time window searched by branch and bound on the likelihood field (sigma 0.15 m, about the gap between 1 deg beams 9 m away) with the beam-conflict check, 20 scans per submap, loop closure in five rounds (4 m / 30 deg, 15 m, Huber scale 3). Set range_max to the log's useful range (30 m for Intel) and csm_angular_window=90 where keyframes turn by more than 45 deg. Loop closures are scored on the submaps' likelihood fields (min score 0.7), after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better, and a doubtful match scoring under 0.6 of the recent median keeps its scan out of the submaps; all chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
+        <translation>仅含扫描的 2D 激光日志，光束间隔 1 deg，每 0.7-1 m 及 20-90 deg 保留一帧扫描（CARMEN 基准日志，如 Intel）：无里程计，在似然场上用分支定界搜索 1.5 m / 45 deg 的实时窗口（sigma 0.15 m，约为 9 m 处 1 deg 光束的间距），启用光束冲突检查，每子图 20 帧扫描，回环检测分五轮（4 m / 30 deg，15 m，Huber 尺度 3）。将 range_max 设为日志的有效距离（Intel 为 30 m）；关键帧转角超过 45 deg 时设 csm_angular_window=90。闭环在子图的似然场上评分（最低分 0.7）；可疑匹配之后，其次优位姿会被同时跟踪 10 帧，若它对这些帧匹配得更好则采用它；得分低于近期中位数 0.6 倍的可疑匹配，其扫描不写入子图；以上均在六个 CARMEN 日志上以留一法选定（docs/benchmarks/afpcp.md，二维鲁棒性）。</translation>
+    </message>
+    <message>
+        <source>Scan-only 2D laser logs with 0.5 deg beams that keep a scan every 0.7-1 m (CARMEN benchmark logs such as MIT CSAIL): the carmen-keyframes settings with the likelihood field's sigma halved to 0.075 m (the gap between 0.5 deg beams 9 m away) and a 90 deg real-time window for keyframes that turn by more than 45 deg. Set range_max to the log's useful range (30 m for CSAIL, 50 m for the Freiburg campus, with csm_angular_window=45 there). Loop closures are scored on the submaps' likelihood fields (min score 0.7), after a doubtful match its runner-up pose is followed for 10 frames and taken when it matches them better, and a doubtful match scoring under 0.6 of the recent median keeps its scan out of the submaps; all chosen leave-one-out on six CARMEN logs (docs/benchmarks/afpcp.md, 2D robustness).</source>
+        <translation>仅含扫描的 2D 激光日志，光束间隔 0.5 deg，每 0.7-1 m 保留一帧扫描（CARMEN 基准日志，如 MIT CSAIL）：采用 carmen-keyframes 设置，但似然场的 sigma 减半为 0.075 m（9 m 处 0.5 deg 光束的间距），并为转角超过 45 deg 的关键帧使用 90 deg 的实时窗口。将 range_max 设为日志的有效距离（CSAIL 为 30 m，Freiburg 校园为 50 m，后者同时设 csm_angular_window=45）。闭环在子图的似然场上评分（最低分 0.7）；可疑匹配之后，其次优位姿会被同时跟踪 10 帧，若它对这些帧匹配得更好则采用它；得分低于近期中位数 0.6 倍的可疑匹配，其扫描不写入子图；以上均在六个 CARMEN 日志上以留一法选定（docs/benchmarks/afpcp.md，二维鲁棒性）。</translation>
     </message>
 </context>
 </TS>

@@ -1,9 +1,13 @@
 // Issue 21, "no single wrong match survives": CSAIL (406 keyframes, 0.5 deg beams) with the
 // shipped preset and one local match planted wrong (plant_failure_scan: scan 150 moved 0.5 m
 // forward and turned 10 deg before local SLAM goes on from it). The wrong match must be
-// flagged as doubtful, and re-matching the doubtful nodes must bring the map back.
+// flagged as doubtful, and re-matching the doubtful nodes, or following the runner-up pose,
+// must bring the map back. The planted pose scores far below its neighbours, so the presets'
+// keep_out_score keeps the scan out of the submaps first; the first two tests turn that off to
+// test their mechanism alone, the third runs the presets as shipped.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "carmen_test_run.h"
@@ -30,6 +34,7 @@ TEST(CarmenPlantedFailure, IsFlaggedAndReMatchingRecoversTheMap) {
       "csail", "carmen-keyframes-0.5deg",
       {{"plant_failure_scan", std::int64_t{kPlanted}},
        {"rematch_doubtful", true},
+       {"keep_out_score", 0.0},
        {"branch_frames", std::int64_t{0}}});  // re-matching alone: the presets follow runner-ups
   ASSERT_TRUE(run.ok);
   ASSERT_GT(run.state->nodes.size(), static_cast<std::size_t>(kPlanted));
@@ -55,9 +60,10 @@ TEST(CarmenPlantedFailure, IsFlaggedAndReMatchingRecoversTheMap) {
 // after the fact. Re-matching is off here.
 TEST(CarmenPlantedFailure, TheRunnerUpHypothesisIsTakenAndTheNodePutRight) {
   AGRIMAP_REQUIRE_SHARED_DATA();
-  const auto run = testing::run_carmen(
-      "csail", "carmen-keyframes-0.5deg",
-      {{"plant_failure_scan", std::int64_t{kPlanted}}, {"branch_frames", std::int64_t{10}}});
+  const auto run = testing::run_carmen("csail", "carmen-keyframes-0.5deg",
+                                       {{"plant_failure_scan", std::int64_t{kPlanted}},
+                                        {"branch_frames", std::int64_t{10}},
+                                        {"keep_out_score", 0.0}});
   ASSERT_TRUE(run.ok);
   EXPECT_GE(run.metrics.at("global_slam.runner_ups_taken"), 1.0);
   EXPECT_TRUE(has_line(run.warnings, "the runner-up pose of frame " + std::to_string(kPlanted)));
@@ -67,6 +73,28 @@ TEST(CarmenPlantedFailure, TheRunnerUpHypothesisIsTakenAndTheNodePutRight) {
   EXPECT_LT(run.ape.translation.rmse, 0.13);
   EXPECT_LT(run.ape.translation.max, 0.35);
   EXPECT_LT(run.ape.translation_errors.at(kPlanted), 0.2);
+}
+
+// The presets as shipped: the planted scan (score far under the recent median, doubtful) is kept
+// out of the submaps, so the frames after it match a clean map and the runner-up does not win;
+// the map holds, and the planted node's own pose is what stays wrong (a known limit: the node
+// keeps its wrong match; re-estimating a kept-out node is not built).
+TEST(CarmenPlantedFailure, WithThePresetsThePlantedScanIsKeptOutOfTheMap) {
+  AGRIMAP_REQUIRE_SHARED_DATA();
+  const auto run = testing::run_carmen("csail", "carmen-keyframes-0.5deg",
+                                       {{"plant_failure_scan", std::int64_t{kPlanted}}});
+  ASSERT_TRUE(run.ok);
+  ASSERT_GT(run.state->nodes.size(), static_cast<std::size_t>(kPlanted));
+  EXPECT_TRUE(run.state->nodes[kPlanted].kept_out);
+  EXPECT_TRUE(has_line(run.warnings, "scan at "));
+  EXPECT_LT(run.ape.translation.rmse, 0.13);
+  double worst_other = 0.0;
+  for (std::size_t k = 0; k < run.ape.translation_errors.size(); ++k) {
+    if (k != static_cast<std::size_t>(kPlanted))
+      worst_other = std::max(worst_other, run.ape.translation_errors[k]);
+  }
+  EXPECT_LT(worst_other, 0.35);
+  EXPECT_GT(run.ape.translation_errors.at(kPlanted), 0.4);
 }
 
 }  // namespace

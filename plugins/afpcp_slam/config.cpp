@@ -321,6 +321,15 @@ void declare_match_quality(pipeline::ParamTable<Config>& t) {
           "matches of those frames score higher on average by more than doubt_min_margin. 0: "
           "off.")
       .bind(&C::local, &L::branch_frames);
+  t.param("keep_out_score", "Keep a misfit scan out of the submaps")
+      .range(0.0, 1.0)
+      .help(
+          "A doubtful match scoring under this share of the median score of the last 20 nodes "
+          "keeps its scan out of the submaps (its node and pose stay; never two in a row): a "
+          "scan that fits nowhere would put what it sees into the submap at a wrong angle for "
+          "the next scans to inherit. 0: off. The CARMEN presets use 0.6 (edmonton 1.67 -> "
+          "0.42 m, no shared log worse; docs/benchmarks/afpcp.md).")
+      .bind(&C::local, &L::keep_out_score);
   t.param("rematch_doubtful", "Re-match doubtful nodes")
       .help(
           "After the loop rounds, match each doubtful node again against its neighbours' scans "

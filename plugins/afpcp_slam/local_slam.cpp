@@ -79,6 +79,24 @@ double conflict_share_at(const ProbabilityGrid& grid, const RangeData& rd, const
   return beam_conflict_share(grid, rd.returns, pose, kConflictMargin * grid.resolution());
 }
 
+// keep_out_score: a doubtful match scoring under that share of the median of the last 20
+// nodes' scores (at least 5 measured), unless the last node was kept out already.
+bool keep_out(const LocalSlamState& s, const LocalSlamUpdate& up, const LocalSlamOptions& o,
+              double* median) {
+  if (!(o.keep_out_score > 0) || !up.matched || !up.quality.measured || s.nodes.empty() ||
+      s.nodes.back().kept_out || !is_doubtful(up.quality, o.doubt)) {
+    return false;
+  }
+  std::vector<double> recent;
+  for (std::size_t k = s.nodes.size() > 20 ? s.nodes.size() - 20 : 0; k < s.nodes.size(); ++k) {
+    if (s.nodes[k].quality.measured) recent.push_back(s.nodes[k].quality.score);
+  }
+  if (recent.size() < 5) return false;
+  std::nth_element(recent.begin(), recent.begin() + recent.size() / 2, recent.end());
+  *median = recent[recent.size() / 2];
+  return up.quality.score < o.keep_out_score * *median;
+}
+
 // The motion filter and the insertion of the scan into the active submaps at up.pose.
 LocalSlamUpdate insert_scan(const std::shared_ptr<LocalSlamState>& next, LocalSlamUpdate up,
                             const std::shared_ptr<const RangeData>& rd,
@@ -100,11 +118,12 @@ LocalSlamUpdate insert_scan(const std::shared_ptr<LocalSlamState>& next, LocalSl
       next->submaps.push_back(fresh);
       next->active.push_back(static_cast<int>(next->submaps.size()) - 1);
     }
-    Node node{scan.stamp, up.pose, rd, pts, {}, up.quality};
+    up.kept_out = keep_out(*next, up, o, &up.recent_median);
+    Node node{scan.stamp, up.pose, rd, pts, {}, up.quality, up.kept_out};
     std::vector<int> still_active;
     for (int i : next->active) {
       auto copy = std::make_shared<Submap>(*next->submaps[static_cast<std::size_t>(i)]);
-      copy->grid.insert(*rd, up.pose, o.hit_probability, o.miss_probability);
+      if (!up.kept_out) copy->grid.insert(*rd, up.pose, o.hit_probability, o.miss_probability);
       ++copy->insertions;
       copy->finished = copy->insertions >= 2 * o.scans_per_submap;
       if (!copy->finished) still_active.push_back(i);

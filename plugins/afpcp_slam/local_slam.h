@@ -35,6 +35,7 @@ struct Node {
   std::shared_ptr<const std::vector<Eigen::Vector2d>> match_points;  // sparser, base frame
   std::vector<int> submaps;  // indices of the submaps it went into
   MatchQuality quality;      // of its scan-to-submap match (not measured for the first)
+  bool kept_out = false;     // its returns were kept out of the submaps (keep_out_score)
 };
 
 // The pose of every frame, with the last node at or before it.
@@ -123,6 +124,12 @@ struct LocalSlamOptions {
   // for this many frames and take the runner-up when it matched those frames better (mean
   // match score higher by more than doubt.min_margin); 0: off.
   int branch_frames = 0;
+  // Issue 21: a doubtful match scoring under this share of the median score of the last 20
+  // nodes keeps its scan's returns out of the submaps (the node and its pose stay); never two
+  // scans in a row. A scan that fits nowhere (edmonton node 239: 0.45 against ~0.88) would
+  // otherwise put what it sees into the submap at a wrong angle, and the next scans, seeing
+  // mostly that, inherit it. 0: off.
+  double keep_out_score = 0.0;
   DoubtOptions doubt;  // the same keys as global SLAM's
 };
 
@@ -132,10 +139,12 @@ enum class BranchEvent { kNone, kStarted, kKeptFirst, kTookRunnerUp };
 // What add_scan did.
 struct LocalSlamUpdate {
   std::shared_ptr<const LocalSlamState> state;
-  Pose2 pose;             // T_local_base of this scan
-  bool inserted = false;  // the motion filter let it into the submaps
-  bool matched = false;   // matched against a submap
-  MatchResult match;      // of the Ceres matcher
+  Pose2 pose;                  // T_local_base of this scan
+  bool inserted = false;       // the motion filter let it into the submaps
+  bool kept_out = false;       // inserted as a node, its returns kept out (keep_out_score)
+  double recent_median = 0.0;  // the median score it was compared with (when kept out)
+  bool matched = false;        // matched against a submap
+  MatchResult match;           // of the Ceres matcher
   bool odometry_used = false;
   double conflict_share = 0.0;     // beams of the first branch-and-bound match crossing walls
   bool conflict_replaced = false;  // the beam-conflict check kept another pose

@@ -84,5 +84,28 @@ TEST(LocalSlamBranch, WithoutADoubtfulMatchTheRunIsUnchanged) {
   }
 }
 
+// keep_out_score: the planted match (0.5 m / 10 deg off, doubtful, scoring far under the
+// frames before it) keeps its scan out of the submaps; its node and pose stay. Matches that are
+// not doubtful never are, however high the share, and 0 turns it off.
+TEST(LocalSlamKeepOut, ADoubtfulMisfitIsKeptOutAndOthersAreNot) {
+  LocalSlamOptions o = testing::scan_only_options();
+  o.plant.scan = 6;
+  o.keep_out_score = 0.9;
+  const Frames r = run_frames(o, 9);
+  ASSERT_TRUE(r.updates[6].planted);
+  EXPECT_TRUE(r.updates[6].kept_out);
+  EXPECT_LT(r.updates[6].quality.score, 0.9 * r.updates[6].recent_median);
+  EXPECT_TRUE(r.state->nodes[6].kept_out);
+  for (int k : {0, 1, 2, 3, 4, 5, 7, 8}) EXPECT_FALSE(r.updates[k].kept_out) << k;
+  o.keep_out_score = 0.0;
+  for (const auto& up : run_frames(o, 9).updates) EXPECT_FALSE(up.kept_out);
+  o.plant.scan = -1;
+  o.keep_out_score = 1.0;
+  for (const auto& up : run_frames(o, 9).updates) {
+    EXPECT_FALSE(is_doubtful(up.quality, o.doubt));
+    EXPECT_FALSE(up.kept_out);
+  }
+}
+
 }  // namespace
 }  // namespace agrimap::afpcp

@@ -133,6 +133,14 @@ Status run_local_slam(const LocalSlamOptions& o, StepIO& io, Context& ctx) {
              " m and " + std::to_string(o.plant.angle / kDegree) + " deg (plant_failure_scan)");
   }
   log_branch(up, ctx);
+  if (up.kept_out) {
+    char b[200];
+    std::snprintf(b, sizeof b,
+                  "scan at %.3f s: doubtful match scoring %.3f, under %.2f of the last nodes' "
+                  "median %.3f: the scan is kept out of the submaps (its pose stays)",
+                  scan.stamp, up.quality.score, o.keep_out_score, up.recent_median);
+    ctx.warn(b);
+  }
   if (up.matched && up.match.score < 0.2) {
     ctx.warn("weak scan match (score " + std::to_string(up.match.score) + ")");
   }
@@ -192,6 +200,9 @@ Status run_global_slam(const GlobalSlamOptions& o, StepIO& io, Context& ctx) {
   ctx.metric("nodes", static_cast<double>(state->nodes.size()));
   ctx.metric("submaps", static_cast<double>(state->submaps.size()));
   ctx.metric("loop_closures", g.loop_closures);
+  int kept_out = 0;
+  for (const auto& n : state->nodes) kept_out += n.kept_out ? 1 : 0;
+  if (kept_out > 0) ctx.metric("kept_out_nodes", kept_out);
   if (state->branches_followed > 0) {
     ctx.metric("runner_ups_followed", state->branches_followed);
     ctx.metric("runner_ups_taken", state->branches_taken);
