@@ -5,16 +5,20 @@
 # (as published: integration=paper), `phasecorr` with our additions on (512 px at 0.02 m,
 # rotation from each side, two passes, no window, derotation, keyframes 0.3 m / 10 deg), and
 # the defaults without the Hanning window, and `hector` (preset tim310-rows): the distance from the first to
-# the last pose against the truth's, the final heading error, APE RMSE (SE(2)-aligned) against
-# ground_truth.tum and scans per second. No odometry is recorded: both methods are laser-only.
+# the last pose against the truth's, the final heading error, APE RMSE (SE(2)-aligned) and RPE
+# RMSE over 1 m of path (translation [m], rotation [deg]) against ground_truth.tum and scans per
+# second. No odometry is recorded: both methods are laser-only.
 #
 #   plugins/phasecorr_slam/bench/table1.sh BUILD_DIR OUT_DIR [JOBS]
 #
 # Writes OUT_DIR/table1.md (one row per run and method, then each method's mean +- std of the
 # absolute errors over the paper's eight runs) and keeps every run's products.
 set -euo pipefail
-# APE translation RMSE [m] from `eval traj --json` (its "ape" holds rotation_deg first)
-ape_rmse() { python3 -c 'import json,sys; print(json.load(sys.stdin)["ape"]["translation_m"]["rmse"])'; }
+# APE translation RMSE [m], RPE translation [m] and rotation [deg] RMSE from `eval traj --json`
+errors() {
+  python3 -c 'import json,sys; d=json.load(sys.stdin)
+print(d["ape"]["translation_m"]["rmse"], d["rpe"]["translation_m"]["rmse"], d["rpe"]["rotation_deg"]["rmse"])'
+}
 build=$(cd "$1" && pwd)
 out=$2
 jobs=${3:-1}
@@ -73,14 +77,15 @@ one_run() {
   local wall
   wall=$(grep -o '"wall_time_s": *[0-9.e+-]*' "$dir/report.json" | grep -o '[0-9.e+-]*$')
   read -r d t h frames <<< "$(score "$dir/trajectory.tum" "$out/$scene/sim/ground_truth.tum")"
-  local ape
-  ape=$("$cli" eval traj --ref "$out/$scene/sim/ground_truth.tum" --est "$dir/trajectory.tum" \
-        --align se2 --json 2>/dev/null | ape_rmse)
+  local ape rpe_t rpe_r
+  read -r ape rpe_t rpe_r <<< "$("$cli" eval traj --ref "$out/$scene/sim/ground_truth.tum" \
+        --est "$dir/trajectory.tum" --align se2 --delta 1 --delta-unit m --json 2>/dev/null |
+        errors)"
   awk -v s="$scene" -v m="$name" -v d="$d" -v t="$t" -v h="$h" -v a="${ape:-nan}" \
-      -v f="$frames" -v w="$wall" \
-      'BEGIN{printf "| %s | %s | %.2f | %.2f | %.2f | %.1f | %.3f | %.0f |\n", s, m, d, t, (d>t?d-t:t-d), h, a, f/w}'
+      -v rt="${rpe_t:-nan}" -v rr="${rpe_r:-nan}" -v f="$frames" -v w="$wall" \
+      'BEGIN{printf "| %s | %s | %.2f | %.2f | %.2f | %.1f | %.3f | %.3f | %.2f | %.0f |\n", s, m, d, t, (d>t?d-t:t-d), h, a, rt, rr, f/w}'
 }
-export -f ape_rmse one_run score method_args
+export -f errors one_run score method_args
 export out cli
 
 for scene in "${scenes[@]}"; do
@@ -91,8 +96,8 @@ for scene in "${scenes[@]}"; do
 done
 
 {
-  echo "| run | method | distance [m] | true [m] | distance error [m] | heading error [deg] | APE RMSE [m] | scans/s |"
-  echo "|---|---|---:|---:|---:|---:|---:|---:|"
+  echo "| run | method | distance [m] | true [m] | distance error [m] | heading error [deg] | APE RMSE [m] | RPE/1 m [m] | RPE/1 m [deg] | scans/s |"
+  echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
   for scene in "${scenes[@]}"; do
     for m in "${methods[@]}"; do
       # the no-window variant on the paper's eight rows only
@@ -104,13 +109,15 @@ done
 
 # Means and standard deviations over the paper's eight runs (not the 60 m one).
 {
-  echo "| method | distance error [m] | heading error [deg] |"
-  echo "|---|---:|---:|"
+  echo "| method | distance error [m] | heading error [deg] | APE RMSE [m] | RPE/1 m [m] | RPE/1 m [deg] |"
+  echo "|---|---:|---:|---:|---:|---:|"
   awk -F'|' 'NR>2 && $2 !~ /-60-/ {m=$3; gsub(/ /,"",m); e=$6+0; h=$7+0; n[m]++; se[m]+=e;
-                                     sse[m]+=e*e; sh[m]+=h; ssh[m]+=h*h}
+                                     sse[m]+=e*e; sh[m]+=h; ssh[m]+=h*h; sa[m]+=$8; st[m]+=$9;
+                                     sr[m]+=$10}
        END{for(m in n){me=se[m]/n[m]; mh=sh[m]/n[m];
-             printf "| %s | %.2f ± %.2f | %.1f ± %.1f |\n", m, me, sqrt(sse[m]/n[m]-me*me), mh,
-                    sqrt(ssh[m]/n[m]-mh*mh)}}' "$out/runs.md" | sort
+             printf "| %s | %.2f ± %.2f | %.1f ± %.1f | %.3f | %.3f | %.2f |\n", m, me,
+                    sqrt(sse[m]/n[m]-me*me), mh, sqrt(ssh[m]/n[m]-mh*mh), sa[m]/n[m],
+                    st[m]/n[m], sr[m]/n[m]}}' "$out/runs.md" | sort
 } > "$out/means.md"
 { cat "$out/runs.md"; echo; cat "$out/means.md"; } > "$out/table1.md"
 cat "$out/table1.md"
